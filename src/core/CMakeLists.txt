@@ -1,0 +1,1 @@
+bi_add_module(core INTERFACE)

@@ -1,0 +1,3 @@
+bi_add_module(geometry
+  SOURCES polygon.cpp mesh.cpp ray.cpp
+  PUBLIC_LIBS Eigen3::Eigen)
