@@ -1,1 +1,1 @@
-bi_add_module(core INTERFACE)
+bi_add_module(core INTERFACE PUBLIC_LIBS Eigen3::Eigen)
