@@ -1,0 +1,3 @@
+bi_add_module(control
+  SOURCES pid.cpp
+  DEPS core geometry)
