@@ -1,0 +1,27 @@
+#pragma once
+// Exact GTSP by dynamic programming over cluster subsets (Held–Karp generalised to clusters):
+// state (set of visited clusters, last node). Time O(2^k * n^2 / 4) and memory 8 * 2^k * n' bytes,
+// where k is the number of clusters the DP enumerates (m - 1 for a cycle or a path with a fixed
+// start cluster, m otherwise) and n' the nodes in them. Beyond ExactLimits the solver refuses
+// (status kInvalidInput, stop_reason "too large for exact: ...") instead of running for hours.
+
+#include "gtsp/instance.hpp"
+#include "gtsp/solve_types.hpp"
+
+namespace bi::gtsp {
+
+// Estimated DP relaxations and table bytes for this instance and tour shape.
+struct ExactEstimate {
+  int dp_clusters = 0;
+  double work = 0.0;
+  double memory_bytes = 0.0;
+};
+ExactEstimate estimateExact(const Instance& instance, const SolveOptions& options);
+// Empty when the exact solver accepts the instance, else the reason it refuses.
+std::string exactRefusal(const Instance& instance, const SolveOptions& options);
+
+// Status kOptimal with the optimum, kInfeasible when no tour exists, kInvalidInput when refused,
+// kTimeout when options.time_limit_s (> 0) ran out first.
+SolveResult solveExact(const Instance& instance, const SolveOptions& options);
+
+}  // namespace bi::gtsp

@@ -1,0 +1,485 @@
+#include "gtsp/lns_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace bi::gtsp::detail {
+
+LnsSearch::LnsSearch(const LnsProblem& problem, std::uint64_t seed)
+    : p_(problem), rng_(seed), noise_state_(seed * 0x9e3779b97f4a7c15ULL + 0x632be59bd9b4e019ULL) {
+  const std::size_t m = static_cast<std::size_t>(p_.m);
+  const std::size_t n = static_cast<std::size_t>(p_.n);
+  pos_.assign(m, -1);
+  removed_.reserve(m);
+  key_.assign(m, 0.0);
+  order_.reserve(m);
+  best_delta_.assign(m, 0.0);
+  best_node_.assign(m, 0);
+  best_after_.assign(m, 0);
+  dist_.assign(n, 0.0);
+  parent_.assign(n, 0);
+  offset_.assign(m + 1, 0);
+  rotated_.reserve(m);
+  scratch_.reserve(m);
+}
+
+double LnsSearch::cost(const std::vector<int>& tour) const {
+  const std::size_t len = tour.size();
+  if (len < 2) return 0.0;
+  double total = 0.0;
+  for (std::size_t i = 0; i + 1 < len; ++i) total += p_.c(tour[i], tour[i + 1]);
+  return total + p_.c(tour[len - 1], tour[0]);
+}
+
+double LnsSearch::noisy(double delta, double noise) const {
+  if (noise <= 0.0) return delta;
+  // xorshift64*: cheap enough to call for every candidate insertion.
+  noise_state_ ^= noise_state_ >> 12;
+  noise_state_ ^= noise_state_ << 25;
+  noise_state_ ^= noise_state_ >> 27;
+  const std::uint64_t bits = (noise_state_ * 2685821657736338717ULL) >> 11;
+  const double u = static_cast<double>(bits) * (1.0 / 9007199254740992.0);
+  return delta + noise * edge_scale_ * (2.0 * u - 1.0);
+}
+
+void LnsSearch::indexPositions(const std::vector<int>& tour) {
+  for (std::size_t i = 0; i < tour.size(); ++i)
+    pos_[static_cast<std::size_t>(p_.cluster_of[static_cast<std::size_t>(tour[i])])] = static_cast<int>(i);
+}
+
+std::vector<int> LnsSearch::initialTour() {
+  std::vector<int> tour;
+  tour.reserve(static_cast<std::size_t>(p_.m));
+  removed_.resize(static_cast<std::size_t>(p_.m));
+  std::iota(removed_.begin(), removed_.end(), 0);
+  insertClusters(tour, Insertion::kRandom, 0.0);
+  const double c = cost(tour);
+  if (c < p_.penalty && !tour.empty()) edge_scale_ = std::max(1e-12, c / static_cast<double>(tour.size()));
+  eps_ = 1e-9 * edge_scale_;
+  localSearch(tour);
+  return tour;
+}
+
+void LnsSearch::destroyRepair(std::vector<int>& tour, Removal removal, Insertion insertion,
+                              double noise, int k) {
+  removeClusters(tour, removal, k);
+  insertClusters(tour, insertion, noise);
+  localSearch(tour);
+}
+
+void LnsSearch::removeClusters(std::vector<int>& tour, Removal removal, int k) {
+  const int len = static_cast<int>(tour.size());
+  k = std::clamp(k, 1, std::max(1, len - 1));
+  removed_.clear();
+  order_.clear();
+  auto cl = [&](int node) { return p_.cluster_of[static_cast<std::size_t>(node)]; };
+  switch (removal) {
+    case Removal::kRandom: {
+      for (int i = 0; i < len; ++i) order_.push_back(i);
+      for (int i = 0; i < k; ++i) {
+        const int j = i + below(len - i);
+        std::swap(order_[static_cast<std::size_t>(i)], order_[static_cast<std::size_t>(j)]);
+        removed_.push_back(cl(tour[static_cast<std::size_t>(order_[static_cast<std::size_t>(i)])]));
+      }
+      break;
+    }
+    case Removal::kSegment: {
+      const int start = below(len);
+      for (int i = 0; i < k; ++i) removed_.push_back(cl(tour[static_cast<std::size_t>((start + i) % len)]));
+      break;
+    }
+    case Removal::kWorst:
+    case Removal::kDistance: {
+      if (removal == Removal::kWorst) {
+        for (int i = 0; i < len; ++i) {
+          const int a = tour[static_cast<std::size_t>((i + len - 1) % len)];
+          const int x = tour[static_cast<std::size_t>(i)];
+          const int b = tour[static_cast<std::size_t>((i + 1) % len)];
+          key_[static_cast<std::size_t>(i)] = -(p_.c(a, x) + p_.c(x, b) - p_.c(a, b));
+        }
+      } else {
+        const int seed_node = tour[static_cast<std::size_t>(below(len))];
+        for (int i = 0; i < len; ++i) {
+          const int v = tour[static_cast<std::size_t>(i)];
+          key_[static_cast<std::size_t>(i)] = v == seed_node ? -1e300 : std::min(p_.c(seed_node, v), p_.c(v, seed_node));
+        }
+      }
+      for (int i = 0; i < len; ++i) order_.push_back(i);
+      std::sort(order_.begin(), order_.end(), [&](int x, int y) {
+        return key_[static_cast<std::size_t>(x)] < key_[static_cast<std::size_t>(y)];
+      });
+      // Ropke–Pisinger style bias: mostly the best-ranked, sometimes further down.
+      const double power = removal == Removal::kWorst ? 3.0 : 2.0;
+      for (int i = 0; i < k; ++i) {
+        const int remaining = len - i;
+        int pick = static_cast<int>(std::pow(uniform(), power) * remaining);
+        pick = std::min(pick, remaining - 1);
+        if (removal == Removal::kDistance && i == 0) pick = 0;
+        removed_.push_back(cl(tour[static_cast<std::size_t>(order_[static_cast<std::size_t>(pick)])]));
+        order_.erase(order_.begin() + pick);
+      }
+      break;
+    }
+    case Removal::kCount: break;
+  }
+  for (int c : removed_) pos_[static_cast<std::size_t>(c)] = -1;
+  indexPositions(tour);  // marks survivors; removed stay -1 only if we reset them below
+  for (int c : removed_) pos_[static_cast<std::size_t>(c)] = -1;
+  std::size_t out = 0;
+  for (std::size_t i = 0; i < tour.size(); ++i)
+    if (pos_[static_cast<std::size_t>(cl(tour[i]))] >= 0) tour[out++] = tour[i];
+  tour.resize(out);
+}
+
+void LnsSearch::bestInsertion(const std::vector<int>& tour, int cluster, double noise,
+                              double& delta, int& node, int& after) const {
+  const auto& members = p_.clusters[static_cast<std::size_t>(cluster)];
+  const std::size_t len = tour.size();
+  delta = 1e300;
+  node = members.front();
+  after = -1;
+  if (len == 0) {
+    delta = 0.0;
+    return;
+  }
+  for (std::size_t i = 0; i < len; ++i) {
+    const int u = tour[i];
+    const int w = tour[(i + 1) % len];
+    const double base = p_.c(u, w);
+    for (int y : members) {
+      const double d = noisy(p_.c(u, y) + p_.c(y, w) - base, noise);
+      if (d < delta) {
+        delta = d;
+        node = y;
+        after = u;
+      }
+    }
+  }
+}
+
+void LnsSearch::insertClusters(std::vector<int>& tour, Insertion insertion, double noise) {
+  auto place = [&](int node, int after) {
+    if (after < 0) {
+      tour.push_back(node);
+      return;
+    }
+    const auto it = std::find(tour.begin(), tour.end(), after);
+    tour.insert(it + 1, node);
+  };
+  if (removed_.empty()) return;
+  if (tour.empty()) {  // start from a random node of a random removed cluster
+    const int pick = below(static_cast<int>(removed_.size()));
+    const int c = removed_[static_cast<std::size_t>(pick)];
+    const auto& members = p_.clusters[static_cast<std::size_t>(c)];
+    tour.push_back(members[static_cast<std::size_t>(below(static_cast<int>(members.size())))]);
+    removed_.erase(removed_.begin() + pick);
+  }
+  if (insertion == Insertion::kRandom) {
+    std::shuffle(removed_.begin(), removed_.end(), rng_);
+    for (int c : removed_) {
+      double d;
+      int node, after;
+      bestInsertion(tour, c, noise, d, node, after);
+      place(node, after);
+    }
+    removed_.clear();
+    return;
+  }
+  if (insertion == Insertion::kNearest || insertion == Insertion::kFarthest) {
+    for (int c : removed_) {
+      double best = 1e300;
+      for (int y : p_.clusters[static_cast<std::size_t>(c)])
+        for (int t : tour) best = std::min(best, std::min(p_.c(y, t), p_.c(t, y)));
+      key_[static_cast<std::size_t>(c)] = best;
+    }
+    const bool nearest = insertion == Insertion::kNearest;
+    while (!removed_.empty()) {
+      std::size_t pick = 0;
+      for (std::size_t i = 1; i < removed_.size(); ++i) {
+        const double ki = key_[static_cast<std::size_t>(removed_[i])];
+        const double kp = key_[static_cast<std::size_t>(removed_[pick])];
+        if (nearest ? ki < kp : ki > kp) pick = i;
+      }
+      const int c = removed_[pick];
+      removed_.erase(removed_.begin() + static_cast<std::ptrdiff_t>(pick));
+      double d;
+      int node, after;
+      bestInsertion(tour, c, noise, d, node, after);
+      place(node, after);
+      for (int r : removed_) {
+        double& k = key_[static_cast<std::size_t>(r)];
+        for (int y : p_.clusters[static_cast<std::size_t>(r)]) k = std::min(k, std::min(p_.c(y, node), p_.c(node, y)));
+      }
+    }
+    return;
+  }
+  // Cheapest: the removed cluster whose best insertion is cheapest goes first; cached bests are
+  // refreshed only where the split edge was the cached one.
+  for (int c : removed_) {
+    bestInsertion(tour, c, noise, best_delta_[static_cast<std::size_t>(c)],
+                  best_node_[static_cast<std::size_t>(c)], best_after_[static_cast<std::size_t>(c)]);
+  }
+  while (!removed_.empty()) {
+    std::size_t pick = 0;
+    for (std::size_t i = 1; i < removed_.size(); ++i)
+      if (best_delta_[static_cast<std::size_t>(removed_[i])] < best_delta_[static_cast<std::size_t>(removed_[pick])]) pick = i;
+    const int c = removed_[pick];
+    removed_.erase(removed_.begin() + static_cast<std::ptrdiff_t>(pick));
+    const int node = best_node_[static_cast<std::size_t>(c)];
+    const int after = best_after_[static_cast<std::size_t>(c)];
+    const auto it = std::find(tour.begin(), tour.end(), after);
+    const int next = (it + 1 == tour.end()) ? tour.front() : *(it + 1);
+    place(node, after);
+    for (int r : removed_) {
+      const std::size_t rs = static_cast<std::size_t>(r);
+      if (best_after_[rs] == after) {
+        bestInsertion(tour, r, noise, best_delta_[rs], best_node_[rs], best_after_[rs]);
+        continue;
+      }
+      for (int y : p_.clusters[rs]) {
+        const double d1 = noisy(p_.c(after, y) + p_.c(y, node) - p_.c(after, node), noise);
+        if (d1 < best_delta_[rs]) {
+          best_delta_[rs] = d1;
+          best_node_[rs] = y;
+          best_after_[rs] = after;
+        }
+        const double d2 = noisy(p_.c(node, y) + p_.c(y, next) - p_.c(node, next), noise);
+        if (d2 < best_delta_[rs]) {
+          best_delta_[rs] = d2;
+          best_node_[rs] = y;
+          best_after_[rs] = node;
+        }
+      }
+    }
+  }
+}
+
+bool LnsSearch::twoOptPass(std::vector<int>& tour) {
+  const int len = static_cast<int>(tour.size());
+  if (len < 5) return false;
+  indexPositions(tour);
+  bool improved = false;
+  auto at = [&](int i) { return tour[static_cast<std::size_t>(((i % len) + len) % len)]; };
+  auto reverse = [&](int from, int to) {  // cyclic positions, inclusive
+    int count = ((to - from) % len + len) % len + 1;
+    if (2 * count > len) {  // the complement is shorter and gives the same cycle
+      const int f = to + 1;
+      to = from - 1;
+      from = f;
+      count = len - count;
+    }
+    for (int t = 0; t < count / 2; ++t)
+      std::swap(tour[static_cast<std::size_t>(((from + t) % len + len) % len)],
+                tour[static_cast<std::size_t>(((to - t) % len + len) % len)]);
+    indexPositions(tour);
+  };
+  for (int i = 0; i < len; ++i) {
+    bool again = true;
+    while (again) {
+      again = false;
+      const int a = at(i);
+      const auto& near = p_.near[static_cast<std::size_t>(p_.cluster_of[static_cast<std::size_t>(a)])];
+      for (int nc : near) {
+        const int j = pos_[static_cast<std::size_t>(nc)];
+        const int c = at(j);
+        {  // successors: (a,b) (c,d) -> (a,c) (b,d)
+          const int b = at(i + 1), d = at(j + 1);
+          if (c != b && d != a) {
+            const double gain = p_.c(a, b) + p_.c(c, d) - p_.c(a, c) - p_.c(b, d);
+            if (gain > eps_) {
+              reverse(i + 1, j);
+              improved = again = true;
+              break;
+            }
+          }
+        }
+        {  // predecessors: (b,a) (d,c) -> (c,a)... i.e. (b,d) (a,c)
+          const int b = at(i - 1), d = at(j - 1);
+          if (c != b && d != a) {
+            const double gain = p_.c(b, a) + p_.c(d, c) - p_.c(a, c) - p_.c(b, d);
+            if (gain > eps_) {
+              reverse(i, j - 1);
+              improved = again = true;
+              break;
+            }
+          }
+        }
+      }
+    }
+  }
+  return improved;
+}
+
+bool LnsSearch::orOptPass(std::vector<int>& tour) {
+  const int len = static_cast<int>(tour.size());
+  if (len < 3) return false;
+  indexPositions(tour);
+  bool improved = false;
+  auto at = [&](int i) { return tour[static_cast<std::size_t>(((i % len) + len) % len)]; };
+  auto cl = [&](int node) { return p_.cluster_of[static_cast<std::size_t>(node)]; };
+  for (int p = 0; p < len; ++p) {
+    for (int s = 1; s <= 3 && s + 2 <= len; ++s) {
+      const int f = at(p), l = at(p + s - 1), a = at(p - 1), b = at(p + s);
+      const double gain = p_.c(a, f) + p_.c(l, b) - p_.c(a, b);
+      auto inSegment = [&](int node) {
+        const int q = pos_[static_cast<std::size_t>(cl(node))];
+        return ((q - p) % len + len) % len < s;
+      };
+      double best = gain - eps_;
+      int best_u = -1, best_node = -1;
+      bool best_rev = false;
+      if (s == 1) {
+        for (int y : p_.clusters[static_cast<std::size_t>(cl(f))]) {  // same place, other node
+          const double d = p_.c(a, y) + p_.c(y, b) - p_.c(a, b);
+          if (d < best) {
+            best = d;
+            best_u = a;
+            best_node = y;
+          }
+        }
+      }
+      for (int end = 0; end < (s == 1 ? 1 : 2); ++end) {
+        const int anchor = end == 0 ? f : l;
+        for (int nc : p_.near[static_cast<std::size_t>(cl(anchor))]) {
+          const int q = pos_[static_cast<std::size_t>(nc)];
+          for (int side = 0; side < 2; ++side) {
+            const int u = side == 0 ? at(q) : at(q - 1);
+            const int w = side == 0 ? at(q + 1) : at(q);
+            if (inSegment(u) || inSegment(w)) continue;
+            const double base = p_.c(u, w);
+            if (s == 1) {
+              for (int y : p_.clusters[static_cast<std::size_t>(cl(f))]) {
+                const double d = p_.c(u, y) + p_.c(y, w) - base;
+                if (d < best) {
+                  best = d;
+                  best_u = u;
+                  best_node = y;
+                }
+              }
+            } else {
+              const double fwd = p_.c(u, f) + p_.c(l, w) - base;
+              if (fwd < best) {
+                best = fwd;
+                best_u = u;
+                best_rev = false;
+              }
+              if (p_.symmetric) {
+                const double rev = p_.c(u, l) + p_.c(f, w) - base;
+                if (rev < best) {
+                  best = rev;
+                  best_u = u;
+                  best_rev = true;
+                }
+              }
+            }
+          }
+        }
+      }
+      if (best_u < 0) continue;
+      if (s == 1 && best_u == a) {
+        tour[static_cast<std::size_t>(((p % len) + len) % len)] = best_node;
+      } else {
+        // Rebuild the cycle starting after the segment, dropping it and re-inserting after u.
+        scratch_.clear();
+        for (int t = 0; t < len - s; ++t) {
+          const int v = at(p + s + t);
+          scratch_.push_back(v);
+          if (v == best_u) {
+            if (s == 1) {
+              scratch_.push_back(best_node);
+            } else if (best_rev) {
+              for (int r = s - 1; r >= 0; --r) scratch_.push_back(at(p + r));
+            } else {
+              for (int r = 0; r < s; ++r) scratch_.push_back(at(p + r));
+            }
+          }
+        }
+        tour.assign(scratch_.begin(), scratch_.end());
+      }
+      indexPositions(tour);
+      improved = true;
+      break;
+    }
+  }
+  return improved;
+}
+
+bool LnsSearch::reselectNodes(std::vector<int>& tour) {
+  const int len = static_cast<int>(tour.size());
+  if (len < 2) return false;
+  auto size_of = [&](int node) {
+    return p_.clusters[static_cast<std::size_t>(p_.cluster_of[static_cast<std::size_t>(node)])].size();
+  };
+  int q = 0;
+  for (int i = 1; i < len; ++i)
+    if (size_of(tour[static_cast<std::size_t>(i)]) < size_of(tour[static_cast<std::size_t>(q)])) q = i;
+  rotated_.clear();
+  for (int i = 0; i < len; ++i) rotated_.push_back(p_.cluster_of[static_cast<std::size_t>(tour[static_cast<std::size_t>((q + i) % len)])]);
+  offset_[0] = 0;
+  for (int i = 0; i < len; ++i)
+    offset_[static_cast<std::size_t>(i) + 1] = offset_[static_cast<std::size_t>(i)] + static_cast<int>(p_.clusters[static_cast<std::size_t>(rotated_[static_cast<std::size_t>(i)])].size());
+  const double current = cost(tour);
+  double best_total = current - eps_;
+  bool found = false;
+  for (int s : p_.clusters[static_cast<std::size_t>(rotated_[0])]) {
+    for (int i = 1; i < len; ++i) {
+      const auto& here = p_.clusters[static_cast<std::size_t>(rotated_[static_cast<std::size_t>(i)])];
+      const int base = offset_[static_cast<std::size_t>(i)];
+      if (i == 1) {
+        for (std::size_t y = 0; y < here.size(); ++y) {
+          dist_[static_cast<std::size_t>(base) + y] = p_.c(s, here[y]);
+          parent_[static_cast<std::size_t>(base) + y] = -1;
+        }
+        continue;
+      }
+      const auto& prev = p_.clusters[static_cast<std::size_t>(rotated_[static_cast<std::size_t>(i) - 1])];
+      const int pbase = offset_[static_cast<std::size_t>(i) - 1];
+      for (std::size_t y = 0; y < here.size(); ++y) {
+        double best = 1e300;
+        int arg = 0;
+        for (std::size_t x = 0; x < prev.size(); ++x) {
+          const double d = dist_[static_cast<std::size_t>(pbase) + x] + p_.c(prev[x], here[y]);
+          if (d < best) {
+            best = d;
+            arg = static_cast<int>(x);
+          }
+        }
+        dist_[static_cast<std::size_t>(base) + y] = best;
+        parent_[static_cast<std::size_t>(base) + y] = arg;
+      }
+    }
+    const auto& last = p_.clusters[static_cast<std::size_t>(rotated_[static_cast<std::size_t>(len) - 1])];
+    const int lbase = offset_[static_cast<std::size_t>(len) - 1];
+    for (std::size_t x = 0; x < last.size(); ++x) {
+      const double total = dist_[static_cast<std::size_t>(lbase) + x] + p_.c(last[x], s);
+      if (total < best_total) {
+        best_total = total;
+        found = true;
+        scratch_.assign(static_cast<std::size_t>(len), 0);
+        scratch_[0] = s;
+        int idx = static_cast<int>(x);
+        for (int i = len - 1; i >= 1; --i) {
+          const auto& layer = p_.clusters[static_cast<std::size_t>(rotated_[static_cast<std::size_t>(i)])];
+          scratch_[static_cast<std::size_t>(i)] = layer[static_cast<std::size_t>(idx)];
+          idx = parent_[static_cast<std::size_t>(offset_[static_cast<std::size_t>(i)] + idx)];
+        }
+      }
+    }
+  }
+  if (found) tour.assign(scratch_.begin(), scratch_.end());
+  return found;
+}
+
+void LnsSearch::localSearch(std::vector<int>& tour) {
+  for (int round = 0; round < 100; ++round) {
+    for (int pass = 0; pass < 1000; ++pass) {
+      const bool a = p_.symmetric && twoOptPass(tour);
+      const bool b = orOptPass(tour);
+      if (!a && !b) break;
+    }
+    if (!reselectNodes(tour)) break;
+  }
+}
+
+}  // namespace bi::gtsp::detail

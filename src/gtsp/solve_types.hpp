@@ -1,0 +1,85 @@
+#pragma once
+// Options and results shared by every gtsp solver (OMPL-style statuses: a solve that runs out of
+// time is an answer, not an error).
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace bi::gtsp {
+
+enum class Solver {
+  kAuto,   // exact when it fits the exact solver's limits, else lns
+  kExact,  // dynamic programming over cluster subsets: proves optimality
+  kLns,    // large-neighbourhood search: best found, no proof
+};
+
+enum class TourShape {
+  kCycle,  // closed tour back to the first node
+  kPath,   // open path from start_cluster (if set) to end_cluster (if set)
+};
+
+enum class SolveStatus {
+  kOptimal,       // proven optimal (exact solver)
+  kFeasible,      // best tour found within the limits, no proof
+  kInfeasible,    // proven: no tour exists with the forbidden edges
+  kInvalidInput,  // the instance or the options are unusable (see stop_reason)
+  kTimeout,       // the limit was reached before any tour was found (nothing proven)
+};
+
+// Limits of the exact solver. Work is counted in DP relaxations (one add + compare each).
+struct ExactLimits {
+  int max_clusters = 25;                         // beyond: refused (2^m states)
+  std::size_t max_memory_bytes = std::size_t{1} << 30;  // DP table size
+  // solver=auto only: the exact solver is chosen when its estimated work is below this (about a
+  // second on the development machine), else the LNS runs.
+  double auto_max_work = 1.5e9;
+};
+
+// Tuning of the LNS. Defaults are the benchmarked settings; a user should not need to touch them.
+struct LnsOptions {
+  int min_restarts = 2;          // independent trials always run (time permitting)
+  int stall_restarts = 2;        // then stop after this many trials without a new best
+  int max_restarts = 50;         // hard cap on trials
+  double iterations_per_cluster = 40.0;  // non-improving LNS iterations that end a trial, per cluster
+  int neighbours = 10;           // neighbour-list length for local moves
+  double max_removal_fraction = 0.3;  // a destroy step removes 1 .. this share of the clusters
+};
+
+struct SolveOptions {
+  Solver solver = Solver::kAuto;
+  // <= 0 (default): adaptive — the LNS stops on its own (stalled restarts) with a hard cap that
+  // grows with the instance; the exact solver is bounded by its size limits instead.
+  double time_limit_s = 0.0;
+  std::uint64_t seed = 1;
+  TourShape shape = TourShape::kCycle;
+  std::optional<int> start_cluster;  // kPath only: the path starts in this cluster
+  std::optional<int> end_cluster;    // kPath only: the path ends in this cluster
+  ExactLimits exact;
+  LnsOptions lns;
+};
+
+struct SolveResult {
+  SolveStatus status = SolveStatus::kInvalidInput;
+  // One 0-based node per cluster in visiting order. A cycle starts anywhere (closing edge from
+  // the last back to the first); a path starts in start_cluster and ends in end_cluster if set.
+  std::vector<int> tour;
+  double cost = 0.0;             // +inf when there is no tour
+  double time_s = 0.0;           // wall time of the solve
+  double time_to_best_s = 0.0;   // when the returned tour was found
+  Solver solver = Solver::kAuto; // the solver that produced the result (exact or lns)
+  std::string stop_reason;       // e.g. "proven optimal", "time limit", "3 restarts without improvement"
+  std::int64_t iterations = 0;   // LNS destroy/repair steps, or exact DP relaxations
+  int restarts = 0;              // LNS trials run
+};
+
+std::string_view toString(SolveStatus status);
+std::string_view toString(Solver solver);
+std::string_view toString(TourShape shape);
+// Parse "auto" / "exact" / "lns"; nullopt otherwise.
+std::optional<Solver> parseSolver(std::string_view text);
+
+}  // namespace bi::gtsp
