@@ -5,15 +5,22 @@
 #include <optional>
 #include <string>
 
+#include "bridge/model.hpp"
 #include "bridge/surfaces.hpp"
 
 namespace bi::bridge {
+
+enum class DescriptionForm { Model, Photo };
 
 struct LoadedBridge {
   std::string name;         // the description's `name`, or the file's stem
   std::string source_path;  // as given to loadBridge
   Surfaces surfaces;
   std::optional<Solids> solids;  // only the model form has 3D solids; a photo has none
+  DescriptionForm form = DescriptionForm::Model;
+  std::optional<Model> model;             // the parsed model (model form only)
+  std::optional<geometry::Vec3> launch;   // the file's take-off point, world frame, if any
+  std::optional<double> photo_m_per_px;   // the photo's scale (photo form only)
 };
 
 // Reads and checks a description file; throws bi::InputError ("FILE:LINE:COL: what") on any

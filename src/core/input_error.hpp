@@ -20,11 +20,12 @@ struct SourceLocation {
 // editors and terminals turn into links.
 inline std::string formatLocated(const SourceLocation& where, const std::string& message) {
   std::string out = where.file.empty() ? std::string("<input>") : where.file;
+  // Appends piece by piece: `":" + std::to_string(...)` trips GCC 12's -Wrestrict false positive.
   if (where.line > 0) {
-    out += ":" + std::to_string(where.line);
-    if (where.column > 0) out += ":" + std::to_string(where.column);
+    out.append(":").append(std::to_string(where.line));
+    if (where.column > 0) out.append(":").append(std::to_string(where.column));
   }
-  out += ": " + message;
+  out.append(": ").append(message);
   return out;
 }
 

@@ -1,0 +1,190 @@
+// Model → inspection surfaces (docs/bridge-format.md, "How surfaces are derived").
+
+#include <cmath>
+
+#include "bridge/model.hpp"
+#include "bridge/surface_ids.hpp"
+
+namespace bi::bridge {
+namespace {
+
+using geometry::Vec3;
+
+// +1 on the left face (+y), -1 on the right face (-y).
+double sideSign(Face face) { return face == Face::Left ? 1.0 : -1.0; }
+
+struct SpanExtent {
+  double x0 = 0.0;  // polygon extent: the end spans reach the girder's ends
+  double x1 = 0.0;
+  double node_x0 = 0.0;  // node stations: the support centre lines
+  double node_x1 = 0.0;
+};
+
+SpanExtent spanExtent(const Model& model, std::size_t span) {
+  SpanExtent extent;
+  extent.node_x0 = model.supports[span].x_m;
+  extent.node_x1 = model.supports[span + 1].x_m;
+  extent.x0 = span == 0 ? model.girderStartX() : extent.node_x0;
+  extent.x1 = span + 1 == model.spanCount() ? model.girderEndX() : extent.node_x1;
+  return extent;
+}
+
+// Stations over [x0, x1] that also include the node stations, so node feet lie on vertices.
+std::vector<double> polygonStations(const Model& model, const SpanExtent& extent) {
+  std::vector<double> stations = stationsBetween(model, extent.x0, extent.x1);
+  if (stations.size() == 2) return stations;  // prismatic: the corners are enough
+  stations.clear();
+  auto add = [&](const std::vector<double>& more) {
+    for (const double x : more) {
+      if (stations.empty() || x > stations.back() + 1e-9) stations.push_back(x);
+    }
+  };
+  if (extent.x0 < extent.node_x0) add(stationsBetween(model, extent.x0, extent.node_x0));
+  add(stationsBetween(model, extent.node_x0, extent.node_x1));
+  if (extent.x1 > extent.node_x1) add(stationsBetween(model, extent.node_x1, extent.x1));
+  return stations;
+}
+
+// Deck flush with a vertical web: the girder's side face runs up to the deck top.
+bool deckFlushWithWeb(const Model& model) {
+  return model.girder.web_inclination_rad == 0.0 &&
+         0.5 * model.girder.deck_width_m <= model.webTopHalfWidth() + 1e-9;
+}
+
+Vec3 webNormal(const Model& model, Face face) {
+  const double theta = model.girder.web_inclination_rad;
+  return Vec3(0.0, sideSign(face) * std::cos(theta), -std::sin(theta));
+}
+
+Surface girderFace(const Model& model, std::size_t span, Face face, const std::string& letters) {
+  const SpanExtent extent = spanExtent(model, span);
+  const double sign = sideSign(face);
+  const bool flush = deckFlushWithWeb(model);
+  Surface surface;
+  surface.id = surfaceId(face, letters);
+  surface.kind = SurfaceKind::Girder;
+  surface.face = face;
+  surface.standoff_m = model.inspection.standoff.girder_m;
+  surface.index_along_bridge = static_cast<int>(span);
+  surface.outward_normal = webNormal(model, face);
+  const auto stations = polygonStations(model, extent);
+  auto& ring = surface.polygon.vertices;
+  for (const double x : stations) {
+    ring.emplace_back(x, sign * model.bottomHalfWidth(x), model.girderBottomZ(x));
+  }
+  for (auto it = stations.rbegin(); it != stations.rend(); ++it) {
+    const double x = *it;
+    const double z = flush ? model.deckTopZ(x) : model.deckUndersideZ(x);
+    ring.emplace_back(x, sign * model.webTopHalfWidth(), z);
+  }
+  orientOutward(surface.polygon, surface.outward_normal);
+
+  // The node is at standoff along the web's normal and at the sweep altitude.
+  const Vec3& n = surface.outward_normal;
+  auto node = [&](double x) {
+    const double z_node = model.girderTopZ(x) - model.inspection.sweep_below_top_m;
+    const double z_foot = z_node - surface.standoff_m * n.z();
+    const Vec3 foot(x, sign * model.webHalfWidthAt(x, z_foot), z_foot);
+    return Node{0, foot + surface.standoff_m * n};
+  };
+  surface.nodes = {node(extent.node_x0), node(extent.node_x1)};
+  // docs/conventions.md: on the right face GR moves +x, on the left face GR moves -x.
+  surface.routines = face == Face::Right ? std::array{Routine::GR, Routine::GL}
+                                         : std::array{Routine::GL, Routine::GR};
+  return surface;
+}
+
+Surface columnFace(const Model& model, std::size_t index, Face face, const std::string& letters) {
+  const Support& support = model.supports[index];
+  const double sign = sideSign(face);
+  const double y = sign * 0.5 * support.depth_m;
+  const double x0 = support.x_m - 0.5 * support.width_m;
+  const double x1 = support.x_m + 0.5 * support.width_m;
+  Surface surface;
+  surface.id = surfaceId(face, letters);
+  surface.kind = SurfaceKind::Column;
+  surface.face = face;
+  surface.standoff_m = model.inspection.standoff.column_m;
+  surface.index_along_bridge = static_cast<int>(index);
+  surface.outward_normal = Vec3(0.0, sign, 0.0);
+  surface.polygon.vertices = {Vec3(x0, y, support.ground_z_m), Vec3(x1, y, support.ground_z_m),
+                              Vec3(x1, y, model.girderBottomZ(x1)),
+                              Vec3(x0, y, model.girderBottomZ(x0))};
+  orientOutward(surface.polygon, surface.outward_normal);
+  const double y_node = y + sign * surface.standoff_m;
+  const double z_foot = support.ground_z_m + model.inspection.column_foot_clearance_m;
+  // The top node is at the girder sweep altitude, beside the girder end it leads to.
+  const double z_top = model.girderTopZ(support.x_m) - model.inspection.sweep_below_top_m;
+  surface.nodes = {Node{0, Vec3(support.x_m, y_node, z_foot)},
+                   Node{0, Vec3(support.x_m, y_node, z_top)}};
+  surface.routines = {Routine::CU, Routine::CD};
+  return surface;
+}
+
+// Soffit (bottom) or deck top of one span.
+Surface horizontalFace(const Model& model, std::size_t span, Face face,
+                       const std::string& letters) {
+  const SpanExtent extent = spanExtent(model, span);
+  const bool bottom = face == Face::Bottom;
+  Surface surface;
+  surface.id = surfaceId(face, letters);
+  surface.kind = bottom ? SurfaceKind::Bottom : SurfaceKind::Top;
+  surface.face = face;
+  surface.standoff_m = model.inspection.standoff.of(surface.kind);
+  surface.index_along_bridge = static_cast<int>(span);
+  const auto stations = polygonStations(model, extent);
+  auto edge = [&](double x, double sign) {
+    if (bottom) return Vec3(x, sign * model.bottomHalfWidth(x), model.girderBottomZ(x));
+    return Vec3(x, sign * 0.5 * model.girder.deck_width_m, model.deckTopZ(x));
+  };
+  auto& ring = surface.polygon.vertices;
+  for (const double x : stations) ring.push_back(edge(x, -1.0));
+  for (auto it = stations.rbegin(); it != stations.rend(); ++it) ring.push_back(edge(*it, 1.0));
+  const Vec3 outward_hint(0.0, 0.0, bottom ? -1.0 : 1.0);
+  orientOutward(surface.polygon, outward_hint);
+  surface.outward_normal = surface.polygon.normal();
+  if (surface.outward_normal.dot(outward_hint) <= 0.0) surface.outward_normal = outward_hint;
+  auto node = [&](double x) {
+    const Vec3 on_axis(x, 0.0, bottom ? model.girderBottomZ(x) : model.deckTopZ(x));
+    return Node{0, on_axis + surface.standoff_m * surface.outward_normal};
+  };
+  surface.nodes = {node(extent.node_x0), node(extent.node_x1)};
+  surface.routines = bottom ? std::array{Routine::BR, Routine::BL}
+                            : std::array{Routine::TR, Routine::TL};
+  return surface;
+}
+
+}  // namespace
+
+Surfaces buildSurfaces(const Model& model) {
+  Surfaces out;
+  out.from_model = true;
+  if (model.supports.size() < 2) return out;
+  // One letter per position along the bridge: column, span, column, ... (abutments get none).
+  std::vector<std::string> column_letters(model.supports.size());
+  std::vector<std::string> span_letters(model.spanCount());
+  std::size_t position = 0;
+  for (std::size_t i = 0; i < model.supports.size(); ++i) {
+    if (model.supports[i].kind == SupportKind::Column) column_letters[i] = positionLetters(position++);
+    if (i < model.spanCount()) span_letters[i] = positionLetters(position++);
+  }
+  for (const Face face : {Face::Right, Face::Left}) {
+    if (!model.inspection.inspects(face)) continue;
+    for (std::size_t i = 0; i < model.supports.size(); ++i) {
+      if (model.supports[i].kind == SupportKind::Column) {
+        out.surfaces.push_back(columnFace(model, i, face, column_letters[i]));
+      }
+      if (i < model.spanCount()) out.surfaces.push_back(girderFace(model, i, face, span_letters[i]));
+    }
+  }
+  for (const Face face : {Face::Bottom, Face::Top}) {
+    if (!model.inspection.inspects(face)) continue;
+    for (std::size_t span = 0; span < model.spanCount(); ++span) {
+      out.surfaces.push_back(horizontalFace(model, span, face, span_letters[span]));
+    }
+  }
+  numberNodes(out);
+  return out;
+}
+
+}  // namespace bi::bridge

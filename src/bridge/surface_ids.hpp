@@ -1,0 +1,25 @@
+#pragma once
+// How surfaces and nodes are named, shared by the model and the photo forms
+// (docs/bridge-format.md, "Surface ids and node numbers").
+
+#include <string>
+
+#include "bridge/surfaces.hpp"
+
+namespace bi::bridge {
+
+// Letters for positions along the bridge, spreadsheet style: 0 → "A", 25 → "Z", 26 → "AA".
+std::string positionLetters(std::size_t index);
+
+// A surface's id from its face and its position's letters: the right face is the letters alone
+// (the paper's A..K), the others are prefixed: "L-C", "BOT-B", "TOP-B".
+std::string surfaceId(Face face, const std::string& letters);
+
+// Numbers the nodes as the paper does: with N surfaces, surface k (0-based, in order) has nodes
+// k + 1 (nodes[0]) and k + 1 + N (nodes[1]).
+void numberNodes(Surfaces& surfaces);
+
+// Reverses `polygon` when its right-hand normal points against `outward`.
+void orientOutward(geometry::Polygon3& polygon, const geometry::Vec3& outward);
+
+}  // namespace bi::bridge
