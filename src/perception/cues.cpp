@@ -1,0 +1,142 @@
+#include "perception/cues.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace bi::perception {
+namespace {
+
+int measuredReturns(const ScanPoints& points) {
+  return points.counts.returns + points.counts.beyond_region + points.counts.outside_window;
+}
+
+double longest(const LineSet& lines) {
+  double best = 0.0;
+  for (const LineSegment& s : lines) best = std::max(best, s.length());
+  return best;
+}
+
+double clamp01(double v) { return std::clamp(v, 0.0, 1.0); }
+
+}  // namespace
+
+CueTracker::CueTracker(const CueConfig& config) : config_(config) {}
+
+void CueTracker::reset() {
+  mean_points_ = -1.0;
+  mean_longest_ = -1.0;
+}
+
+ConeStats CueTracker::cone(const ScanPoints& points, double bearing, double half_width) {
+  ConeStats stats;
+  scratch_.clear();
+  const geometry::Vec2 axis(std::cos(bearing), std::sin(bearing));
+  const double cos_limit = std::cos(half_width);
+  const std::size_t rays = points.state.size();
+  if (points.ray_dir.size() < rays) return stats;
+  for (std::size_t i = 0; i < rays; ++i) {
+    if (points.ray_dir[i].dot(axis) < cos_limit) continue;
+    ++stats.rays;
+    const float r = points.range[i];
+    if (!std::isfinite(r)) continue;
+    const geometry::Vec2 p = points.origin + static_cast<double>(r) * points.ray_dir[i];
+    if (scratch_.size() < scratch_.capacity()) {
+      scratch_.push_back(p.dot(axis));
+    }
+  }
+  stats.count = static_cast<int>(scratch_.size());
+  if (scratch_.empty()) return stats;
+  std::sort(scratch_.begin(), scratch_.end());
+  const std::size_t n = scratch_.size();
+  stats.median_m = scratch_[n / 2];
+  stats.spread_m = scratch_[(3 * n) / 4] - scratch_[n / 4];
+  return stats;
+}
+
+void CueTracker::compute(const ScanPoints& horizontal, const LineSet& horizontal_lines,
+                         const ScanPoints& vertical, const LineSet& vertical_lines,
+                         const SurfaceFix& fix, SurfaceKind kind, Cues& out) {
+  const std::size_t need = std::max(horizontal.state.size(), vertical.state.size());
+  if (scratch_.capacity() < need) scratch_.reserve(need);
+
+  out = Cues{};
+  out.horizontal_points = measuredReturns(horizontal);
+  out.vertical_points = measuredReturns(vertical);
+  out.horizontal_longest_m = longest(horizontal_lines);
+  out.vertical_longest_m = longest(vertical_lines);
+
+  // The girder entering the horizontal plane: a line longer than any column is wide.
+  {
+    Cue& cue = out.girder_in_horizontal;
+    cue.value = out.horizontal_longest_m;
+    if (out.horizontal_longest_m >= config_.girder_min_length_m) {
+      const bool points_jump =
+          mean_points_ > 0.0 && out.horizontal_points >= config_.jump_ratio * mean_points_;
+      const bool length_jump =
+          mean_longest_ > 0.0 && out.horizontal_longest_m >= config_.jump_ratio * mean_longest_;
+      cue.detected = true;
+      cue.confidence = 0.5 + (points_jump ? 0.25 : 0.0) + (length_jump ? 0.25 : 0.0);
+    }
+  }
+  const double w = std::clamp(config_.history_weight, 0.0, 1.0);
+  mean_points_ = mean_points_ < 0.0 ? out.horizontal_points
+                                    : (1.0 - w) * mean_points_ + w * out.horizontal_points;
+  mean_longest_ = mean_longest_ < 0.0 ? out.horizontal_longest_m
+                                      : (1.0 - w) * mean_longest_ + w * out.horizontal_longest_m;
+
+  // A vertical surface below the girder web (or below the drone when the web is not fixed).
+  {
+    const bool web = fix.valid && kind == SurfaceKind::kGirder && fix.primary == ScanRole::kVertical;
+    const double below = web ? fix.primary_line.start_offset_m : 0.0;
+    Cue& cue = out.column_below;
+    for (const LineSegment& s : vertical_lines) {
+      if (std::abs(geometry::wrapAngle(s.line.theta)) > geometry::degToRad(20.0)) continue;
+      if (s.length() < config_.column_min_length_m) continue;
+      if (s.end_offset_m > below + 0.3 || s.start_offset_m >= below) continue;
+      if (web && std::abs(s.line.rho - fix.primary_line.line.rho) < 0.05 &&
+          std::abs(s.start_offset_m - fix.primary_line.start_offset_m) < 0.05) {
+        continue;  // the web itself
+      }
+      const double confidence = clamp01(s.support / 20.0);
+      if (confidence > cue.confidence) {
+        cue.detected = true;
+        cue.confidence = confidence;
+        cue.value = s.line.rho;
+      }
+    }
+  }
+
+  // The followed surface ends near the drone.
+  const double d = config_.surface_end_distance_m;
+  if (fix.valid) {
+    auto set = [](Cue& cue, const EdgeFeature& edge, bool near) {
+      cue.value = edge.offset_m;
+      cue.detected = edge.valid && near;
+      cue.confidence = cue.detected ? 1.0 : 0.0;
+    };
+    set(out.surface_end_left, fix.left, fix.left.valid && fix.left.offset_m < d);
+    set(out.surface_end_right, fix.right, fix.right.valid && fix.right.offset_m > -d);
+    set(out.surface_end_top, fix.top, fix.top.valid && fix.top.offset_m < d);
+    set(out.surface_end_bottom, fix.bottom, fix.bottom.valid && fix.bottom.offset_m > -d);
+  }
+
+  // Straight below and straight above in the vertical scan.
+  const double cone = config_.straight_cone_rad;
+  const ConeStats down = this->cone(vertical, -0.5 * geometry::kPi, cone);
+  if (down.count >= config_.cone_min_points) {
+    const double confidence = down.rays > 0 ? clamp01(static_cast<double>(down.count) / down.rays) : 0.0;
+    out.ground_near = {down.median_m < config_.ground_near_m, confidence, down.median_m};
+    const bool flat = down.spread_m < 0.25 + 0.05 * down.median_m;
+    out.deck_below = {flat && down.median_m <= config_.above_below_max_m, flat ? confidence : 0.0,
+                      down.median_m};
+  }
+  const ConeStats up = this->cone(vertical, 0.5 * geometry::kPi, cone);
+  if (up.count >= config_.cone_min_points) {
+    const double confidence = up.rays > 0 ? clamp01(static_cast<double>(up.count) / up.rays) : 0.0;
+    const bool flat = up.spread_m < 0.25 + 0.05 * up.median_m;
+    out.soffit_above = {flat && up.median_m <= config_.above_below_max_m, flat ? confidence : 0.0,
+                        up.median_m};
+  }
+}
+
+}  // namespace bi::perception

@@ -1,0 +1,289 @@
+#include "perception/hough.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "perception/line_fit.hpp"
+
+namespace bi::perception {
+namespace {
+
+constexpr int kMaxThetaBins = 1440;
+constexpr int kMaxRhoBins = 8192;
+
+// Where ray `ray` meets the line, as an offset along `dir`; false when it never does.
+bool rayHit(const ScanPoints& points, int ray, const geometry::Line2& line,
+            const geometry::Vec2& dir, double& offset, double& range) {
+  const geometry::Vec2 normal = line.normal();
+  const double denom = normal.dot(points.ray_dir[ray]);
+  if (denom <= 1e-6) return false;
+  range = (line.rho - normal.dot(points.origin)) / denom;
+  if (range <= 0.0) return false;
+  offset = dir.dot(points.origin + range * points.ray_dir[ray]);
+  return true;
+}
+
+int neighbourRay(const ScanPoints& points, int ray, int step) {
+  const int rays = static_cast<int>(points.state.size());
+  const int next = ray + step;
+  if (next >= 0 && next < rays) return next;
+  if (!points.full_circle) return -1;
+  return (next + rays) % rays;
+}
+
+// The edge beyond the extreme inlier `ray` (offset `t`), looking outwards (`outward` = +1 for
+// larger offsets). Seen when the next ray outwards misses the surface: it has no return or
+// returns from behind the line.
+void findEdge(const ScanPoints& points, const geometry::Line2& line, const geometry::Vec2& dir,
+              int ray, double t, double outward, double band, double corner, bool& seen,
+              double& edge) {
+  seen = false;
+  edge = kNaN;
+  int chosen = -1;
+  double chosen_offset = 0.0;
+  double chosen_range = 0.0;
+  bool chosen_hits = false;
+  for (int step : {-1, 1}) {
+    const int j = neighbourRay(points, ray, step);
+    if (j < 0) continue;
+    double offset = 0.0;
+    double range = 0.0;
+    const bool hits = rayHit(points, j, line, dir, offset, range);
+    if (hits && (offset - t) * outward > 0.0) {
+      chosen = j;
+      chosen_offset = offset;
+      chosen_range = range;
+      chosen_hits = true;
+      break;
+    }
+    if (!hits && chosen < 0) chosen = j;  // a ray that never meets the line lies beyond it
+  }
+  if (chosen < 0) return;
+  const RayState state = points.state[chosen];
+  const double measured = static_cast<double>(points.range[chosen]);
+  const double margin = std::max(3.0 * band, 0.1);
+  bool miss = false;
+  switch (state) {
+    case RayState::kNoReturn:
+      // Silence proves a miss only where the scanner would have measured the surface.
+      miss = !chosen_hits || chosen_range <= points.max_range;
+      break;
+    case RayState::kTooNear: miss = false; break;
+    case RayState::kReturn:
+    case RayState::kBeyondRegion:
+    case RayState::kOutsideWindow:
+      if (!chosen_hits || measured > chosen_range + margin) {
+        miss = true;
+      } else if (measured < chosen_range - margin) {
+        const geometry::Vec2 hit = points.origin + measured * points.ray_dir[chosen];
+        miss = std::abs(line.signedDistance(hit)) <= corner;  // a concave corner, not occlusion
+      }
+      break;
+  }
+  if (!miss) return;
+  seen = true;
+  edge = chosen_hits ? 0.5 * (t + chosen_offset) : t;
+}
+
+}  // namespace
+
+geometry::Vec2 offsetDirection(const geometry::Line2& line) {
+  geometry::Vec2 dir = line.direction();
+  if (std::abs(dir.y()) >= std::abs(dir.x())) {
+    if (dir.y() < 0.0) dir = -dir;
+  } else if (dir.x() < 0.0) {
+    dir = -dir;
+  }
+  return dir;
+}
+
+void describeSegment(const ScanPoints& points, const geometry::Line2& line, const int* members,
+                     int count, double inlier_band_m, double corner_distance_m,
+                     LineSegment& out) {
+  out.line = line;
+  out.direction = offsetDirection(line);
+  out.support = count;
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -lo;
+  int lo_member = members[0];
+  int hi_member = members[0];
+  for (int k = 0; k < count; ++k) {
+    const double t = out.direction.dot(points.plane[members[k]]);
+    if (t < lo) {
+      lo = t;
+      lo_member = members[k];
+    }
+    if (t > hi) {
+      hi = t;
+      hi_member = members[k];
+    }
+  }
+  const geometry::Vec2 foot = line.foot();
+  out.start_offset_m = lo;
+  out.end_offset_m = hi;
+  out.start = foot + lo * out.direction;
+  out.end = foot + hi * out.direction;
+  out.start_ray = points.index[lo_member];
+  out.end_ray = points.index[hi_member];
+  findEdge(points, line, out.direction, out.start_ray, lo, -1.0, inlier_band_m,
+           corner_distance_m, out.start_edge_seen, out.start_edge_m);
+  findEdge(points, line, out.direction, out.end_ray, hi, 1.0, inlier_band_m, corner_distance_m,
+           out.end_edge_seen, out.end_edge_m);
+}
+
+LineExtractor::LineExtractor(const LineSearch& search) : search_(search) {
+  const double window = std::clamp(search_.window_rad, 0.0, geometry::kPi);
+  const double step = std::clamp(search_.theta_step_rad, geometry::degToRad(0.05), 0.5);
+  const bool full = window >= geometry::kPi - 1e-9;
+  n_theta_ = full ? static_cast<int>(std::ceil(2.0 * geometry::kPi / step))
+                  : static_cast<int>(std::floor(2.0 * window / step)) + 1;
+  n_theta_ = std::clamp(n_theta_, 1, kMaxThetaBins);
+  theta_lo_ = full ? -geometry::kPi : search_.normal_rad - window;
+  const double actual_step = full ? 2.0 * geometry::kPi / n_theta_ : step;
+  search_.theta_step_rad = actual_step;
+  const double rho_step = std::clamp(search_.rho_step_m, 0.005, 5.0);
+  search_.rho_step_m = rho_step;
+  const double rho_max = std::max(search_.roi.max_range_m, 0.1) + 1.0;  // + mount offsets
+  n_rho_ = std::clamp(static_cast<int>(std::ceil(rho_max / rho_step)) + 1, 1, kMaxRhoBins);
+  inv_rho_step_ = static_cast<float>(1.0 / rho_step);
+  search_.max_lines = std::clamp(search_.max_lines, 0, kMaxLinesPerScan);
+  search_.min_support = std::max(search_.min_support, 2);
+  cos_.resize(static_cast<std::size_t>(n_theta_));
+  sin_.resize(static_cast<std::size_t>(n_theta_));
+  for (int k = 0; k < n_theta_; ++k) {
+    const double theta = theta_lo_ + k * actual_step;
+    cos_[static_cast<std::size_t>(k)] = static_cast<float>(std::cos(theta));
+    sin_[static_cast<std::size_t>(k)] = static_cast<float>(std::sin(theta));
+  }
+  acc_.assign(static_cast<std::size_t>(n_theta_) * static_cast<std::size_t>(n_rho_), 0);
+}
+
+void LineExtractor::vote(const geometry::Vec2& p, int delta) {
+  const float x = static_cast<float>(p.x());
+  const float y = static_cast<float>(p.y());
+  const auto d = static_cast<std::int16_t>(delta);
+  const auto n_rho = static_cast<unsigned>(n_rho_);
+  std::int16_t* row = acc_.data();
+  for (int k = 0; k < n_theta_; ++k, row += n_rho_) {
+    const float rho = x * cos_[static_cast<std::size_t>(k)] + y * sin_[static_cast<std::size_t>(k)];
+    if (rho < 0.0F) continue;
+    const auto bin = static_cast<unsigned>(rho * inv_rho_step_);
+    if (bin < n_rho) row[bin] = static_cast<std::int16_t>(row[bin] + d);
+  }
+}
+
+int LineExtractor::collect(const ScanPoints& points, const geometry::Line2& line, double band) {
+  inliers_.clear();
+  const geometry::Vec2 normal = line.normal();
+  const int n = static_cast<int>(points.plane.size());
+  for (int i = 0; i < n; ++i) {
+    if (used_[static_cast<std::size_t>(i)] != 0U) continue;
+    if (std::abs(normal.dot(points.plane[static_cast<std::size_t>(i)]) - line.rho) <= band) {
+      inliers_.push_back(i);
+    }
+  }
+  return static_cast<int>(inliers_.size());
+}
+
+void LineExtractor::finishSegment(const ScanPoints& points, const int* members, int count,
+                                  double hint_theta, LineSet& out) const {
+  if (count < search_.min_support || out.count >= search_.max_lines) return;
+  const auto fit = fitLineTls(points.plane.data(), members, count, hint_theta);
+  if (!fit) return;
+  LineSegment& segment = out.lines[static_cast<std::size_t>(out.count)];
+  segment = LineSegment{};
+  describeSegment(points, fit->line, members, count, search_.inlier_band_m,
+                  search_.corner_distance_m, segment);
+  segment.rms_m = fit->rms_m;
+  ++out.count;
+}
+
+void LineExtractor::addSegments(const ScanPoints& points, const geometry::Line2& line,
+                                LineSet& out) {
+  const geometry::Vec2 dir = offsetDirection(line);
+  const geometry::Vec2 normal = line.normal();
+  order_.clear();
+  for (int member : inliers_) {
+    order_.push_back({dir.dot(points.plane[static_cast<std::size_t>(member)]), member});
+  }
+  std::sort(order_.begin(), order_.end(),
+            [](const Ordered& a, const Ordered& b) { return a.offset < b.offset; });
+  piece_.clear();
+  for (std::size_t k = 0; k < order_.size(); ++k) {
+    if (!piece_.empty()) {
+      const geometry::Vec2& p = points.plane[static_cast<std::size_t>(order_[k - 1].member)];
+      const geometry::Vec2 from_sensor = p - points.origin;
+      const double range = from_sensor.norm();
+      const double cos_incidence =
+          range > 1e-9 ? std::abs(normal.dot(from_sensor)) / range : 1.0;
+      const double spacing = range * points.angle_increment / std::max(cos_incidence, 0.1);
+      const double gap = std::max(search_.min_gap_m, search_.gap_spacings * spacing);
+      if (order_[k].offset - order_[k - 1].offset > gap) {
+        finishSegment(points, piece_.data(), static_cast<int>(piece_.size()), line.theta, out);
+        piece_.clear();
+      }
+    }
+    piece_.push_back(order_[k].member);
+  }
+  finishSegment(points, piece_.data(), static_cast<int>(piece_.size()), line.theta, out);
+}
+
+void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
+  out.count = 0;
+  const int n = static_cast<int>(points.plane.size());
+  if (n < search_.min_support || search_.max_lines == 0) return;
+  if (used_.size() < static_cast<std::size_t>(n)) {
+    used_.resize(static_cast<std::size_t>(n));
+    inliers_.reserve(static_cast<std::size_t>(n));
+    order_.reserve(static_cast<std::size_t>(n));
+    piece_.reserve(static_cast<std::size_t>(n));
+  }
+  std::fill(used_.begin(), used_.begin() + n, std::uint8_t{0});
+  std::fill(acc_.begin(), acc_.end(), std::int16_t{0});
+  // Votes are 16-bit; a scan larger than that would overflow a cell, so it votes a subsample.
+  const int stride = n > 30000 ? (n + 29999) / 30000 : 1;
+  for (int i = 0; i < n; i += stride) vote(points.plane[static_cast<std::size_t>(i)], 1);
+
+  const int min_votes = std::max(2, search_.min_support / stride);
+  const int attempts = 3 * search_.max_lines + 2;
+  for (int attempt = 0; attempt < attempts && out.count < search_.max_lines; ++attempt) {
+    std::int16_t best = 0;
+    for (const std::int16_t v : acc_) best = std::max(best, v);
+    if (best < min_votes) break;
+    const auto peak = static_cast<std::size_t>(
+        std::find(acc_.begin(), acc_.end(), best) - acc_.begin());
+    const int k = static_cast<int>(peak / static_cast<std::size_t>(n_rho_));
+    const int j = static_cast<int>(peak % static_cast<std::size_t>(n_rho_));
+    const double theta = theta_lo_ + k * search_.theta_step_rad;
+    geometry::Line2 line{(j + 0.5) * search_.rho_step_m, theta};
+
+    bool ok = collect(points, line, search_.coarse_band_m + 0.5 * search_.rho_step_m) >=
+              search_.min_support;
+    for (int r = 0; ok && r < std::max(search_.refinements, 1); ++r) {
+      const auto fit = fitLineTls(points.plane.data(), inliers_.data(),
+                                  static_cast<int>(inliers_.size()), line.theta);
+      if (!fit) {
+        ok = false;
+        break;
+      }
+      line = fit->line;
+      const double band = r == 0 ? search_.coarse_band_m : search_.inlier_band_m;
+      ok = collect(points, line, std::max(band, search_.inlier_band_m)) >= search_.min_support;
+    }
+    if (ok) ok = collect(points, line, search_.inlier_band_m) >= search_.min_support;
+    if (!ok) {
+      acc_[peak] = 0;  // this peak explains too few returns: do not try it again
+      continue;
+    }
+    addSegments(points, line, out);
+    // Remove everything near the line from the accumulator, so no near-duplicate follows.
+    collect(points, line, std::max(search_.coarse_band_m, search_.inlier_band_m));
+    for (int member : inliers_) {
+      used_[static_cast<std::size_t>(member)] = 1;
+      if (member % stride == 0) vote(points.plane[static_cast<std::size_t>(member)], -1);
+    }
+    if (acc_[peak] >= best) acc_[peak] = 0;  // guarantees progress whatever the band
+  }
+}
+
+}  // namespace bi::perception

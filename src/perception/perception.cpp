@@ -1,0 +1,151 @@
+#include "perception/perception.hpp"
+
+#include "core/input_error.hpp"
+#include "perception/classifier.hpp"
+
+namespace bi::perception {
+namespace {
+
+std::size_t slot(SurfaceKind kind, ScanRole role) {
+  return 2 * static_cast<std::size_t>(kind) + static_cast<std::size_t>(role);
+}
+
+LineSearch genericSearch() {
+  LineSearch search;
+  search.roi.max_range_m = 40.0;
+  search.window_rad = geometry::kPi;
+  search.theta_step_rad = geometry::degToRad(1.0);
+  search.rho_step_m = 0.05;
+  search.max_lines = kMaxLinesPerScan;
+  search.min_support = 6;
+  return search;
+}
+
+}  // namespace
+
+Perception::Perception(const PerceptionConfig& config)
+    : config_(config),
+      horizontal_converter_(ScanRole::kHorizontal, config.horizontal_mount),
+      vertical_converter_(ScanRole::kVertical, config.vertical_mount),
+      cues_(config.cues) {
+  const std::string problem = checkConfig(config_);
+  if (!problem.empty()) throw InputError({"perception config", 0, 0}, problem);
+  for (int k = 0; k < kSurfaceKindCount; ++k) {
+    const auto kind = static_cast<SurfaceKind>(k);
+    for (ScanRole role : {ScanRole::kHorizontal, ScanRole::kVertical}) {
+      extractors_[slot(kind, role)] = std::make_unique<LineExtractor>(search(kind, role));
+    }
+  }
+  generic_ = std::make_unique<LineExtractor>(genericSearch());
+}
+
+const LineSearch& Perception::search(SurfaceKind kind, ScanRole role) const {
+  const SurfaceExpectation& e = config_.expectation(kind);
+  return role == e.primary ? e.primary_search : e.secondary_search;
+}
+
+LineExtractor& Perception::extractor(SurfaceKind kind, ScanRole role) {
+  return *extractors_[slot(kind, role)];
+}
+
+void Perception::runScan(const msg::LaserScan& scan, SurfaceKind kind, ScanRole role) {
+  ScanConverter& converter =
+      role == ScanRole::kHorizontal ? horizontal_converter_ : vertical_converter_;
+  ScanPoints& points = role == ScanRole::kHorizontal ? horizontal_points_ : vertical_points_;
+  ScanResult& out = role == ScanRole::kHorizontal ? result_.horizontal : result_.vertical;
+  LineExtractor& lines = extractor(kind, role);
+  converter.convert(scan, lines.search().roi, points);
+  out.counts = points.counts;
+  lines.extract(points, out.lines);
+}
+
+void Perception::classify(SurfaceKind kind, bool use_secondary) {
+  const SurfaceExpectation& e = config_.expectation(kind);
+  const ScanResult& primary =
+      e.primary == ScanRole::kHorizontal ? result_.horizontal : result_.vertical;
+  const ScanResult& secondary =
+      e.primary == ScanRole::kHorizontal ? result_.vertical : result_.horizontal;
+  SurfaceFix fix;
+  fix.kind = kind;
+  fix.primary = e.primary;
+  if (primary.counts.returns < e.min_support) {
+    fix.status = FixStatus::kNoPoints;
+  } else {
+    FixStatus status = FixStatus::kNoSurface;
+    const int chosen = choosePrimary(primary.lines, e, status);
+    fix.status = status;
+    if (chosen >= 0) {
+      const LineSegment& line = primary.lines.lines[static_cast<std::size_t>(chosen)];
+      const LineSegment* other = nullptr;
+      if (use_secondary && e.use_secondary) {
+        const int second = chooseSecondary(secondary.lines, e, line);
+        if (second >= 0) other = &secondary.lines.lines[static_cast<std::size_t>(second)];
+      }
+      fix = makeFix(kind, e, line, other);
+    }
+  }
+  result_.fix = fix;
+}
+
+const PerceptionResult& Perception::process(const msg::LaserScan& horizontal,
+                                            const msg::LaserScan& vertical, SurfaceKind kind) {
+  runScan(horizontal, kind, ScanRole::kHorizontal);
+  runScan(vertical, kind, ScanRole::kVertical);
+  classify(kind, true);
+  cues_.compute(horizontal_points_, result_.horizontal.lines, vertical_points_,
+                result_.vertical.lines, result_.fix, kind, result_.cues);
+  last_kind_ = kind;
+  return result_;
+}
+
+const PerceptionResult& Perception::step(const msg::SensorFrame& frame, SurfaceKind kind) {
+  const bool same_kind = last_kind_ && *last_kind_ == kind;
+  if (frame.horizontal_fresh || !same_kind) runScan(frame.horizontal, kind, ScanRole::kHorizontal);
+  if (frame.vertical_fresh || !same_kind) runScan(frame.vertical, kind, ScanRole::kVertical);
+  classify(kind, true);
+  cues_.compute(horizontal_points_, result_.horizontal.lines, vertical_points_,
+                result_.vertical.lines, result_.fix, kind, result_.cues);
+  last_kind_ = kind;
+  return result_;
+}
+
+const PerceptionResult& Perception::processSingle(const msg::LaserScan& scan,
+                                                  std::optional<SurfaceKind> kind) {
+  result_ = PerceptionResult{};
+  last_kind_.reset();
+  if (kind) {
+    const SurfaceExpectation& e = config_.expectation(*kind);
+    runScan(scan, *kind, e.primary);
+    ScanResult& other = e.primary == ScanRole::kHorizontal ? result_.vertical : result_.horizontal;
+    other = ScanResult{};
+    classify(*kind, false);
+    return result_;
+  }
+  horizontal_converter_.convert(scan, generic_->search().roi, horizontal_points_);
+  result_.horizontal.counts = horizontal_points_.counts;
+  generic_->extract(horizontal_points_, result_.horizontal.lines);
+  SurfaceFix& fix = result_.fix;
+  fix.primary = ScanRole::kHorizontal;
+  fix.status = horizontal_points_.counts.returns < 2 ? FixStatus::kNoPoints : FixStatus::kNoSurface;
+  const LineSegment* best = nullptr;
+  for (const LineSegment& s : result_.horizontal.lines) {
+    if (best == nullptr || s.support > best->support) best = &s;
+  }
+  if (best != nullptr) {
+    fix.valid = true;
+    fix.status = FixStatus::kValid;
+    fix.support = best->support;
+    fix.primary_line = *best;
+    fix.standoff_m = best->line.rho;
+    fix.heading_valid = true;
+    fix.heading_error_rad = best->line.theta;
+    fix.left = {best->end_edge_seen, best->end_edge_m};
+    fix.right = {best->start_edge_seen, best->start_edge_m};
+    if (fix.left.valid && fix.right.valid) {
+      fix.centre = {true, 0.5 * (fix.left.offset_m + fix.right.offset_m)};
+    }
+  }
+  return result_;
+}
+
+}  // namespace bi::perception

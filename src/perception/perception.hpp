@@ -1,0 +1,80 @@
+#pragma once
+// The perception step: both scans → filter (region of interest per routine) → Hough lines →
+// classification against the expected surface → SurfaceFix and Cues. Everything it needs is
+// allocated at construction or on the first, largest scans; step() then never allocates and
+// never throws.
+//
+//   bi::perception::Perception perception(bi::perception::defaultPerceptionConfig());
+//   const auto& result = perception.step(frame, bi::perception::SurfaceKind::kGirder);
+//   if (result.fix.valid) { ... result.fix.standoff_m, result.fix.top.offset_m ... }
+
+#include <array>
+#include <memory>
+#include <optional>
+
+#include "core/messages.hpp"
+#include "perception/config.hpp"
+#include "perception/cues.hpp"
+#include "perception/hough.hpp"
+#include "perception/scan_points.hpp"
+#include "perception/types.hpp"
+
+namespace bi::perception {
+
+struct ScanResult {
+  ScanCounts counts;
+  LineSet lines;
+};
+
+struct PerceptionResult {
+  SurfaceFix fix;
+  Cues cues;
+  ScanResult horizontal;
+  ScanResult vertical;
+};
+
+class Perception {
+ public:
+  // Throws bi::InputError when the configuration is unusable (see checkConfig).
+  explicit Perception(const PerceptionConfig& config = defaultPerceptionConfig());
+
+  // One control period. A scan that is not fresh is not processed again: its lines from the
+  // previous step (for the same kind) are reused.
+  const PerceptionResult& step(const msg::SensorFrame& frame, SurfaceKind kind);
+  // Both scans are processed.
+  const PerceptionResult& process(const msg::LaserScan& horizontal,
+                                  const msg::LaserScan& vertical, SurfaceKind kind);
+  // One scan alone (the `lines` command): with a kind, the scan is that kind's primary scan
+  // and the fix comes from it alone; without, it is read as a horizontal scan, lines are
+  // searched in every direction and the fix is the best-supported line, unclassified.
+  const PerceptionResult& processSingle(const msg::LaserScan& scan,
+                                        std::optional<SurfaceKind> kind);
+
+  const PerceptionResult& result() const { return result_; }
+  const PerceptionConfig& config() const { return config_; }
+  // Forgets the running means behind the jump cues (e.g. after a routine switch).
+  void resetCues() { cues_.reset(); }
+
+  // The points of the last processed scans (for tools and tests).
+  const ScanPoints& horizontalPoints() const { return horizontal_points_; }
+  const ScanPoints& verticalPoints() const { return vertical_points_; }
+
+ private:
+  const LineSearch& search(SurfaceKind kind, ScanRole role) const;
+  LineExtractor& extractor(SurfaceKind kind, ScanRole role);
+  void runScan(const msg::LaserScan& scan, SurfaceKind kind, ScanRole role);
+  void classify(SurfaceKind kind, bool use_secondary);
+
+  PerceptionConfig config_;
+  ScanConverter horizontal_converter_;
+  ScanConverter vertical_converter_;
+  ScanPoints horizontal_points_;
+  ScanPoints vertical_points_;
+  std::array<std::unique_ptr<LineExtractor>, 2 * kSurfaceKindCount> extractors_;
+  std::unique_ptr<LineExtractor> generic_;
+  CueTracker cues_;
+  PerceptionResult result_;
+  std::optional<SurfaceKind> last_kind_;
+};
+
+}  // namespace bi::perception
