@@ -1,0 +1,324 @@
+#include "planning/coverage_problem.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include <fmt/core.h>
+
+#include "planning/throw_input_error.hpp"
+
+namespace bi::planning {
+namespace {
+
+using geometry::Vec3;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kDescentTieBreak = 1e-7;  // per metre: decides ties only, never a real choice
+
+std::string formatPoint(const Vec3& p) {
+  return fmt::format("({:.2f}, {:.2f}, {:.2f})", p.x(), p.y(), p.z());
+}
+
+std::string describe(const bridge::Surface& surface) {
+  return fmt::format("surface {} ({} on the {} face)", surface.id, bridge::toString(surface.kind),
+                     bridge::toString(surface.face));
+}
+
+std::string describeLoss(const ReferenceLoss& loss, double range) {
+  switch (loss.reason) {
+    case LossReason::OutOfRange:
+      return fmt::format("it leaves the LiDARs' {:g} m range of every surface at {} ({:.1f} m from "
+                         "the nearest)",
+                         range, formatPoint(loss.where), loss.distance_m);
+    case LossReason::ThroughSolid:
+      return fmt::format("it passes through {} at {}", loss.what, formatPoint(loss.where));
+    case LossReason::ThroughSurface:
+      return fmt::format("it passes through {}", loss.what);
+    case LossReason::None:
+      break;
+  }
+  return "it loses the reference";
+}
+
+}  // namespace
+
+CoverageProblem::CoverageProblem(bridge::Surfaces surfaces, const bridge::Solids* solids,
+                                 PlannerOptions options, std::string source)
+    : surfaces_(std::move(surfaces)),
+      options_(std::move(options)),
+      source_(std::move(source)),
+      view_(surfaces_, solids, options_.reference),
+      graph_(checkedGraph()) {
+  const int n = static_cast<int>(2 * surfaces_.surfaces.size());
+  int next = n;
+  if (!options_.closed_tour) {
+    if (options_.launch) launch_ = next++;
+    if (options_.landing) landing_ = next++;
+    end_ = landing_ >= 0 ? landing_ : next;
+  }
+  checkReachable();
+  buildInstance();
+}
+
+ReferenceGraph CoverageProblem::checkedGraph() const {
+  const std::string& where = source_;
+  if (surfaces_.surfaces.empty()) {
+    throwInputError(where, "the bridge has no surfaces to inspect: nothing to plan (is every "
+                            "face switched off in its inspection section?)");
+  }
+  const auto& rules = options_.reference;
+  if (!(rules.lidar_range_m > 0.0) || !std::isfinite(rules.lidar_range_m)) {
+    throwInputError(where, 0, 0, "planning.lidar_range_m",
+                     fmt::format("the LiDAR range must be a positive number of metres (got {})",
+                                 rules.lidar_range_m));
+  }
+  if (!(options_.nominal_speed_mps > 0.0) || !std::isfinite(options_.nominal_speed_mps)) {
+    throwInputError(where, 0, 0, "planning.nominal_speed_mps",
+                     fmt::format("the nominal speed must be a positive number of m/s (got {})",
+                                 options_.nominal_speed_mps));
+  }
+  std::set<int> ids;
+  for (const auto& surface : surfaces_.surfaces) {
+    for (const auto& node : surface.nodes) {
+      if (!node.position.allFinite()) {
+        throwInputError(where, fmt::format("{} has a node ({}) with a non-finite position",
+                                            describe(surface), node.id));
+      }
+      if (node.id <= 0 || !ids.insert(node.id).second) {
+        throwInputError(where, fmt::format("{} has node id {}, which is not a unique positive id",
+                                            describe(surface), node.id));
+      }
+    }
+  }
+  std::vector<GraphNode> extra;
+  if (!options_.closed_tour) {
+    const auto addPoint = [&](const std::optional<Vec3>& point, int id, const char* what) {
+      if (!point) return;
+      if (!point->allFinite()) {
+        throwInputError(where, fmt::format("the {} point is not finite", what));
+      }
+      if (const auto inside = view_.containingStructure(*point)) {
+        throwInputError(where, fmt::format("the {} point {} is inside {}: move it out of the "
+                                            "structure",
+                                            what, formatPoint(*point), *inside));
+      }
+      extra.push_back({id, -1, 0, *point});
+    };
+    addPoint(options_.launch, kLaunchNodeId, "launch");
+    addPoint(options_.landing, kLandingNodeId, "landing");
+  }
+  return ReferenceGraph(surfaces_, view_, extra);
+}
+
+void CoverageProblem::checkReachable() const {
+  // Everything must share one component with the launch point (or, without one, with the
+  // component that holds most surfaces).
+  const int n_surfaces = static_cast<int>(surfaces_.surfaces.size());
+  int reference = -1;
+  if (launch_ >= 0) {
+    reference = graph_.component(launch_);
+  } else {
+    std::vector<int> counts(static_cast<std::size_t>(graph_.nodeCount()), 0);
+    for (int s = 0; s < n_surfaces; ++s) ++counts[static_cast<std::size_t>(graph_.component(2 * s))];
+    reference = static_cast<int>(std::max_element(counts.begin(), counts.end()) - counts.begin());
+  }
+  std::vector<int> lost;
+  for (int s = 0; s < n_surfaces; ++s) {
+    if (graph_.component(2 * s) != reference) lost.push_back(2 * s);
+  }
+  if (landing_ >= 0 && graph_.component(landing_) != reference) lost.push_back(landing_);
+  if (lost.empty()) return;
+
+  const auto name = [&](int node) {
+    return graph_.node(node).surface >= 0
+               ? describe(surfaces_.surfaces[static_cast<std::size_t>(graph_.node(node).surface)])
+               : std::string(node == launch_ ? "the launch point" : "the landing point");
+  };
+  std::string message;
+  for (const int node : lost) {
+    // The closest node it could have been joined to, and why the flight fails.
+    int best_from = -1;
+    int best_to = -1;
+    double best = kInfinity;
+    for (int end = 0; end < (graph_.node(node).surface >= 0 ? 2 : 1); ++end) {
+      const int here = node + end;
+      for (int other = 0; other < graph_.nodeCount(); ++other) {
+        if (graph_.component(other) != reference) continue;
+        const double d = (graph_.node(other).position - graph_.node(here).position).norm();
+        if (d < best) {
+          best = d;
+          best_from = other;
+          best_to = here;
+        }
+      }
+    }
+    if (!message.empty()) message += "; ";
+    message += name(node) + " cannot be reached while keeping the structure in view";
+    if (best_from >= 0) {
+      const auto loss = view_.checkFlight(graph_.node(best_from).position,
+                                          graph_.node(best_to).position);
+      message += fmt::format(": the nearest flight, node {} → node {} ({:.1f} m), fails because {}",
+                             graph_.node(best_from).id, graph_.node(best_to).id, best,
+                             loss ? describeLoss(*loss, options_.reference.lidar_range_m)
+                                  : std::string("no turning hop avoids the structure either"));
+    }
+  }
+  if (launch_ >= 0) {
+    const bool launch_alone = std::none_of(
+        surfaces_.surfaces.begin(), surfaces_.surfaces.end(), [&](const bridge::Surface& s) {
+          const auto i = static_cast<int>(&s - surfaces_.surfaces.data());
+          return graph_.component(2 * i) == reference;
+        });
+    if (launch_alone) {
+      message = "the launch point " + formatPoint(*options_.launch) +
+                " cannot reach any surface while keeping the structure in view: " + message;
+    }
+  }
+  throwInputError(source_, message);
+}
+
+double CoverageProblem::transition(int from, int to) const {
+  if (from == to) return 0.0;
+  const double length =
+      options_.transits ? graph_.distance(from, to) : graph_.straightHop(from, to);
+  // Ties are common (a column flown CD then climbed back, or descended then flown CU, costs the
+  // same). Break them towards descending while inspecting and climbing while not: a multirotor
+  // sinks into its own downwash in a fast descent, so non-inspecting flights, flown faster than
+  // the routines, should not descend when an equal plan exists that does not.
+  const double descent =
+      std::max(0.0, graph_.node(from).position.z() - graph_.node(to).position.z());
+  return length + kDescentTieBreak * descent;
+}
+
+void CoverageProblem::buildInstance() {
+  const int n_surfaces = static_cast<int>(surfaces_.surfaces.size());
+  std::vector<std::vector<int>> clusters;
+  for (int s = 0; s < n_surfaces; ++s) clusters.push_back({2 * s, 2 * s + 1});
+  if (launch_ >= 0) clusters.push_back({launch_});
+  if (end_ >= 0) clusters.push_back({end_});
+
+  std::vector<double> sweep(static_cast<std::size_t>(n_surfaces));
+  for (int s = 0; s < n_surfaces; ++s) {
+    sweep[static_cast<std::size_t>(s)] = graph_.edges()[static_cast<std::size_t>(s)].length_m;
+  }
+  const int n_surface_nodes = 2 * n_surfaces;
+  const auto cost = [&](int from, int to) -> double {
+    const bool from_surface = from < n_surface_nodes;
+    const bool to_surface = to < n_surface_nodes;
+    if (from_surface) {
+      // The paper's C(A_i, B_j) = D(A_i, A_other) + D(A_other, B_j).
+      const double cover = sweep[static_cast<std::size_t>(from / 2)];
+      const int exit = from ^ 1;
+      if (to_surface) return (to / 2 == from / 2) ? gtsp::kForbidden : cover + transition(exit, to);
+      if (to == end_) return landing_ >= 0 ? cover + transition(exit, landing_) : cover;
+      return gtsp::kForbidden;  // nothing flies back to the launch point
+    }
+    if (from == launch_ && to_surface) return transition(launch_, to);
+    return gtsp::kForbidden;  // launch → end directly, or anything out of the end
+  };
+  instance_ = gtsp::Instance::fromClusters(
+      clusters, [&](int from, int to) {
+        const double c = cost(from, to);
+        return c < kInfinity ? c : gtsp::kForbidden;
+      },
+      "coverage");
+}
+
+gtsp::SolveOptions CoverageProblem::solveOptions() const {
+  gtsp::SolveOptions solve;
+  solve.solver = options_.solver;
+  solve.time_limit_s = options_.time_limit_s;
+  solve.seed = options_.seed;
+  if (options_.closed_tour) {
+    solve.shape = gtsp::TourShape::kCycle;
+  } else {
+    const int n_surfaces = static_cast<int>(surfaces_.surfaces.size());
+    solve.shape = gtsp::TourShape::kPath;
+    if (launch_ >= 0) solve.start_cluster = n_surfaces;
+    solve.end_cluster = n_surfaces + (launch_ >= 0 ? 1 : 0);
+  }
+  return solve;
+}
+
+void CoverageProblem::appendTransition(int from, int to, std::vector<Leg>& legs) const {
+  std::vector<PathStep> steps;
+  if (options_.transits) {
+    steps = graph_.shortestPath(from, to);
+  } else if (from != to) {
+    if (const auto edge = graph_.straightHopEdge(from, to)) steps.push_back({*edge, from, to});
+  }
+  for (const auto& step : steps) {
+    const GraphEdge& edge = graph_.edges()[static_cast<std::size_t>(step.edge)];
+    const GraphNode& a = graph_.node(step.from);
+    const GraphNode& b = graph_.node(step.to);
+    if (edge.length_m <= 1e-9) continue;  // coincident nodes: the switch happens in place
+    Leg leg;
+    leg.entry = {a.id, a.position};
+    leg.exit = {b.id, b.position};
+    leg.length_m = edge.length_m;
+    leg.duration_s = edge.length_m / options_.nominal_speed_mps;
+    if (edge.kind == EdgeKind::Sweep) {
+      const auto& surface = surfaces_.surfaces[static_cast<std::size_t>(edge.surface)];
+      leg.kind = LegKind::Transit;
+      leg.surface = surface.id;
+      leg.routine = surface.routines[static_cast<std::size_t>(a.end)];
+    } else {
+      leg.kind = LegKind::Hop;
+      if (b.surface >= 0) leg.surface = surfaces_.surfaces[static_cast<std::size_t>(b.surface)].id;
+      if (edge.corner) leg.waypoints.push_back(*edge.corner);
+    }
+    legs.push_back(std::move(leg));
+  }
+}
+
+Plan CoverageProblem::toPlan(const gtsp::SolveResult& result) const {
+  Plan plan;
+  plan.from_model = surfaces_.from_model;
+  if (!options_.closed_tour) {
+    plan.launch = options_.launch;
+    plan.landing = options_.landing;
+  }
+  plan.nominal_speed_mps = options_.nominal_speed_mps;
+  plan.status = result.status == gtsp::SolveStatus::kOptimal ? PlanStatus::Optimal
+                                                              : PlanStatus::Feasible;
+  plan.solver = std::string(gtsp::toString(result.solver));
+  plan.solve_time_s = result.time_s;
+
+  const int n_surface_nodes = static_cast<int>(2 * surfaces_.surfaces.size());
+  int at = launch_;  // where the drone is: -1 before the first surface without a launch point
+  int first_entry = -1;
+  for (const int node : result.tour) {
+    if (node >= n_surface_nodes) continue;  // launch / end clusters
+    const auto& surface = surfaces_.surfaces[static_cast<std::size_t>(node / 2)];
+    const auto end = static_cast<std::size_t>(node % 2);
+    if (at >= 0) appendTransition(at, node, plan.legs);
+    if (first_entry < 0) first_entry = node;
+    Leg leg;
+    leg.kind = LegKind::Inspect;
+    leg.surface = surface.id;
+    leg.routine = surface.routines[end];
+    leg.entry = {surface.nodes[end].id, surface.nodes[end].position};
+    leg.exit = {surface.nodes[1 - end].id, surface.nodes[1 - end].position};
+    leg.length_m = (leg.exit.position - leg.entry.position).norm();
+    leg.duration_s = leg.length_m / options_.nominal_speed_mps;
+    plan.legs.push_back(leg);
+    plan.tour.push_back(leg.entry.id);
+    plan.nodes.push_back(leg.entry.id);
+    plan.nodes.push_back(leg.exit.id);
+    at = node ^ 1;
+  }
+  if (at >= 0 && landing_ >= 0) appendTransition(at, landing_, plan.legs);
+  if (options_.closed_tour && at >= 0 && first_entry >= 0) {
+    appendTransition(at, first_entry, plan.legs);
+  }
+  for (const auto& leg : plan.legs) {
+    plan.length_m += leg.length_m;
+    plan.duration_s += leg.duration_s;
+  }
+  // The objective without the tie-break term: every sweep and every flight, in metres.
+  plan.cost = plan.length_m;
+  return plan;
+}
+
+}  // namespace bi::planning

@@ -1,0 +1,53 @@
+#include "planning/plan.hpp"
+
+#include <array>
+#include <utility>
+
+namespace bi::planning {
+namespace {
+
+constexpr std::array<std::pair<LegKind, std::string_view>, 3> kLegKinds{{
+    {LegKind::Inspect, "inspect"},
+    {LegKind::Transit, "transit"},
+    {LegKind::Hop, "hop"},
+}};
+constexpr std::array<std::pair<PlanStatus, std::string_view>, 2> kStatuses{{
+    {PlanStatus::Optimal, "optimal"},
+    {PlanStatus::Feasible, "feasible"},
+}};
+
+template <typename Enum, std::size_t N>
+std::string_view nameOf(const std::array<std::pair<Enum, std::string_view>, N>& table, Enum value) {
+  for (const auto& [candidate, text] : table) {
+    if (candidate == value) return text;
+  }
+  return "?";
+}
+
+template <typename Enum, std::size_t N>
+std::optional<Enum> valueOf(const std::array<std::pair<Enum, std::string_view>, N>& table,
+                            std::string_view text) {
+  for (const auto& [value, name] : table) {
+    if (name == text) return value;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::string_view toString(LegKind kind) { return nameOf(kLegKinds, kind); }
+std::optional<LegKind> legKindFromString(std::string_view text) { return valueOf(kLegKinds, text); }
+std::string_view toString(PlanStatus status) { return nameOf(kStatuses, status); }
+std::optional<PlanStatus> planStatusFromString(std::string_view text) {
+  return valueOf(kStatuses, text);
+}
+
+std::vector<std::string> Plan::inspectionOrder() const {
+  std::vector<std::string> order;
+  for (const auto& leg : legs) {
+    if (leg.inspect()) order.push_back(leg.surface);
+  }
+  return order;
+}
+
+}  // namespace bi::planning

@@ -1,0 +1,81 @@
+#pragma once
+// The inspection plan: what the supervisor executes. It carries only what the drone can act on
+// (surfaces by id, the routine to run, where each leg starts and ends as the planner expected
+// it) and never anything from ground truth the drone could not know in flight.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "bridge/surfaces.hpp"
+#include "geometry/types.hpp"
+
+namespace bi::planning {
+
+// Node ids of the two points that are not surface nodes. Surface nodes are 1-based (the paper's
+// numbers), so these never collide with them.
+inline constexpr int kLaunchNodeId = 0;
+inline constexpr int kLandingNodeId = -1;
+
+enum class LegKind {
+  Inspect,  // sweep the surface with its routine, camera recording: covers it
+  Transit,  // follow an already planned surface with its routine, inspecting nothing
+  Hop,      // a short straight flight between nodes, structure kept within LiDAR range
+};
+std::string_view toString(LegKind kind);
+std::optional<LegKind> legKindFromString(std::string_view text);
+
+struct PlanNode {
+  int id = 0;  // surface node id, or kLaunchNodeId / kLandingNodeId
+  geometry::Vec3 position = geometry::Vec3::Zero();  // world frame, m (scaled from a photo)
+};
+
+struct Leg {
+  LegKind kind = LegKind::Inspect;
+  // Inspect/Transit: the surface swept. Hop: the surface whose node the hop arrives at (empty
+  // when it arrives at the landing point).
+  std::string surface;
+  std::optional<bridge::Routine> routine;  // none for a hop
+  PlanNode entry;
+  PlanNode exit;
+  // Corners a hop turns at, in order (empty: a straight line from entry to exit).
+  std::vector<geometry::Vec3> waypoints;
+  double length_m = 0.0;
+  double duration_s = 0.0;  // at the plan's nominal speed
+
+  bool inspect() const { return kind == LegKind::Inspect; }
+};
+
+enum class PlanStatus {
+  Optimal,   // the solver proved no cheaper order exists
+  Feasible,  // the best order found within the time limit, not proven optimal
+};
+std::string_view toString(PlanStatus status);
+std::optional<PlanStatus> planStatusFromString(std::string_view text);
+
+struct Plan {
+  std::string bridge;       // the bridge's name
+  bool from_model = true;   // false: distances scaled from a side-view photo
+  std::optional<geometry::Vec3> launch;
+  std::optional<geometry::Vec3> landing;
+  double nominal_speed_mps = 0.5;
+
+  std::vector<Leg> legs;    // in flight order
+  // The solver's answer: one entry node per surface, in visiting order (the paper's 1, 2, 8, 4, 5).
+  std::vector<int> tour;
+  // The same expanded to entry/exit pairs (the paper's 1, 6, 2, 7, 8, 3, 4, 9, 5, 10).
+  std::vector<int> nodes;
+
+  double cost = 0.0;        // GTSP objective: sweeps plus transitions, m
+  double length_m = 0.0;    // all legs
+  double duration_s = 0.0;  // all legs at the nominal speed
+  PlanStatus status = PlanStatus::Feasible;
+  std::string solver;       // which algorithm answered ("exact", "lns")
+  double solve_time_s = 0.0;
+
+  // The inspect legs' surfaces in order: the order the bridge gets covered.
+  std::vector<std::string> inspectionOrder() const;
+};
+
+}  // namespace bi::planning

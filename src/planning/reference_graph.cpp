@@ -1,0 +1,162 @@
+#include "planning/reference_graph.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace bi::planning {
+namespace {
+
+using geometry::Vec3;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kHopPreference = 1e-6;  // relative; far below any length that matters
+
+}  // namespace
+
+ReferenceGraph::ReferenceGraph(const bridge::Surfaces& surfaces, const StructureView& view,
+                               const std::vector<GraphNode>& extra)
+{
+  for (std::size_t s = 0; s < surfaces.surfaces.size(); ++s) {
+    for (int k = 0; k < 2; ++k) {
+      const auto& node = surfaces.surfaces[s].nodes[static_cast<std::size_t>(k)];
+      nodes_.push_back({node.id, static_cast<int>(s), k, node.position});
+    }
+  }
+  for (auto node : extra) {
+    node.surface = -1;
+    nodes_.push_back(node);
+  }
+  const std::size_t n = nodes_.size();
+  distance_.assign(n * n, kInfinity);
+  weight_.assign(n * n, kInfinity);
+  straight_.assign(n * n, kInfinity);
+  best_edge_.assign(n * n, -1);
+  next_.assign(n * n, -1);
+
+  for (std::size_t s = 0; s < surfaces.surfaces.size(); ++s) {
+    const int a = static_cast<int>(2 * s);
+    const double length = (nodes_[2 * s].position - nodes_[2 * s + 1].position).norm();
+    addEdge({a, a + 1, EdgeKind::Sweep, static_cast<int>(s), length, std::nullopt});
+  }
+
+  const auto normalOf = [&](const GraphNode& node) -> std::optional<Vec3> {
+    if (node.surface < 0) return std::nullopt;
+    return surfaces.surfaces[static_cast<std::size_t>(node.surface)].outward_normal;
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const GraphNode& p = nodes_[i];
+      const GraphNode& q = nodes_[j];
+      if (p.surface >= 0 && p.surface == q.surface) continue;  // joined by the sweep
+      const int a = static_cast<int>(i);
+      const int b = static_cast<int>(j);
+      const double straight = (q.position - p.position).norm();
+      if (!view.checkFlight(p.position, q.position)) {
+        straight_[index(a, b)] = straight_[index(b, a)] = straight;
+        addEdge({a, b, EdgeKind::Hop, -1, straight, std::nullopt});
+        continue;
+      }
+      // Blocked: try turning once. Moving first along the other surface's normal to its level
+      // (or along an axis) rounds a girder's corner from the side to the soffit or the deck.
+      std::vector<Vec3> corners;
+      if (const auto nq = normalOf(q)) {
+        corners.push_back(p.position + *nq * (q.position - p.position).dot(*nq));
+      }
+      if (const auto np = normalOf(p)) {
+        corners.push_back(q.position + *np * (p.position - q.position).dot(*np));
+      }
+      corners.emplace_back(p.position.x(), p.position.y(), q.position.z());
+      corners.emplace_back(q.position.x(), q.position.y(), p.position.z());
+      std::optional<Vec3> best_corner;
+      double best_length = kInfinity;
+      for (const auto& corner : corners) {
+        const double length = (corner - p.position).norm() + (q.position - corner).norm();
+        if (length >= best_length) continue;
+        if (view.checkFlight(p.position, corner) || view.checkFlight(corner, q.position)) continue;
+        best_length = length;
+        best_corner = corner;
+      }
+      if (best_corner) addEdge({a, b, EdgeKind::Hop, -1, best_length, best_corner});
+    }
+  }
+  solveShortestPaths();
+}
+
+void ReferenceGraph::addEdge(GraphEdge edge) {
+  const int id = static_cast<int>(edges_.size());
+  for (const auto& [from, to] : {std::pair{edge.a, edge.b}, std::pair{edge.b, edge.a}}) {
+    const std::size_t k = index(from, to);
+    const double weight = edge.length_m * (edge.kind == EdgeKind::Hop ? 1.0 + kHopPreference : 1.0);
+    if (weight < weight_[k]) {
+      weight_[k] = weight;
+      distance_[k] = edge.length_m;
+      best_edge_[k] = id;
+    }
+  }
+  edges_.push_back(std::move(edge));
+}
+
+void ReferenceGraph::solveShortestPaths() {
+  const int n = nodeCount();
+  for (int i = 0; i < n; ++i) {
+    distance_[index(i, i)] = 0.0;
+    weight_[index(i, i)] = 0.0;
+    next_[index(i, i)] = i;
+    for (int j = 0; j < n; ++j) {
+      if (best_edge_[index(i, j)] >= 0) next_[index(i, j)] = j;
+    }
+  }
+  // Floyd–Warshall: a few hundred nodes at most, and the all-pairs table is what the GTSP needs.
+  for (int k = 0; k < n; ++k) {
+    for (int i = 0; i < n; ++i) {
+      const double ik = weight_[index(i, k)];
+      if (ik == kInfinity) continue;
+      const double ik_length = distance_[index(i, k)];
+      double* row = weight_.data() + index(i, 0);
+      double* row_length = distance_.data() + index(i, 0);
+      const double* via = weight_.data() + index(k, 0);
+      const double* via_length = distance_.data() + index(k, 0);
+      for (int j = 0; j < n; ++j) {
+        const double candidate = ik + via[j];
+        if (candidate < row[j]) {
+          row[j] = candidate;
+          row_length[j] = ik_length + via_length[j];
+          next_[index(i, j)] = next_[index(i, k)];
+        }
+      }
+    }
+  }
+  component_.assign(static_cast<std::size_t>(n), -1);
+  int label = 0;
+  for (int i = 0; i < n; ++i) {
+    if (component_[static_cast<std::size_t>(i)] >= 0) continue;
+    for (int j = 0; j < n; ++j) {
+      if (distance_[index(i, j)] < kInfinity) component_[static_cast<std::size_t>(j)] = label;
+    }
+    ++label;
+  }
+}
+
+std::optional<int> ReferenceGraph::straightHopEdge(int from, int to) const {
+  for (std::size_t e = 0; e < edges_.size(); ++e) {
+    const auto& edge = edges_[e];
+    if (edge.kind == EdgeKind::Hop && !edge.corner &&
+        ((edge.a == from && edge.b == to) || (edge.a == to && edge.b == from))) {
+      return static_cast<int>(e);
+    }
+  }
+  return std::nullopt;
+}
+
+std::vector<PathStep> ReferenceGraph::shortestPath(int from, int to) const {
+  std::vector<PathStep> steps;
+  if (distance(from, to) == kInfinity) return steps;
+  for (int at = from; at != to;) {
+    const int next = next_[index(at, to)];
+    if (next < 0 || steps.size() > nodes_.size()) return {};  // cannot happen on a solved table
+    steps.push_back({best_edge_[index(at, next)], at, next});
+    at = next;
+  }
+  return steps;
+}
+
+}  // namespace bi::planning

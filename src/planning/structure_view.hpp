@@ -1,0 +1,75 @@
+#pragma once
+// What the drone's LiDARs can keep in view, and what it must not fly through: the test behind
+// pruning. A straight flight keeps its reference when every point on it is within LiDAR range of
+// some inspection surface and it passes through no solid and no surface polygon's interior.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bridge/surfaces.hpp"
+#include "geometry/types.hpp"
+
+namespace bi::planning {
+
+struct ReferenceRules {
+  double lidar_range_m = 40.0;  // the Scanse Sweep's range (the paper's sensors)
+  // Sampling along a flight: the next sample is as far on as the last one's slack below the
+  // range allows (distance is 1-Lipschitz), but never closer than this.
+  double min_sample_step_m = 0.25;
+  // Crossings this close to a surface's edge, or a segment's ends, do not count as "through":
+  // flights between nodes that sit on a surface's outline (photo form) graze it.
+  double contact_tolerance_m = 0.05;
+};
+
+enum class LossReason { None, OutOfRange, ThroughSolid, ThroughSurface };
+
+// Why a straight flight loses its reference, and where.
+struct ReferenceLoss {
+  LossReason reason = LossReason::None;
+  geometry::Vec3 where = geometry::Vec3::Zero();
+  double distance_m = 0.0;  // OutOfRange: distance to the nearest surface there
+  std::string what;         // the solid part or surface crossed
+};
+
+class StructureView {
+ public:
+  // `solids` may be null (a photo description has none).
+  StructureView(const bridge::Surfaces& surfaces, const bridge::Solids* solids,
+                ReferenceRules rules);
+
+  const ReferenceRules& rules() const { return rules_; }
+
+  // Distance to the nearest inspection surface polygon; +inf when there are none.
+  double distanceToSurfaces(const geometry::Vec3& point) const;
+  // nullopt when the flight a → b keeps its reference.
+  std::optional<ReferenceLoss> checkFlight(const geometry::Vec3& a, const geometry::Vec3& b) const;
+  // The solid part (or, without solids, the surface outline) containing the point.
+  std::optional<std::string> containingStructure(const geometry::Vec3& point) const;
+
+ private:
+  struct FlatPolygon {
+    std::string name;
+    geometry::Vec3 origin;
+    geometry::Vec3 u, v, normal;  // in-plane axes and unit normal
+    std::vector<geometry::Vec2> ring;  // vertices in (u, v)
+    geometry::Aabb bounds;
+  };
+  struct SolidTriangle {
+    geometry::Vec3 a, b, c;
+    geometry::Aabb bounds;
+    std::size_t part = 0;
+  };
+
+  double distanceTo(const FlatPolygon& polygon, const geometry::Vec3& point) const;
+  bool crossesInterior(const FlatPolygon& polygon, const geometry::Vec3& a,
+                       const geometry::Vec3& b) const;
+  std::optional<ReferenceLoss> throughSolid(const geometry::Vec3& a, const geometry::Vec3& b) const;
+
+  ReferenceRules rules_;
+  std::vector<FlatPolygon> polygons_;
+  std::vector<SolidTriangle> triangles_;
+  std::vector<std::string> part_names_;
+};
+
+}  // namespace bi::planning

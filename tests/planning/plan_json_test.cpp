@@ -1,0 +1,114 @@
+#include <gtest/gtest.h>
+
+#include "core/input_error.hpp"
+#include "paper_bridge.hpp"
+#include "planning/plan_json.hpp"
+#include "planning/planner.hpp"
+
+namespace bi::planning {
+namespace {
+
+Plan paperPlan() {
+  const auto bridge = test::paperSideFace();
+  PlannerOptions options;
+  options.launch = test::paperLaunch();
+  options.landing = geometry::Vec3(0.0, -9.0, 0.0);
+  auto result = planInspection(bridge.surfaces, &bridge.solids, options, "paper", "paper");
+  return *result.plan;
+}
+
+void expectSame(const Plan& a, const Plan& b) {
+  EXPECT_EQ(a.bridge, b.bridge);
+  EXPECT_EQ(a.from_model, b.from_model);
+  ASSERT_EQ(a.launch.has_value(), b.launch.has_value());
+  if (a.launch) {
+    EXPECT_EQ(*a.launch, *b.launch);
+  }
+  ASSERT_EQ(a.landing.has_value(), b.landing.has_value());
+  if (a.landing) {
+    EXPECT_EQ(*a.landing, *b.landing);
+  }
+  EXPECT_EQ(a.nominal_speed_mps, b.nominal_speed_mps);
+  ASSERT_EQ(a.legs.size(), b.legs.size());
+  for (std::size_t i = 0; i < a.legs.size(); ++i) {
+    const Leg& x = a.legs[i];
+    const Leg& y = b.legs[i];
+    EXPECT_EQ(x.kind, y.kind);
+    EXPECT_EQ(x.surface, y.surface);
+    EXPECT_EQ(x.routine, y.routine);
+    EXPECT_EQ(x.entry.id, y.entry.id);
+    EXPECT_EQ(x.entry.position, y.entry.position);
+    EXPECT_EQ(x.exit.id, y.exit.id);
+    EXPECT_EQ(x.exit.position, y.exit.position);
+    EXPECT_EQ(x.waypoints, y.waypoints);
+    EXPECT_EQ(x.length_m, y.length_m);
+    EXPECT_EQ(x.duration_s, y.duration_s);
+  }
+  EXPECT_EQ(a.tour, b.tour);
+  EXPECT_EQ(a.nodes, b.nodes);
+  EXPECT_EQ(a.cost, b.cost);
+  EXPECT_EQ(a.length_m, b.length_m);
+  EXPECT_EQ(a.duration_s, b.duration_s);
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.solver, b.solver);
+  EXPECT_EQ(a.solve_time_s, b.solve_time_s);
+}
+
+TEST(PlanJson, RoundTripIsLossless) {
+  const Plan plan = paperPlan();
+  ASSERT_FALSE(plan.legs.empty());
+  expectSame(plan, parsePlanJson(writePlanJson(plan, -1), "plan.json"));
+  expectSame(plan, parsePlanJson(writePlanJson(plan, 2), "plan.json"));
+}
+
+TEST(PlanJson, LegsCarryTheDocumentedFields) {
+  const auto json = planToJson(paperPlan());
+  const auto& leg = json.at("legs").at(0);
+  for (const char* key : {"kind", "inspect", "surface", "routine", "entry", "exit", "length_m",
+                          "duration_s", "waypoints"}) {
+    EXPECT_TRUE(leg.contains(key)) << key;
+  }
+  EXPECT_EQ(json.at("status"), "optimal");
+  EXPECT_TRUE(json.at("nodes").is_array());
+  EXPECT_TRUE(json.at("cost").is_number());
+  EXPECT_TRUE(json.at("solve_time_s").is_number());
+}
+
+TEST(PlanJson, SyntaxErrorsHaveLineAndColumn) {
+  try {
+    (void)parsePlanJson("{\n  \"bridge\": \"x\",\n  oops\n}", "bad.json");
+    FAIL();
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.where().file, "bad.json");
+    EXPECT_EQ(error.where().line, 3);
+    EXPECT_GT(error.where().column, 0);
+  }
+}
+
+TEST(PlanJson, FieldErrorsNameTheField) {
+  auto json = planToJson(paperPlan());
+  json["legs"][2]["routine"] = "XX";
+  try {
+    (void)planFromJson(json, "p.json");
+    FAIL();
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.field(), "legs[2].routine");
+  }
+  json = planToJson(paperPlan());
+  json["legs"][0]["entry"]["position"] = nlohmann::json::array({1.0, 2.0});
+  EXPECT_THROW((void)planFromJson(json, "p.json"), InputError);
+  json = planToJson(paperPlan());
+  json["legs"][1]["length_m"] = nullptr;  // what a NaN becomes in JSON
+  EXPECT_THROW((void)planFromJson(json, "p.json"), InputError);
+  json = planToJson(paperPlan());
+  json["status"] = "maybe";
+  EXPECT_THROW((void)planFromJson(json, "p.json"), InputError);
+  json = planToJson(paperPlan());
+  json["nodes"].erase(0);
+  EXPECT_THROW((void)planFromJson(json, "p.json"), InputError);
+  EXPECT_THROW((void)parsePlanJson("[]", "p.json"), InputError);
+  EXPECT_THROW((void)loadPlanJson("/nonexistent/plan.json"), InputError);
+}
+
+}  // namespace
+}  // namespace bi::planning

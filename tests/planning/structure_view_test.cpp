@@ -1,0 +1,96 @@
+#include <gtest/gtest.h>
+
+#include "paper_bridge.hpp"
+#include "planning/structure_view.hpp"
+
+namespace bi::planning {
+namespace {
+
+using geometry::Vec3;
+
+TEST(StructureView, DistanceToSurfacesIsToThePolygonNotItsPlane) {
+  const auto bridge = test::paperSideFace();
+  const StructureView view(bridge.surfaces, &bridge.solids, {});
+  EXPECT_NEAR(view.distanceToSurfaces(Vec3(100.0, -7.5, 17.5)), 4.5, 1e-9);  // beside girder
+  // Below the girder mid-span, 2 m above the ground: nearest is the girder's bottom edge.
+  EXPECT_NEAR(view.distanceToSurfaces(Vec3(112.5, -3.0, 2.0)), 14.0, 1e-9);
+}
+
+TEST(StructureView, AFlightBeyondLidarRangeIsPruned) {
+  const auto bridge = test::paperSideFace();
+  ReferenceRules rules;
+  rules.lidar_range_m = 12.0;
+  const StructureView view(bridge.surfaces, &bridge.solids, rules);
+  const auto loss = view.checkFlight(Vec3(90.0, -7.5, 2.0), Vec3(135.0, -7.5, 2.0));
+  ASSERT_TRUE(loss);
+  EXPECT_EQ(loss->reason, LossReason::OutOfRange);
+  EXPECT_GT(loss->distance_m, 12.0);
+  EXPECT_FALSE(view.checkFlight(Vec3(90.0, -7.5, 17.5), Vec3(135.0, -7.5, 17.5)));
+}
+
+TEST(StructureView, AFlightThroughASolidIsPruned) {
+  const auto bridge = test::paperSideFace();
+  const StructureView view(bridge.surfaces, &bridge.solids, {});
+  const auto loss = view.checkFlight(Vec3(100.0, -7.5, 17.5), Vec3(100.0, 7.5, 17.5));
+  ASSERT_TRUE(loss);
+  EXPECT_EQ(loss->reason, LossReason::ThroughSurface);  // the right girder face first
+  const StructureView solids_only(bridge::Surfaces{}, &bridge.solids, {});
+  // Without surfaces nothing is in range; with a huge range only the solid test decides.
+  ReferenceRules far;
+  far.lidar_range_m = 1e9;
+  const StructureView far_view(test::paperSideFace().surfaces, &bridge.solids, far);
+  const auto through_column = far_view.checkFlight(Vec3(45.0, -9.0, 8.0), Vec3(45.0, 9.0, 8.0));
+  ASSERT_TRUE(through_column);
+  // The right column face C is crossed first; behind it lies the solid of column C.
+  EXPECT_NE(through_column->reason, LossReason::None);
+}
+
+TEST(StructureView, SolidCrossingNamesThePart) {
+  auto bridge = test::paperSideFace();
+  bridge::Surfaces only_a;
+  only_a.surfaces.push_back(bridge.surfaces.surfaces[0]);  // column A's right face at x = 0
+  ReferenceRules far;
+  far.lidar_range_m = 1e9;
+  const StructureView view(only_a, &bridge.solids, far);
+  const auto loss = view.checkFlight(Vec3(90.0, 9.0, 8.0), Vec3(90.0, -9.0, 8.0));
+  ASSERT_TRUE(loss);
+  EXPECT_EQ(loss->reason, LossReason::ThroughSolid);
+  EXPECT_EQ(loss->what, "column E");
+}
+
+TEST(StructureView, CoplanarFlightAcrossAPhotoOutlineIsPruned) {
+  // Photo form: polygons and nodes all in the y = 0 plane, no solids.
+  bridge::Surfaces photo;
+  photo.from_model = false;
+  bridge::Surface column;
+  column.id = "C";
+  column.polygon.vertices = {Vec3(0, 0, 0), Vec3(3, 0, 0), Vec3(3, 0, 16), Vec3(0, 0, 16)};
+  photo.surfaces.push_back(column);
+  const StructureView view(photo, nullptr, {});
+  const auto across = view.checkFlight(Vec3(-5, 0, 8), Vec3(8, 0, 8));
+  ASSERT_TRUE(across);
+  EXPECT_EQ(across->reason, LossReason::ThroughSurface);
+  // Along its outline (the node positions of a photo sit on it) is not "through".
+  EXPECT_FALSE(view.checkFlight(Vec3(0, 0, 0), Vec3(0, 0, 16)));
+  EXPECT_FALSE(view.checkFlight(Vec3(-5, 0, 8), Vec3(0, 0, 8)));
+  EXPECT_EQ(view.containingStructure(Vec3(1.5, 0, 8)), std::optional<std::string>("surface C"));
+  EXPECT_FALSE(view.containingStructure(Vec3(-1.5, 0, 8)));
+}
+
+TEST(StructureView, InsideSolidByParity) {
+  const auto bridge = test::paperSideFace();
+  const StructureView view(bridge.surfaces, &bridge.solids, {});
+  EXPECT_EQ(view.containingStructure(Vec3(180.0, 0.0, 5.0)), std::optional<std::string>("column I"));
+  EXPECT_EQ(view.containingStructure(Vec3(10.0, 0.0, -1.0)), std::optional<std::string>("terrain"));
+  EXPECT_FALSE(view.containingStructure(Vec3(225.0, -7.5, 0.0)));  // on the ground: outside
+  EXPECT_FALSE(view.containingStructure(Vec3(100.0, -7.5, 17.5)));
+}
+
+TEST(StructureView, NonFiniteFlightsLoseTheReference) {
+  const auto bridge = test::paperSideFace();
+  const StructureView view(bridge.surfaces, &bridge.solids, {});
+  EXPECT_TRUE(view.checkFlight(Vec3(std::nan(""), 0, 0), Vec3(0, -7.5, 2)));
+}
+
+}  // namespace
+}  // namespace bi::planning
