@@ -1,0 +1,62 @@
+#pragma once
+// The supervisor's thresholds and timeouts (docs/control.md lists each with unit, default and
+// allowed range). All SI.
+
+#include <optional>
+#include <string>
+
+#include "control/control_config.hpp"
+#include "geometry/types.hpp"
+
+namespace bi::autonomy {
+
+// What the coarse progress estimate integrates. Neither is a position reference: both drift.
+enum class DeadReckoning { kOwnCommands, kVelocityEstimate };
+
+struct SupervisorConfig {
+  control::ControlConfig control = control::defaultControlConfig();
+
+  // Failsafes.
+  double scan_timeout_s = 1.0;       // no fresh scan for this long → hold (PX4's setpoint timeout)
+  double lost_timeout_s = 10.0;      // reference lost this long → abort the leg (and the mission)
+  double acquire_timeout_s = 40.0;   // a leg's surface not acquired within this → abort
+  double min_clearance_m = 2.5;      // any return closer → back away first
+  double clearance_margin_m = 0.5;   // back away until every return is beyond min + margin
+  int min_close_returns = 3;         // returns needed under the minimum (one speck is noise)
+  double back_away_speed_mps = 0.5;
+  double back_away_coherence = 0.3;  // |mean direction| of the close returns below this → hold
+
+  // Acquisition: the law without nominal motion until both errors are small for a while.
+  double acquire_standoff_tolerance_m = 0.3;
+  double acquire_edge_tolerance_m = 0.3;
+  int settle_steps = 3;
+  int reacquire_steps = 2;           // valid fixes in a row before a lost reference counts again
+
+  // Ending a leg.
+  int cue_confirm_steps = 2;          // a cue must hold this many steps in a row
+  double min_progress_fraction = 0.5; // of the leg's planned length before its end cue counts
+  double overrun_fraction = 1.3;      // past this fraction with no cue: end by dead reckoning
+  double column_pass_m = 1.0;         // from the column_below cue on to the column's centre line
+  double column_foot_height_m = 3.0;  // CD ends with the ground below closer than this
+  double descend_speed_mps = 0.5;     // girder → column: descend until the column is fixed
+  double descend_timeout_s = 20.0;
+  double obstacle_ahead_m = 4.0;      // B*/T*: structure this close along the motion axis
+
+  // Hops.
+  double hop_speed_mps = 0.5;
+  int hop_min_returns = 5;            // returns in either scan: the structure still in view
+  DeadReckoning dead_reckoning = DeadReckoning::kVelocityEstimate;
+
+  // The drone's yaw in the world frame at the first step (operators know which way it faces
+  // at launch: towards +y on the right face). Only hops use it; it is then carried by the IMU's
+  // yaw rate and re-anchored at the end of every horizontal sweep.
+  double initial_yaw_rad = 0.5 * geometry::kPi;
+  double max_dt_s = 1.0;              // a longer gap between frames is a stale stream
+};
+
+SupervisorConfig defaultSupervisorConfig();
+
+// Empty when usable, else what is wrong (one sentence naming the field).
+std::optional<std::string> validate(const SupervisorConfig& config);
+
+}  // namespace bi::autonomy

@@ -1,0 +1,67 @@
+#pragma once
+// The one surface-following law of all eight routines: loop 1 holds the standoff, loop 2 the
+// edge feature, loop 3 the heading, and a nominal velocity drives along the surface, all read
+// from the routine's row in the table. Never throws, never allocates.
+//
+//   bi::control::SurfaceFollower follower(bi::control::defaultControlConfig());
+//   follower.select(bi::control::RoutineId::kGR);
+//   const auto& out = follower.step(fix, dt_s, /*move=*/true);   // out.command → mavros
+
+#include "control/control_config.hpp"
+#include "control/pid.hpp"
+#include "control/routine_table.hpp"
+#include "core/messages.hpp"
+#include "geometry/types.hpp"
+#include "perception/types.hpp"
+
+namespace bi::control {
+
+struct FollowerOutput {
+  msg::VelocityCommand command;  // the sum, limited; stamp left to the caller
+  bool fix_valid = false;
+  bool edge_valid = false;
+  bool heading_valid = false;
+  double standoff_error_m = perception::kNaN;  // measured − target (+ = too far)
+  double edge_error_m = perception::kNaN;      // drone position relative to target along the edge axis
+  double heading_error_rad = perception::kNaN;
+  geometry::Vec3 correction_body = geometry::Vec3::Zero();  // loops 1 and 2, m/s, body FLU
+  double yaw_correction = 0.0;                              // loop 3, rad/s
+  geometry::Vec3 nominal_body = geometry::Vec3::Zero();     // m/s, body FLU
+  bool moving = false;  // the nominal velocity was applied
+};
+
+class SurfaceFollower {
+ public:
+  explicit SurfaceFollower(const ControlConfig& config = defaultControlConfig());
+
+  // Chooses the routine (resets the loops when it changes) and, optionally, a standoff other
+  // than the configured one (a surface's own standoff).
+  void select(RoutineId routine);
+  void setStandoff(double standoff_m);
+  void reset();
+
+  // One control step. With an invalid fix nothing of it is used: no nominal motion, zero
+  // correction, and the loops forget their history (a stale value must not drive the next
+  // step). `move` = false holds position on the surface (acquire, transitions) without the
+  // nominal velocity.
+  const FollowerOutput& step(const perception::SurfaceFix& fix, double dt_s, bool move);
+
+  RoutineId routine() const { return routine_; }
+  const RoutineSpec& spec() const { return routineSpec(routine_); }
+  const ControlConfig& config() const { return config_; }
+  const FollowerOutput& output() const { return output_; }
+  double standoffTarget() const { return standoff_m_; }
+  // The drone's target position relative to the edge feature along the edge axis.
+  double edgeTarget() const;
+
+ private:
+  ControlConfig config_;
+  RoutineId routine_ = RoutineId::kGR;
+  double standoff_m_ = 4.5;
+  Pid standoff_pid_;
+  Pid edge_pid_;
+  Pid heading_pid_;
+  FollowerOutput output_;
+};
+
+}  // namespace bi::control
