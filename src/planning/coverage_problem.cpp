@@ -91,6 +91,16 @@ ReferenceGraph CoverageProblem::checkedGraph() const {
       }
     }
   }
+  for (const auto& surface : surfaces_.surfaces) {
+    for (const auto& node : surface.nodes) {
+      if (const auto inside = view_.containingStructure(node.position)) {
+        throwInputError(where, fmt::format("{}: its node {} at {} is inside {}, where no drone "
+                                            "can fly (the bridge description puts it there)",
+                                            describe(surface), node.id,
+                                            formatPoint(node.position), *inside));
+      }
+    }
+  }
   std::vector<GraphNode> extra;
   if (!options_.closed_tour) {
     const auto addPoint = [&](const std::optional<Vec3>& point, int id, const char* what) {
@@ -131,20 +141,25 @@ void CoverageProblem::checkReachable() const {
   if (lost.empty()) return;
 
   const auto name = [&](int node) {
-    return graph_.node(node).surface >= 0
-               ? describe(surfaces_.surfaces[static_cast<std::size_t>(graph_.node(node).surface)])
-               : std::string(node == launch_ ? "the launch point" : "the landing point");
+    if (graph_.node(node).surface >= 0) {
+      return describe(surfaces_.surfaces[static_cast<std::size_t>(graph_.node(node).surface)]);
+    }
+    return std::string(node == launch_ ? "the launch point" : "the landing point");
   };
-  std::string message;
-  for (const int node : lost) {
-    // The closest node it could have been joined to, and why the flight fails.
+  const auto nodeLabel = [&](int node) {
+    return node == launch_    ? std::string("the launch point")
+           : node == landing_ ? std::string("the landing point")
+                              : fmt::format("node {}", graph_.node(node).id);
+  };
+  // The closest pair (from a node in `from_component`, to one of `targets`), and why the
+  // straight flight between them fails.
+  const auto nearestFailure = [&](const std::vector<int>& targets, int from_component) {
     int best_from = -1;
     int best_to = -1;
     double best = kInfinity;
-    for (int end = 0; end < (graph_.node(node).surface >= 0 ? 2 : 1); ++end) {
-      const int here = node + end;
+    for (const int here : targets) {
       for (int other = 0; other < graph_.nodeCount(); ++other) {
-        if (graph_.component(other) != reference) continue;
+        if (graph_.component(other) != from_component) continue;
         const double d = (graph_.node(other).position - graph_.node(here).position).norm();
         if (d < best) {
           best = d;
@@ -153,27 +168,40 @@ void CoverageProblem::checkReachable() const {
         }
       }
     }
-    if (!message.empty()) message += "; ";
-    message += name(node) + " cannot be reached while keeping the structure in view";
-    if (best_from >= 0) {
-      const auto loss = view_.checkFlight(graph_.node(best_from).position,
-                                          graph_.node(best_to).position);
-      message += fmt::format(": the nearest flight, node {} → node {} ({:.1f} m), fails because {}",
-                             graph_.node(best_from).id, graph_.node(best_to).id, best,
-                             loss ? describeLoss(*loss, options_.reference.lidar_range_m)
-                                  : std::string("no turning hop avoids the structure either"));
+    if (best_from < 0) return std::string();
+    const auto loss =
+        view_.checkFlight(graph_.node(best_from).position, graph_.node(best_to).position);
+    return fmt::format(": the nearest flight, {} → {} ({:.1f} m), fails because {}",
+                       nodeLabel(best_from), nodeLabel(best_to), best,
+                       loss ? describeLoss(*loss, options_.reference.lidar_range_m)
+                            : std::string("no hop turning at one corner avoids the structure"));
+  };
+
+  std::string message;
+  const auto lost_surfaces = std::count_if(lost.begin(), lost.end(), [&](int node) {
+    return graph_.node(node).surface >= 0;
+  });
+  const bool launch_alone = launch_ >= 0 && lost_surfaces == n_surfaces;
+  if (launch_alone) {
+    std::vector<int> all;
+    for (int s = 0; s < n_surfaces; ++s) {
+      all.push_back(2 * s);
+      all.push_back(2 * s + 1);
     }
-  }
-  if (launch_ >= 0) {
-    const bool launch_alone = std::none_of(
-        surfaces_.surfaces.begin(), surfaces_.surfaces.end(), [&](const bridge::Surface& s) {
-          const auto i = static_cast<int>(&s - surfaces_.surfaces.data());
-          return graph_.component(2 * i) == reference;
-        });
-    if (launch_alone) {
-      message = "the launch point " + formatPoint(*options_.launch) +
-                " cannot reach any surface while keeping the structure in view: " + message;
+    message = "the launch point " + formatPoint(*options_.launch) +
+              " cannot reach any surface while keeping the structure in view" +
+              nearestFailure(all, reference);
+  } else {
+    constexpr std::size_t kListed = 5;  // enough to act on; the rest are usually the same cause
+    for (std::size_t i = 0; i < lost.size() && i < kListed; ++i) {
+      const int node = lost[i];
+      std::vector<int> ends{node};
+      if (graph_.node(node).surface >= 0) ends.push_back(node + 1);
+      if (!message.empty()) message += "; ";
+      message += name(node) + " cannot be reached while keeping the structure in view" +
+                 nearestFailure(ends, reference);
     }
+    if (lost.size() > kListed) message += fmt::format("; and {} more", lost.size() - kListed);
   }
   throwInputError(source_, message);
 }

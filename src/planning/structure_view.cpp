@@ -201,17 +201,32 @@ std::optional<std::string> StructureView::containingStructure(const Vec3& point)
   if (!triangles_.empty()) {
     // Parity of crossings along one ray, per part: odd means inside that closed solid. The
     // direction is skewed so the ray does not run along the axis-aligned faces bridges have.
-    const geometry::Ray ray{point, Vec3(0.1234, 0.2345, 0.9641).normalized()};
-    std::vector<int> crossings(part_names_.size() + 1, 0);
-    for (const auto& triangle : triangles_) {
-      if (geometry::intersectTriangle(ray, triangle.a, triangle.b, triangle.c)) {
-        ++crossings[std::min(triangle.part, part_names_.size())];
+    const geometry::Ray up{point, Vec3(0.1234, 0.2345, 0.9641).normalized()};
+    const auto insideOf = [&](const Vec3& origin) {
+      geometry::Ray ray = up;
+      ray.origin = origin;
+      std::vector<int> crossings(part_names_.size() + 1, 0);
+      for (const auto& triangle : triangles_) {
+        if (geometry::intersectTriangle(ray, triangle.a, triangle.b, triangle.c)) {
+          ++crossings[std::min(triangle.part, part_names_.size())];
+        }
       }
+      std::vector<bool> inside(crossings.size());
+      for (std::size_t part = 0; part < crossings.size(); ++part) inside[part] = crossings[part] % 2 == 1;
+      return inside;
+    };
+    // Inside only when deeper than the contact tolerance: a node placed exactly on a face
+    // (an abutment's side flush with the sweep line) touches it and is outside.
+    std::vector<bool> inside = insideOf(point);
+    const double d = rules_.contact_tolerance_m;
+    for (const Vec3& offset : {Vec3(d, 0, 0), Vec3(-d, 0, 0), Vec3(0, d, 0), Vec3(0, -d, 0),
+                               Vec3(0, 0, d), Vec3(0, 0, -d)}) {
+      if (std::none_of(inside.begin(), inside.end(), [](bool b) { return b; })) break;
+      const auto moved = insideOf(point + offset);
+      for (std::size_t part = 0; part < inside.size(); ++part) inside[part] = inside[part] && moved[part];
     }
-    for (std::size_t part = 0; part < crossings.size(); ++part) {
-      if (crossings[part] % 2 == 1) {
-        return part < part_names_.size() ? part_names_[part] : std::string("structure");
-      }
+    for (std::size_t part = 0; part < inside.size(); ++part) {
+      if (inside[part]) return part < part_names_.size() ? part_names_[part] : std::string("structure");
     }
     return std::nullopt;
   }
