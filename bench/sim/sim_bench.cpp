@@ -1,0 +1,175 @@
+// The simulator's speed on the full-size VTTI Smart Road bridge: ray casts per second, and the
+// whole simulator (two LiDARs, the vehicle at its fixed step, camera coverage) against real
+// time. Results and the command: docs/benchmarks.md, "Simulator".
+
+#include <benchmark/benchmark.h>
+
+#include <ctime>
+#include <cmath>
+#include <memory>
+#include <random>
+#include <string>
+
+#include "bridge/load.hpp"
+#include "sim/simulator.hpp"
+
+namespace {
+
+using bi::geometry::Vec3;
+
+// CPU time of this thread: the machine is shared, so wall time would measure the neighbours.
+double threadSeconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+struct Scene {
+  std::shared_ptr<const bi::sim::World> world;
+  bi::bridge::Surfaces surfaces;
+  std::string error;
+};
+
+const Scene& vtti() {
+  static const Scene scene = [] {
+    Scene s;
+    try {
+      auto loaded = bi::bridge::loadBridge(std::string(BI_SOURCE_DIR) +
+                                           "/examples/vtti-smart-road.yaml");
+      if (!loaded.solids) {
+        s.error = "vtti-smart-road.yaml has no solids";
+        return s;
+      }
+      s.world = std::make_shared<const bi::sim::World>(std::move(*loaded.solids));
+      s.surfaces = std::move(loaded.surfaces);
+    } catch (const std::exception& e) {
+      s.error = e.what();
+    }
+    return s;
+  }();
+  return scene;
+}
+
+// The first girder face of the right side: where the paper flew (GR at 4.5 m standoff).
+const bi::bridge::Surface* girderFace(const Scene& scene) {
+  for (const auto& surface : scene.surfaces.surfaces) {
+    if (surface.kind == bi::bridge::SurfaceKind::Girder && surface.face == bi::bridge::Face::Right) {
+      return &surface;
+    }
+  }
+  return nullptr;
+}
+
+// Rays as the LiDARs cast them: from points at the standoff along the girder, in the
+// horizontal and vertical scan planes, 40 m long.
+void BM_RayCastLidarLike(benchmark::State& state) {
+  const Scene& scene = vtti();
+  if (!scene.world) {
+    state.SkipWithError(scene.error.c_str());
+    return;
+  }
+  const auto* face = girderFace(scene);
+  if (face == nullptr) {
+    state.SkipWithError("no right girder face");
+    return;
+  }
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> along(0.0, 1.0);
+  std::uniform_real_distribution<double> angle(-bi::geometry::kPi, bi::geometry::kPi);
+  std::vector<bi::geometry::Ray> rays(4096);
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const Vec3 origin = face->nodes[0].position +
+                        along(rng) * (face->nodes[1].position - face->nodes[0].position);
+    const double a = angle(rng);
+    const Vec3 n = face->outward_normal;
+    // Horizontal plane, or the vertical plane through the face normal.
+    const Vec3 direction = i % 2 == 0 ? Vec3(std::cos(a), std::sin(a), 0.0)
+                                      : (std::cos(a) * Vec3(n.x(), n.y(), 0).normalized() +
+                                         std::sin(a) * Vec3::UnitZ());
+    rays[i] = {origin, direction};
+  }
+  std::size_t hits = 0;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto hit = scene.world->castRay(rays[i], 40.0);
+    hits += hit ? 1 : 0;
+    benchmark::DoNotOptimize(hit);
+    i = (i + 1) % rays.size();
+  }
+  state.counters["casts_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["hit_fraction"] =
+      static_cast<double>(hits) / static_cast<double>(std::max<std::int64_t>(state.iterations(), 1));
+  state.counters["triangles"] = static_cast<double>(scene.world->solids().mesh.size());
+}
+BENCHMARK(BM_RayCastLidarLike)->MeasureProcessCPUTime();
+
+// The whole simulator flying GR along the first right girder span at 0.5 m/s, 4.5 m off,
+// setpoints at 10 Hz. Args: LiDAR samples per scan at 10 Hz, physics rate in Hz.
+void BM_SimulatorRealTimeFactor(benchmark::State& state) {
+  const Scene& scene = vtti();
+  if (!scene.world) {
+    state.SkipWithError(scene.error.c_str());
+    return;
+  }
+  const auto* face = girderFace(scene);
+  if (face == nullptr) {
+    state.SkipWithError("no right girder face");
+    return;
+  }
+  bi::sim::SimulatorConfig config;
+  const double samples = static_cast<double>(state.range(0));
+  for (auto* lidar : {&config.horizontal, &config.vertical}) {
+    lidar->rotation_rate_hz = 10.0;
+    lidar->sample_rate_hz = 10.0 * samples;
+  }
+  config.sim.physics_rate_hz = static_cast<double>(state.range(1));
+  config.wind.mean_speed_mps = 5.0;
+  config.camera.frame_rate_hz = 2.0;
+  const Vec3 n = face->outward_normal;
+  const double yaw = std::atan2(-n.y(), -n.x());  // facing the surface
+  const Vec3 along = (face->nodes[1].position - face->nodes[0].position).normalized();
+  // World direction of travel into the body frame (yaw only).
+  const Vec3 body_along(std::cos(yaw) * along.x() + std::sin(yaw) * along.y(),
+                        -std::sin(yaw) * along.x() + std::cos(yaw) * along.y(), 0.0);
+  constexpr double kSimSeconds = 10.0;
+  double sim_seconds = 0.0;
+  double cpu_seconds = 0.0;
+  std::uint64_t rays = 0;
+  double coverage_cells = 0.0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    bi::sim::Simulator sim(scene.world, scene.surfaces, config,
+                           {face->nodes[0].position, yaw});
+    state.ResumeTiming();
+    const double start = threadSeconds();
+    for (int k = 1; k <= static_cast<int>(kSimSeconds * 10); ++k) {
+      bi::msg::VelocityCommand command;
+      command.stamp_s = sim.time();
+      command.linear_body = 0.5 * body_along;
+      sim.setCommand(command);
+      sim.advanceTo(0.1 * k);
+      benchmark::DoNotOptimize(sim.sensorFrame());
+    }
+    cpu_seconds += threadSeconds() - start;
+    sim_seconds += sim.time();
+    rays += sim.rayCasts();
+    coverage_cells = static_cast<double>(sim.camera().totalCovered());
+  }
+  // Simulated seconds per CPU second of one core.
+  state.counters["real_time_factor"] = sim_seconds / cpu_seconds;
+  state.counters["rays_per_sim_s"] = static_cast<double>(rays) / sim_seconds;
+  state.counters["rays_per_cpu_s"] = static_cast<double>(rays) / cpu_seconds;
+  state.counters["cells_covered"] = coverage_cells;
+}
+BENCHMARK(BM_SimulatorRealTimeFactor)
+    ->ArgNames({"samples_per_scan", "physics_hz"})
+    ->Args({1000, 250})
+    ->Args({1000, 500})
+    ->Args({100, 500})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

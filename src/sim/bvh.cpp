@@ -1,0 +1,401 @@
+#include "sim/bvh.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace bi::sim {
+namespace {
+
+using geometry::Aabb;
+using geometry::Vec3;
+
+constexpr int kBins = 12;
+constexpr std::uint32_t kMaxLeaf = 4;
+constexpr int kStackSize = 128;
+// Past this depth splits are by count, so no tree is deeper than the traversal stack.
+constexpr int kMaxSahDepth = 40;
+// Float boxes are widened so that rounding never makes them miss a ray the triangle meets.
+constexpr double kBoxPad = 1e-3;
+
+struct BuildItem {
+  Aabb box;
+  Vec3 centre;
+  std::uint32_t id;
+  Vec3 a, b, c;
+};
+
+// Cap on the pieces that splitting long triangles may create, so memory stays bounded.
+constexpr std::size_t kMaxPieces = 4'000'000;
+
+// Halves a triangle across its longest edge until no edge is longer than max_edge. Long,
+// large triangles (terrain, girder webs) otherwise give boxes that overlap half the world.
+void splitInto(std::vector<BuildItem>& out, std::uint32_t id, const Vec3& a, const Vec3& b,
+               const Vec3& c, double max_edge, int depth) {
+  const double ab = (b - a).squaredNorm();
+  const double bc = (c - b).squaredNorm();
+  const double ca = (a - c).squaredNorm();
+  const double longest = std::max({ab, bc, ca});
+  if (max_edge <= 0.0 || longest <= max_edge * max_edge || depth >= 24 ||
+      out.size() >= kMaxPieces) {
+    BuildItem item;
+    item.box.extend(a);
+    item.box.extend(b);
+    item.box.extend(c);
+    item.centre = item.box.centre();
+    item.id = id;
+    item.a = a;
+    item.b = b;
+    item.c = c;
+    out.push_back(item);
+    return;
+  }
+  if (longest == ab) {
+    const Vec3 m = 0.5 * (a + b);
+    splitInto(out, id, a, m, c, max_edge, depth + 1);
+    splitInto(out, id, m, b, c, max_edge, depth + 1);
+  } else if (longest == bc) {
+    const Vec3 m = 0.5 * (b + c);
+    splitInto(out, id, a, b, m, max_edge, depth + 1);
+    splitInto(out, id, a, m, c, max_edge, depth + 1);
+  } else {
+    const Vec3 m = 0.5 * (c + a);
+    splitInto(out, id, a, b, m, max_edge, depth + 1);
+    splitInto(out, id, m, b, c, max_edge, depth + 1);
+  }
+}
+
+double surfaceArea(const Aabb& box) {
+  if (box.empty()) return 0.0;
+  const Vec3 e = box.extent();
+  return 2.0 * (e.x() * e.y() + e.y() * e.z() + e.z() * e.x());
+}
+
+// Closest point on triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5).
+double squaredDistanceToTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = b - a;
+  const Vec3 ac = c - a;
+  const Vec3 ap = p - a;
+  const double d1 = ab.dot(ap);
+  const double d2 = ac.dot(ap);
+  if (d1 <= 0.0 && d2 <= 0.0) return ap.squaredNorm();
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp);
+  const double d4 = ac.dot(bp);
+  if (d3 >= 0.0 && d4 <= d3) return bp.squaredNorm();
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) {
+    const double v = d1 / (d1 - d3);
+    return (p - (a + v * ab)).squaredNorm();
+  }
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp);
+  const double d6 = ac.dot(cp);
+  if (d6 >= 0.0 && d5 <= d6) return cp.squaredNorm();
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) {
+    const double w = d2 / (d2 - d6);
+    return (p - (a + w * ac)).squaredNorm();
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return (p - (b + w * (c - b))).squaredNorm();
+  }
+  const double denom = 1.0 / (va + vb + vc);
+  const double v = vb * denom;
+  const double w = vc * denom;
+  return (p - (a + ab * v + ac * w)).squaredNorm();
+}
+
+}  // namespace
+
+Bvh::Bvh(const geometry::TriangleMesh& mesh, double max_edge) {
+  std::vector<std::uint32_t> ids(mesh.triangles.size());
+  for (std::uint32_t i = 0; i < ids.size(); ++i) ids[i] = i;
+  build(mesh, std::move(ids), max_edge);
+}
+
+Bvh::Bvh(const geometry::TriangleMesh& mesh, const std::vector<std::uint32_t>& subset,
+         double max_edge) {
+  build(mesh, subset, max_edge);
+}
+
+void Bvh::build(const geometry::TriangleMesh& mesh, std::vector<std::uint32_t> ids,
+                double max_edge) {
+  std::vector<BuildItem> items;
+  items.reserve(ids.size());
+  for (const std::uint32_t id : ids) {
+    if (id >= mesh.triangles.size()) continue;
+    const auto& t = mesh.triangles[id];
+    if (t.a >= mesh.vertices.size() || t.b >= mesh.vertices.size() ||
+        t.c >= mesh.vertices.size()) {
+      continue;
+    }
+    if (!mesh.vertices[t.a].allFinite() || !mesh.vertices[t.b].allFinite() ||
+        !mesh.vertices[t.c].allFinite()) {
+      continue;  // unusable input: leave the triangle out rather than poison the tree
+    }
+    splitInto(items, id, mesh.vertices[t.a], mesh.vertices[t.b], mesh.vertices[t.c], max_edge,
+              0);
+  }
+  nodes_.clear();
+  triangles_.clear();
+  ids_.clear();
+  if (items.empty()) return;
+  nodes_.reserve(2 * items.size());
+
+  struct Task {
+    std::uint32_t node;
+    std::uint32_t begin;
+    std::uint32_t end;
+    int depth;
+  };
+  std::vector<Task> tasks;
+  nodes_.push_back(Node{});
+  tasks.push_back({0, 0, static_cast<std::uint32_t>(items.size()), 0});
+  while (!tasks.empty()) {
+    const Task task = tasks.back();
+    tasks.pop_back();
+    Aabb box;
+    Aabb centres;
+    for (std::uint32_t i = task.begin; i < task.end; ++i) {
+      box.extend(items[i].box);
+      centres.extend(items[i].centre);
+    }
+    Node& node = nodes_[task.node];
+    for (int axis = 0; axis < 3; ++axis) {
+      node.min[axis] = static_cast<float>(box.min[axis] - kBoxPad);
+      node.max[axis] = static_cast<float>(box.max[axis] + kBoxPad);
+    }
+    const std::uint32_t count = task.end - task.begin;
+    std::uint32_t split = task.begin;
+    if (count > kMaxLeaf) {
+      // Binned SAH over the widest centroid axis.
+      const Vec3 extent = centres.extent();
+      int axis = 0;
+      if (extent.y() > extent[axis]) axis = 1;
+      if (extent.z() > extent[axis]) axis = 2;
+      const double lo = centres.min[axis];
+      const double width = extent[axis];
+      if (width > 1e-12 && task.depth < kMaxSahDepth) {
+        std::array<Aabb, kBins> bin_boxes;
+        std::array<std::uint32_t, kBins> bin_counts{};
+        const auto binOf = [&](const BuildItem& item) {
+          const int b = static_cast<int>((item.centre[axis] - lo) / width * kBins);
+          return std::clamp(b, 0, kBins - 1);
+        };
+        for (std::uint32_t i = task.begin; i < task.end; ++i) {
+          const int b = binOf(items[i]);
+          bin_boxes[static_cast<std::size_t>(b)].extend(items[i].box);
+          ++bin_counts[static_cast<std::size_t>(b)];
+        }
+        std::array<double, kBins> right_cost{};
+        Aabb acc;
+        std::uint32_t acc_count = 0;
+        for (int b = kBins - 1; b > 0; --b) {
+          acc.extend(bin_boxes[static_cast<std::size_t>(b)]);
+          acc_count += bin_counts[static_cast<std::size_t>(b)];
+          right_cost[static_cast<std::size_t>(b)] = surfaceArea(acc) * acc_count;
+        }
+        double best_cost = std::numeric_limits<double>::infinity();
+        int best_bin = -1;
+        acc = Aabb{};
+        acc_count = 0;
+        for (int b = 0; b + 1 < kBins; ++b) {
+          acc.extend(bin_boxes[static_cast<std::size_t>(b)]);
+          acc_count += bin_counts[static_cast<std::size_t>(b)];
+          if (acc_count == 0 || acc_count == count) continue;
+          const double cost =
+              surfaceArea(acc) * acc_count + right_cost[static_cast<std::size_t>(b + 1)];
+          if (cost < best_cost) {
+            best_cost = cost;
+            best_bin = b;
+          }
+        }
+        if (best_bin >= 0) {
+          const auto middle = std::partition(
+              items.begin() + task.begin, items.begin() + task.end,
+              [&](const BuildItem& item) { return binOf(item) <= best_bin; });
+          split = static_cast<std::uint32_t>(middle - items.begin());
+        }
+      }
+      if (split == task.begin || split == task.end) {
+        // Degenerate centroids: split by count so the tree still terminates.
+        split = task.begin + count / 2;
+        std::nth_element(items.begin() + task.begin, items.begin() + split,
+                         items.begin() + task.end, [axis](const BuildItem& a, const BuildItem& b) {
+                           return a.centre[axis] < b.centre[axis];
+                         });
+      }
+    }
+    if (count <= kMaxLeaf) {
+      node.index = task.begin;
+      node.count = count;
+      continue;
+    }
+    const auto left = static_cast<std::uint32_t>(nodes_.size());
+    nodes_.push_back(Node{});
+    nodes_.push_back(Node{});
+    nodes_[task.node].index = left;
+    nodes_[task.node].count = 0;
+    tasks.push_back({left + 1, split, task.end, task.depth + 1});
+    tasks.push_back({left, task.begin, split, task.depth + 1});
+  }
+  triangles_.reserve(items.size());
+  ids_.reserve(items.size());
+  for (const auto& item : items) {
+    triangles_.push_back({item.a, item.b - item.a, item.c - item.a});
+    ids_.push_back(item.id);
+  }
+}
+
+std::optional<BvhHit> Bvh::intersect(const geometry::Ray& ray, double max_distance) const {
+  if (nodes_.empty() || !ray.origin.allFinite() || !ray.direction.allFinite() ||
+      !(max_distance > 0.0)) {
+    return std::nullopt;
+  }
+  if (ray.direction.squaredNorm() < 1e-24) return std::nullopt;
+  float origin[3];
+  float inverse[3];
+  for (int axis = 0; axis < 3; ++axis) {
+    origin[axis] = static_cast<float>(ray.origin[axis]);
+    double d = ray.direction[axis];
+    if (std::abs(d) < 1e-20) d = d < 0.0 ? -1e-20 : 1e-20;
+    inverse[axis] = static_cast<float>(1.0 / d);
+  }
+  double best = max_distance;
+  std::uint32_t best_index = std::numeric_limits<std::uint32_t>::max();
+  const auto far_limit = static_cast<float>(max_distance);
+
+  // Entry distance of the ray into a node's box, or +inf when it misses within `best`.
+  const auto enter = [&](const Node& node, float limit) {
+    float t_near = 0.0f;
+    float t_far = limit;
+    for (int axis = 0; axis < 3; ++axis) {
+      const float t0 = (node.min[axis] - origin[axis]) * inverse[axis];
+      const float t1 = (node.max[axis] - origin[axis]) * inverse[axis];
+      t_near = std::max(t_near, std::min(t0, t1));
+      t_far = std::min(t_far, std::max(t0, t1));
+    }
+    return t_near <= t_far ? t_near : std::numeric_limits<float>::infinity();
+  };
+
+  std::uint32_t stack[kStackSize];
+  int top = 0;
+  std::uint32_t current = 0;
+  if (!std::isfinite(enter(nodes_[0], far_limit))) return std::nullopt;
+  while (true) {
+    const Node& node = nodes_[current];
+    if (node.count > 0) {
+      for (std::uint32_t i = node.index; i < node.index + node.count; ++i) {
+        const Tri& tri = triangles_[i];
+        const Vec3 p = ray.direction.cross(tri.edge2);
+        const double det = tri.edge1.dot(p);
+        if (std::abs(det) < 1e-14) continue;
+        const double inverse_det = 1.0 / det;
+        const Vec3 s = ray.origin - tri.a;
+        const double u = s.dot(p) * inverse_det;
+        if (u < 0.0 || u > 1.0) continue;
+        const Vec3 q = s.cross(tri.edge1);
+        const double v = ray.direction.dot(q) * inverse_det;
+        if (v < 0.0 || u + v > 1.0) continue;
+        const double t = tri.edge2.dot(q) * inverse_det;
+        if (t > 1e-9 && t <= best) {
+          best = t;
+          best_index = i;
+        }
+      }
+    } else {
+      const float limit = static_cast<float>(best) + 1e-3f;
+      const std::uint32_t left = node.index;
+      const std::uint32_t right = node.index + 1;
+      const float t_left = enter(nodes_[left], limit);
+      const float t_right = enter(nodes_[right], limit);
+      const bool hit_left = std::isfinite(t_left);
+      const bool hit_right = std::isfinite(t_right);
+      if (hit_left && hit_right) {
+        const bool left_first = t_left <= t_right;
+        current = left_first ? left : right;
+        if (top < kStackSize) stack[top++] = left_first ? right : left;
+        continue;
+      }
+      if (hit_left) {
+        current = left;
+        continue;
+      }
+      if (hit_right) {
+        current = right;
+        continue;
+      }
+    }
+    // Pop the next node still worth visiting.
+    bool found = false;
+    while (top > 0) {
+      const std::uint32_t candidate = stack[--top];
+      if (std::isfinite(enter(nodes_[candidate], static_cast<float>(best) + 1e-3f))) {
+        current = candidate;
+        found = true;
+        break;
+      }
+    }
+    if (!found) break;
+  }
+  if (best_index == std::numeric_limits<std::uint32_t>::max()) return std::nullopt;
+  return BvhHit{best, ids_[best_index]};
+}
+
+std::optional<double> Bvh::nearestDistance(const geometry::Vec3& point,
+                                           double max_distance) const {
+  if (nodes_.empty() || !point.allFinite() || !(max_distance > 0.0)) return std::nullopt;
+  double best_squared = max_distance * max_distance;
+  bool found_any = false;
+  const auto boxSquared = [&](const Node& node) {
+    double sum = 0.0;
+    for (int axis = 0; axis < 3; ++axis) {
+      const double lo = static_cast<double>(node.min[axis]);
+      const double hi = static_cast<double>(node.max[axis]);
+      const double d = point[axis] < lo ? lo - point[axis] : (point[axis] > hi ? point[axis] - hi : 0.0);
+      sum += d * d;
+    }
+    return sum;
+  };
+  std::uint32_t stack[kStackSize];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const std::uint32_t current = stack[--top];
+    const Node& node = nodes_[current];
+    if (boxSquared(node) >= best_squared) continue;
+    if (node.count > 0) {
+      for (std::uint32_t i = node.index; i < node.index + node.count; ++i) {
+        const Tri& tri = triangles_[i];
+        const double d2 =
+            squaredDistanceToTriangle(point, tri.a, tri.a + tri.edge1, tri.a + tri.edge2);
+        if (d2 < best_squared) {
+          best_squared = d2;
+          found_any = true;
+        }
+      }
+      continue;
+    }
+    const std::uint32_t left = node.index;
+    const std::uint32_t right = node.index + 1;
+    const double d_left = boxSquared(nodes_[left]);
+    const double d_right = boxSquared(nodes_[right]);
+    // Visit the nearer child first (pushed last).
+    
+    if (d_left <= d_right) {
+      stack[top++] = right;
+      stack[top++] = left;
+    } else {
+      stack[top++] = left;
+      stack[top++] = right;
+    }
+  }
+  if (!found_any) return std::nullopt;
+  return std::sqrt(best_squared);
+}
+
+}  // namespace bi::sim

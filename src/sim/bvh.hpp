@@ -1,0 +1,62 @@
+#pragma once
+// A bounding-volume hierarchy over a triangle mesh: nearest ray hit and nearest-point distance.
+// Built once (binned surface-area heuristic); queries never allocate and never throw.
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "geometry/mesh.hpp"
+#include "geometry/ray.hpp"
+
+namespace bi::sim {
+
+struct BvhHit {
+  double distance = 0.0;       // along the ray, metres
+  std::uint32_t triangle = 0;  // index into the mesh the BVH was built from
+};
+
+class Bvh {
+ public:
+  Bvh() = default;
+  // Over every triangle of the mesh, or only over `subset` (triangle indices). With
+  // max_edge > 0, triangles with longer edges are split (for the tree only: hits still name
+  // the mesh's triangle), which makes rays past large, long faces much cheaper.
+  explicit Bvh(const geometry::TriangleMesh& mesh, double max_edge = 0.0);
+  Bvh(const geometry::TriangleMesh& mesh, const std::vector<std::uint32_t>& subset,
+      double max_edge = 0.0);
+
+  // Nearest hit with distance in (0, max_distance]; a ray with a non-finite or zero direction
+  // has no hit.
+  std::optional<BvhHit> intersect(const geometry::Ray& ray, double max_distance) const;
+  // Distance from a point to the nearest triangle, when closer than max_distance.
+  std::optional<double> nearestDistance(const geometry::Vec3& point, double max_distance) const;
+
+  std::size_t triangleCount() const { return triangles_.size(); }  // after splitting
+  std::size_t nodeCount() const { return nodes_.size(); }
+  bool empty() const { return triangles_.empty(); }
+
+ private:
+  // 32 bytes: two per cache line. Leaves hold `count` triangles from `index`; inner nodes
+  // (count == 0) have their two children at `index` and `index + 1`.
+  struct Node {
+    float min[3];
+    std::uint32_t index;
+    float max[3];
+    std::uint32_t count;
+  };
+  // Precomputed for Möller–Trumbore.
+  struct Tri {
+    geometry::Vec3 a;
+    geometry::Vec3 edge1;
+    geometry::Vec3 edge2;
+  };
+
+  void build(const geometry::TriangleMesh& mesh, std::vector<std::uint32_t> ids, double max_edge);
+
+  std::vector<Node> nodes_;
+  std::vector<Tri> triangles_;       // in leaf order
+  std::vector<std::uint32_t> ids_;   // leaf order → mesh triangle index
+};
+
+}  // namespace bi::sim

@@ -1,0 +1,188 @@
+#include "sim/camera.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/input_error.hpp"
+
+namespace bi::sim {
+namespace {
+
+using geometry::Vec3;
+
+constexpr std::size_t kMaxCells = 20'000'000;
+// Cell centres sit this far in front of their face so the visibility ray does not start
+// inside the solid; a hit within kVisibilitySlack of the cell counts as the cell itself.
+constexpr double kCellLift = 0.02;
+constexpr double kVisibilitySlack = 0.05;
+
+}  // namespace
+
+CameraFrame cameraFrame(const CameraConfig& config, const geometry::Isometry3& body_pose) {
+  const double yaw = std::atan2(body_pose.linear()(1, 0), body_pose.linear()(0, 0));
+  const Vec3 heading(std::cos(yaw), std::sin(yaw), 0.0);
+  const Vec3 right(std::sin(yaw), -std::cos(yaw), 0.0);
+  CameraFrame frame;
+  frame.position = body_pose * config.mount_position_m;
+  frame.right = right;
+  switch (config.gimbal) {
+    case GimbalMode::Forward:
+      frame.forward = heading;
+      break;
+    case GimbalMode::Up:
+      frame.forward = Vec3::UnitZ();
+      break;
+    case GimbalMode::Down:
+      frame.forward = -Vec3::UnitZ();
+      break;
+  }
+  frame.down = frame.forward.cross(frame.right);
+  return frame;
+}
+
+CameraCoverage::CameraCoverage(const CameraConfig& config, const bridge::Surfaces& surfaces)
+    : config_(config) {
+  validate(config_);
+  tan_half_h_ = std::tan(0.5 * geometry::degToRad(config_.horizontal_fov_deg));
+  tan_half_v_ = tan_half_h_ * config_.height_px / config_.width_px;
+  ifov_ = 2.0 * tan_half_h_ / config_.width_px;
+  cos_incidence_ = std::cos(geometry::degToRad(config_.max_incidence_deg));
+  max_range_ = config_.max_gsd_mm * 1e-3 / ifov_;
+
+  const double cell = config_.cell_size_m;
+  std::size_t total = 0;
+  for (const auto& surface : surfaces.surfaces) {
+    Grid grid;
+    grid.id = surface.id;
+    const auto& ring = surface.polygon.vertices;
+    Vec3 normal = surface.outward_normal;
+    if (!normal.allFinite() || normal.norm() < 1e-9) normal = surface.polygon.normal();
+    if (ring.size() >= 3 && normal.norm() > 1e-9 && surface.polygon.area() > 0.0) {
+      grid.normal = normal.normalized();
+      Vec3 u = Vec3::Zero();
+      for (std::size_t i = 0; i + 1 < ring.size() && u.norm() < 1e-9; ++i) {
+        const Vec3 edge = ring[i + 1] - ring[i];
+        u = edge - edge.dot(grid.normal) * grid.normal;
+      }
+      if (u.allFinite() && u.norm() > 1e-9) {
+        grid.u = u.normalized();
+        grid.v = grid.normal.cross(grid.u);
+        geometry::Polygon2 flat;
+        double u_min = 1e300, u_max = -1e300, v_min = 1e300, v_max = -1e300;
+        for (const auto& p : ring) {
+          const Vec3 d = p - ring[0];
+          const geometry::Vec2 q(d.dot(grid.u), d.dot(grid.v));
+          flat.vertices.push_back(q);
+          u_min = std::min(u_min, q.x());
+          u_max = std::max(u_max, q.x());
+          v_min = std::min(v_min, q.y());
+          v_max = std::max(v_max, q.y());
+        }
+        const double nu = std::ceil((u_max - u_min) / cell);
+        const double nv = std::ceil((v_max - v_min) / cell);
+        if (!(nu * nv <= static_cast<double>(kMaxCells))) {
+          throw InputError({}, "camera.cell_size_m",
+                           "camera.cell_size_m = " + std::to_string(cell) + " gives surface " +
+                               surface.id + " more than 20 million coverage cells");
+        }
+        grid.nu = std::max(1, static_cast<int>(nu));
+        grid.nv = std::max(1, static_cast<int>(nv));
+        grid.origin = ring[0] + u_min * grid.u + v_min * grid.v;
+        grid.state.assign(static_cast<std::size_t>(grid.nu) * static_cast<std::size_t>(grid.nv), 0);
+        for (int j = 0; j < grid.nv; ++j) {
+          for (int i = 0; i < grid.nu; ++i) {
+            const geometry::Vec2 centre(u_min + (i + 0.5) * cell, v_min + (j + 0.5) * cell);
+            if (flat.contains(centre)) {
+              grid.state[static_cast<std::size_t>(j * grid.nu + i)] = 1;
+              ++grid.cells;
+            }
+          }
+        }
+      }
+    }
+    total += grid.cells;
+    if (total > kMaxCells) {
+      throw InputError({}, "camera.cell_size_m",
+                       "camera.cell_size_m = " + std::to_string(cell) +
+                           " gives more than 20 million coverage cells in all");
+    }
+    grids_.push_back(std::move(grid));
+  }
+}
+
+std::size_t CameraCoverage::capture(const World& world, const geometry::Isometry3& body_pose) {
+  const CameraFrame frame = cameraFrame(config_, body_pose);
+  if (!frame.position.allFinite()) return 0;
+  const double cell = config_.cell_size_m;
+  std::size_t newly = 0;
+  for (auto& grid : grids_) {
+    if (grid.covered == grid.cells) continue;
+    const Vec3 rel = frame.position - grid.origin;
+    const double height = rel.dot(grid.normal);  // in front of the face?
+    if (height <= 0.0 || height > max_range_) continue;
+    // Only cells within max_range_ of the camera can qualify: a disc on the plane.
+    const double radius = std::sqrt(max_range_ * max_range_ - height * height);
+    const double cu = rel.dot(grid.u);
+    const double cv = rel.dot(grid.v);
+    const int i0 = std::max(0, static_cast<int>(std::floor((cu - radius) / cell)));
+    const int i1 = std::min(grid.nu - 1, static_cast<int>(std::floor((cu + radius) / cell)));
+    const int j0 = std::max(0, static_cast<int>(std::floor((cv - radius) / cell)));
+    const int j1 = std::min(grid.nv - 1, static_cast<int>(std::floor((cv + radius) / cell)));
+    for (int j = j0; j <= j1; ++j) {
+      for (int i = i0; i <= i1; ++i) {
+        std::uint8_t& state = grid.state[static_cast<std::size_t>(j * grid.nu + i)];
+        if (state != 1) continue;
+        const Vec3 point = grid.origin + (i + 0.5) * cell * grid.u + (j + 0.5) * cell * grid.v +
+                           kCellLift * grid.normal;
+        const Vec3 view = point - frame.position;
+        const double z = view.dot(frame.forward);
+        if (z <= 0.0) continue;
+        if (std::abs(view.dot(frame.right)) > z * tan_half_h_) continue;
+        if (std::abs(view.dot(frame.down)) > z * tan_half_v_) continue;
+        const double distance = view.norm();
+        const double cos_incidence = -view.dot(grid.normal) / distance;
+        if (cos_incidence < cos_incidence_) continue;
+        // Ground sample distance at the cell: the centre pixel's angle at this distance,
+        // stretched by the incidence.
+        if (distance * ifov_ / cos_incidence > config_.max_gsd_mm * 1e-3) continue;
+        geometry::Ray ray{frame.position, view / distance};
+        ++ray_casts_;
+        const auto hit = world.castRay(ray, distance);
+        if (hit && hit->distance < distance - kVisibilitySlack) continue;  // occluded
+        state = 2;
+        ++grid.covered;
+        ++newly;
+      }
+    }
+  }
+  return newly;
+}
+
+std::vector<SurfaceCoverage> CameraCoverage::coverage() const {
+  std::vector<SurfaceCoverage> out;
+  out.reserve(grids_.size());
+  for (const auto& grid : grids_) {
+    SurfaceCoverage entry;
+    entry.id = grid.id;
+    entry.cells = grid.cells;
+    entry.covered = grid.covered;
+    entry.coverage_pct =
+        grid.cells > 0 ? 100.0 * static_cast<double>(grid.covered) / static_cast<double>(grid.cells) : 0.0;
+    out.push_back(entry);
+  }
+  return out;
+}
+
+std::size_t CameraCoverage::totalCells() const {
+  std::size_t sum = 0;
+  for (const auto& grid : grids_) sum += grid.cells;
+  return sum;
+}
+
+std::size_t CameraCoverage::totalCovered() const {
+  std::size_t sum = 0;
+  for (const auto& grid : grids_) sum += grid.covered;
+  return sum;
+}
+
+}  // namespace bi::sim

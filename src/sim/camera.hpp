@@ -1,0 +1,74 @@
+#pragma once
+// Camera coverage: every inspection surface carries a grid of cells; a cell becomes covered when
+// a frame images it inside the frustum, unoccluded (ray cast), within the incidence limit and
+// finer than the required ground sample distance.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "bridge/surfaces.hpp"
+#include "geometry/types.hpp"
+#include "sim/config.hpp"
+#include "sim/world.hpp"
+
+namespace bi::sim {
+
+struct SurfaceCoverage {
+  std::string id;
+  std::size_t cells = 0;
+  std::size_t covered = 0;
+  double coverage_pct = 0.0;  // 100 · covered / cells; 0 for a surface without cells
+};
+
+// The camera's optical frame in the world: the gimbal keeps it level (no roll or pitch), its
+// heading follows the body's yaw, and it looks forward, straight up or straight down.
+struct CameraFrame {
+  geometry::Vec3 position = geometry::Vec3::Zero();
+  geometry::Vec3 forward = geometry::Vec3::UnitX();  // optical axis
+  geometry::Vec3 right = -geometry::Vec3::UnitY();   // image x
+  geometry::Vec3 down = -geometry::Vec3::UnitZ();    // image y
+};
+CameraFrame cameraFrame(const CameraConfig& config, const geometry::Isometry3& body_pose);
+
+class CameraCoverage {
+ public:
+  // Validates the config; throws InputError when the grids would exceed 20 million cells.
+  CameraCoverage(const CameraConfig& config, const bridge::Surfaces& surfaces);
+
+  // One frame from the body pose; returns how many cells it newly covered.
+  std::size_t capture(const World& world, const geometry::Isometry3& body_pose);
+
+  std::vector<SurfaceCoverage> coverage() const;
+  std::size_t totalCells() const;
+  std::size_t totalCovered() const;
+  const CameraConfig& config() const { return config_; }
+  std::uint64_t rayCasts() const { return ray_casts_; }
+  // The farthest a cell can be and still meet max_gsd_mm (head-on, at the image centre).
+  double maxRange() const { return max_range_; }
+
+ private:
+  struct Grid {
+    std::string id;
+    geometry::Vec3 origin = geometry::Vec3::Zero();  // cell (0, 0) corner
+    geometry::Vec3 u = geometry::Vec3::UnitX();
+    geometry::Vec3 v = geometry::Vec3::UnitY();
+    geometry::Vec3 normal = geometry::Vec3::UnitZ();  // outward
+    int nu = 0;
+    int nv = 0;
+    std::vector<std::uint8_t> state;  // 0 outside the polygon, 1 not yet covered, 2 covered
+    std::size_t cells = 0;
+    std::size_t covered = 0;
+  };
+
+  CameraConfig config_;
+  std::vector<Grid> grids_;
+  double tan_half_h_ = 0.0;
+  double tan_half_v_ = 0.0;
+  double ifov_ = 0.0;  // rad per pixel at the image centre
+  double cos_incidence_ = 0.0;
+  double max_range_ = 0.0;
+  std::uint64_t ray_casts_ = 0;
+};
+
+}  // namespace bi::sim

@@ -1,0 +1,85 @@
+#include "sim/lidar.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace bi::sim {
+
+Lidar::Lidar(const LidarConfig& config, std::uint64_t seed) : config_(config), rng_(seed) {
+  validate(config_);
+  mount_ = geometry::poseFromYawPitchRoll(config_.mount_position_m,
+                                          geometry::degToRad(config_.mount_yaw_deg),
+                                          geometry::degToRad(config_.mount_pitch_deg),
+                                          geometry::degToRad(config_.mount_roll_deg));
+  samples_per_scan_ =
+      static_cast<int>(std::lround(config_.sample_rate_hz / config_.rotation_rate_hz));
+  scan_time_ = 1.0 / config_.rotation_rate_hz;
+  // A rotation holds a whole number of samples, so the effective sample rate is adjusted
+  // slightly rather than letting the angles drift from scan to scan.
+  time_increment_ = scan_time_ / samples_per_scan_;
+  angle_min_ = geometry::degToRad(config_.angle_min_deg);
+  angle_increment_ = 2.0 * geometry::kPi / samples_per_scan_;
+  directions_.reserve(static_cast<std::size_t>(samples_per_scan_));
+  for (int i = 0; i < samples_per_scan_; ++i) {
+    const double angle = angle_min_ + i * angle_increment_;
+    directions_.emplace_back(std::cos(angle), std::sin(angle), 0.0);
+  }
+  start(0.0);
+}
+
+void Lidar::resetMessage(msg::LaserScan& scan, double stamp) const {
+  scan.stamp_s = stamp;
+  scan.angle_min = angle_min_;
+  scan.angle_increment = angle_increment_;
+  scan.time_increment = time_increment_;
+  scan.scan_time = scan_time_;
+  scan.range_min = config_.range_min_m;
+  scan.range_max = config_.range_max_m;
+  scan.ranges.resize(static_cast<std::size_t>(samples_per_scan_));
+  scan.intensities.clear();
+}
+
+void Lidar::start(double t0) {
+  scan_origin_ = t0;
+  rotation_ = 0;
+  scan_start_ = t0;
+  next_sample_ = 0;
+  resetMessage(building_, t0);
+}
+
+void Lidar::finishScan() {
+  std::swap(building_, latest_);
+  ++scan_count_;
+  ++rotation_;
+  next_sample_ = 0;
+  // From the origin, not by accumulation, so long runs do not drift.
+  scan_start_ = scan_origin_ + static_cast<double>(rotation_) * scan_time_;
+  resetMessage(building_, scan_start_);
+}
+
+float Lidar::measure(const World& world, const geometry::Isometry3& body_pose, int index) {
+  // Both draws happen for every sample so the random stream does not depend on the geometry.
+  ++samples_taken_;
+  const double gaussian = noise_(rng_);
+  const double dropout_draw = uniform_(rng_);
+  const geometry::Isometry3 sensor = body_pose * mount_;
+  geometry::Ray ray;
+  ray.origin = sensor.translation();
+  ray.direction = sensor.linear() * directions_[static_cast<std::size_t>(index)];
+  if (dropout_draw < config_.dropout_probability) {
+    return std::numeric_limits<float>::quiet_NaN();
+  }
+  const auto hit = world.castRay(ray, config_.range_max_m);
+  if (!hit) return std::numeric_limits<float>::infinity();
+  if (hit->distance < config_.range_min_m) return -std::numeric_limits<float>::infinity();
+  double range = hit->distance + config_.noise_sigma_m * gaussian;
+  if (config_.resolution_m > 0.0) {
+    range = std::round(range / config_.resolution_m) * config_.resolution_m;
+  }
+  range = std::clamp(range, config_.range_min_m, config_.range_max_m);
+  return static_cast<float>(range);
+}
+
+}  // namespace bi::sim

@@ -1,0 +1,94 @@
+#pragma once
+// A spinning 2D LiDAR (Scanse Sweep-like) ray-cast against the world. Every sample is taken at
+// its own time, from the pose the vehicle has at that time, so a scan taken while flying is
+// skewed exactly as a real one is. Ranges are quantised, noisy (Gaussian, clamped to the limits
+// as Gazebo does) and occasionally dropped.
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "core/messages.hpp"
+#include "geometry/types.hpp"
+#include "sim/config.hpp"
+#include "sim/world.hpp"
+
+namespace bi::sim {
+
+class Lidar {
+ public:
+  // Validates the config (throws InputError). `seed` drives noise and dropouts.
+  Lidar(const LidarConfig& config, std::uint64_t seed);
+
+  const LidarConfig& config() const { return config_; }
+  const geometry::Isometry3& mount() const { return mount_; }  // sensor in body frame
+  int samplesPerScan() const { return samples_per_scan_; }
+  double scanTime() const { return scan_time_; }
+  double timeIncrement() const { return time_increment_; }
+
+  // The first rotation starts at t0; forgets any scan in progress.
+  void start(double t0);
+
+  // Takes every sample whose time is before t_end. `body_pose_at(t)` returns the body pose in
+  // the world at time t (an Isometry3). Returns how many rotations completed; the newest is
+  // latest(). Allocates only for the first two scans.
+  template <class PoseAt>
+  int advanceTo(const World& world, double t_end, const PoseAt& body_pose_at) {
+    int completed = 0;
+    while (true) {
+      const double t = scan_start_ + next_sample_ * time_increment_;
+      if (!(t < t_end)) break;
+      building_.ranges[static_cast<std::size_t>(next_sample_)] =
+          measure(world, body_pose_at(t), next_sample_);
+      if (++next_sample_ == samples_per_scan_) {
+        finishScan();
+        ++completed;
+      }
+    }
+    return completed;
+  }
+
+  // One whole rotation starting at t0, independent of any scan in progress.
+  template <class PoseAt>
+  msg::LaserScan scanOnce(const World& world, double t0, const PoseAt& body_pose_at) {
+    start(t0);
+    advanceTo(world, t0 + scan_time_ - 0.5 * time_increment_, body_pose_at);
+    return latest_;
+  }
+
+  const msg::LaserScan& latest() const { return latest_; }
+  std::uint64_t scanCount() const { return scan_count_; }
+  std::uint64_t samplesTaken() const { return samples_taken_; }
+
+  // One sample: the range along sample `index`'s direction from the sensor at this body pose,
+  // with noise, quantisation, limits and dropouts applied. NaN = dropout, +inf = nothing
+  // within range_max, -inf = closer than range_min.
+  float measure(const World& world, const geometry::Isometry3& body_pose, int index);
+
+ private:
+  void finishScan();
+  void resetMessage(msg::LaserScan& scan, double stamp) const;
+
+  LidarConfig config_;
+  geometry::Isometry3 mount_ = geometry::Isometry3::Identity();
+  int samples_per_scan_ = 0;
+  double scan_time_ = 0.0;
+  double time_increment_ = 0.0;
+  double angle_min_ = 0.0;
+  double angle_increment_ = 0.0;
+  std::vector<geometry::Vec3> directions_;  // per sample, sensor frame
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> noise_{0.0, 1.0};
+  std::uniform_real_distribution<double> uniform_{0.0, 1.0};
+
+  double scan_origin_ = 0.0;  // start of the first rotation
+  std::uint64_t rotation_ = 0;  // rotations since scan_origin_
+  double scan_start_ = 0.0;
+  int next_sample_ = 0;
+  std::uint64_t scan_count_ = 0;
+  std::uint64_t samples_taken_ = 0;
+  msg::LaserScan building_;
+  msg::LaserScan latest_;
+};
+
+}  // namespace bi::sim

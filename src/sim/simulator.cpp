@@ -1,0 +1,115 @@
+#include "sim/simulator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include <Eigen/Geometry>
+
+namespace bi::sim {
+namespace {
+
+// Independent random streams from one seed (splitmix64), so adding a draw in one model never
+// changes another's stream.
+std::uint64_t streamSeed(std::uint64_t seed, std::uint64_t stream) {
+  std::uint64_t z = seed + 0x9e3779b97f4a7c15ULL * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+constexpr double kClearanceSearch = 1000.0;  // m
+
+const SimulatorConfig& validated(const SimulatorConfig& config) {
+  validate(config);
+  return config;
+}
+
+}  // namespace
+
+Simulator::Simulator(std::shared_ptr<const World> world, const bridge::Surfaces& surfaces,
+                     const SimulatorConfig& config, const StartState& start)
+    : world_(std::move(world)),
+      config_(validated(config)),
+      dt_(1.0 / config_.sim.physics_rate_hz),
+      vehicle_(config_.vehicle, streamSeed(config_.sim.seed, 0)),
+      wind_(config_.wind, streamSeed(config_.sim.seed, 1)),
+      horizontal_(config_.horizontal, streamSeed(config_.sim.seed, 2)),
+      vertical_(config_.vertical, streamSeed(config_.sim.seed, 3)),
+      camera_(config_.camera, surfaces) {
+  if (!world_) throw std::invalid_argument("Simulator: no world");
+  if (!start.position.allFinite() || !std::isfinite(start.yaw)) {
+    throw InputError({}, "start", "start pose must be finite");
+  }
+  vehicle_.reset(start.position, start.yaw, 0.0);
+  horizontal_.start(0.0);
+  vertical_.start(0.0);
+  frame_.horizontal.ranges.reserve(static_cast<std::size_t>(horizontal_.samplesPerScan()));
+  frame_.vertical.ranges.reserve(static_cast<std::size_t>(vertical_.samplesPerScan()));
+  updateClearance();
+}
+
+void Simulator::updateClearance() {
+  const auto distance = world_->structureDistance(vehicle_.truth().position, kClearanceSearch);
+  current_clearance_ = distance ? *distance : std::numeric_limits<double>::infinity();
+  min_clearance_ = std::min(min_clearance_, current_clearance_);
+  if (current_clearance_ < config_.vehicle.radius_m) collided_ = true;
+}
+
+void Simulator::step() {
+  const double t0 = time();
+  const geometry::Isometry3 pose0 = vehicle_.pose();
+  const VehicleTruth& truth = vehicle_.truth();
+  const geometry::Vec3 wind = wind_.step(t0, dt_, truth.position, truth.velocity);
+  vehicle_.step(dt_, wind);
+  ++steps_;
+  // Time from the step count, so long runs do not accumulate rounding.
+  const double t1 = static_cast<double>(steps_) * dt_;
+  const geometry::Isometry3 pose1 = vehicle_.pose();
+
+  // The LiDARs sample at their own times within the step, from the pose interpolated between
+  // the step's ends (linear in position, spherical in rotation).
+  const Eigen::Quaterniond q0(pose0.linear());
+  const Eigen::Quaterniond q1(pose1.linear());
+  const geometry::Vec3 p0 = pose0.translation();
+  const geometry::Vec3 p1 = pose1.translation();
+  const auto pose_at = [&](double t) {
+    const double s = std::clamp((t - t0) / dt_, 0.0, 1.0);
+    geometry::Isometry3 pose = geometry::Isometry3::Identity();
+    pose.linear() = q0.slerp(s, q1).toRotationMatrix();
+    pose.translation() = p0 + s * (p1 - p0);
+    return pose;
+  };
+  horizontal_.advanceTo(*world_, t1, pose_at);
+  vertical_.advanceTo(*world_, t1, pose_at);
+
+  // Camera frames at their own rate, from the pose at the end of the step.
+  const double frame_period = 1.0 / config_.camera.frame_rate_hz;
+  if (static_cast<double>(frames_taken_) * frame_period < t1) {
+    ++frames_taken_;
+    camera_.capture(*world_, pose1);
+  }
+  updateClearance();
+}
+
+void Simulator::advanceTo(double t) {
+  if (!std::isfinite(t)) return;
+  // Whole steps; a half-step tolerance keeps t = k·dt from taking an extra step.
+  while (time() + 0.5 * dt_ < t) step();
+}
+
+const msg::SensorFrame& Simulator::sensorFrame() {
+  frame_.stamp_s = time();
+  frame_.horizontal_fresh = horizontal_.scanCount() > horizontal_seen_;
+  frame_.vertical_fresh = vertical_.scanCount() > vertical_seen_;
+  if (frame_.horizontal_fresh) frame_.horizontal = horizontal_.latest();
+  if (frame_.vertical_fresh) frame_.vertical = vertical_.latest();
+  horizontal_seen_ = horizontal_.scanCount();
+  vertical_seen_ = vertical_.scanCount();
+  frame_.imu = vehicle_.imu();
+  frame_.velocity = vehicle_.velocityEstimate();
+  return frame_;
+}
+
+}  // namespace bi::sim

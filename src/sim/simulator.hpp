@@ -1,0 +1,90 @@
+#pragma once
+// The whole simulated world, stepped at a fixed rate: the vehicle in the wind, the two LiDARs
+// sampling along the vehicle's motion, the IMU and velocity estimate, and the camera coverage.
+// The mission loop drives it with setCommand() and reads sensorFrame(); ground truth (truth(),
+// coverage(), minClearance()) is for logging and the report only.
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "bridge/surfaces.hpp"
+#include "core/messages.hpp"
+#include "sim/camera.hpp"
+#include "sim/config.hpp"
+#include "sim/lidar.hpp"
+#include "sim/vehicle.hpp"
+#include "sim/wind.hpp"
+#include "sim/world.hpp"
+
+namespace bi::sim {
+
+struct StartState {
+  geometry::Vec3 position = geometry::Vec3::Zero();  // world, m
+  double yaw = 0.0;                                  // rad
+};
+
+class Simulator {
+ public:
+  // Validates `config` (throws InputError). The world is shared: several simulators (e.g. runs
+  // with different seeds) can fly in one.
+  Simulator(std::shared_ptr<const World> world, const bridge::Surfaces& surfaces,
+            const SimulatorConfig& config, const StartState& start);
+
+  double time() const { return static_cast<double>(steps_) * dt_; }
+  double stepSize() const { return dt_; }
+
+  // One fixed physics step.
+  void step();
+  // Fixed steps until time() ≥ t (to within a step's rounding). Never steps backwards.
+  void advanceTo(double t);
+
+  void setCommand(const msg::VelocityCommand& command) { vehicle_.setCommand(command); }
+  void setWind(const WindConfig& wind) { wind_.setConfig(wind); }
+
+  // The latest scans, IMU and velocity estimate; the fresh flags say which scans arrived since
+  // the previous call. Valid until the next call; reuses its buffers (no allocation once warm).
+  const msg::SensorFrame& sensorFrame();
+
+  const VehicleTruth& truth() const { return vehicle_.truth(); }
+  geometry::Isometry3 pose() const { return vehicle_.pose(); }
+  std::vector<SurfaceCoverage> coverage() const { return camera_.coverage(); }
+  const CameraCoverage& camera() const { return camera_; }
+  // Closest distance from the vehicle's centre to any structure (terrain excluded) over all
+  // steps so far; +inf when nothing came within 1 km.
+  double minClearance() const { return min_clearance_; }
+  double currentClearance() const { return current_clearance_; }
+  bool collided() const { return collided_; }  // clearance fell below vehicle.radius_m
+
+  const World& world() const { return *world_; }
+  const Lidar& horizontalLidar() const { return horizontal_; }
+  const Lidar& verticalLidar() const { return vertical_; }
+  // Rays cast so far by the LiDARs and the camera (clearance queries not included).
+  std::uint64_t rayCasts() const {
+    return horizontal_.samplesTaken() + vertical_.samplesTaken() + camera_.rayCasts();
+  }
+
+ private:
+  void updateClearance();
+
+  std::shared_ptr<const World> world_;
+  SimulatorConfig config_;
+  double dt_ = 0.0;
+  std::uint64_t steps_ = 0;
+  Vehicle vehicle_;
+  Wind wind_;
+  Lidar horizontal_;
+  Lidar vertical_;
+  CameraCoverage camera_;
+  std::uint64_t frames_taken_ = 0;
+  std::uint64_t horizontal_seen_ = 0;
+  std::uint64_t vertical_seen_ = 0;
+  msg::SensorFrame frame_;
+  double min_clearance_ = std::numeric_limits<double>::infinity();
+  double current_clearance_ = std::numeric_limits<double>::infinity();
+  bool collided_ = false;
+};
+
+}  // namespace bi::sim

@@ -1,0 +1,82 @@
+#pragma once
+// A multirotor flown by PX4 in offboard velocity mode, as mavros' setpoint_velocity/cmd_vel
+// drives it: body-frame velocity and yaw-rate setpoints, PX4's velocity PID in acceleration
+// units with its anti-windup, the tilt limit, velocity limits, attitude and thrust lags, rotor
+// drag against the air, and the offboard timeout (old setpoints → hold). The velocity loop runs
+// on the autopilot's own, imperfect velocity estimate, as PX4 does without GPS.
+
+#include <cstdint>
+#include <random>
+
+#include "core/messages.hpp"
+#include "geometry/types.hpp"
+#include "sim/config.hpp"
+
+namespace bi::sim {
+
+constexpr double kGravity = 9.80665;  // m/s²
+
+// Ground truth: for logging and the report only, never for the autonomy.
+struct VehicleTruth {
+  double time_s = 0.0;
+  geometry::Vec3 position = geometry::Vec3::Zero();      // world, m
+  geometry::Vec3 velocity = geometry::Vec3::Zero();      // world, m/s
+  geometry::Vec3 acceleration = geometry::Vec3::Zero();  // world, m/s²
+  double roll = 0.0;  // rad, Z-Y-X Euler angles
+  double pitch = 0.0;
+  double yaw = 0.0;
+  double yaw_rate = 0.0;  // rad/s
+  geometry::Vec3 wind = geometry::Vec3::Zero();  // world, m/s, at the vehicle
+  bool holding = true;  // no fresh setpoint: PX4 holds its estimated position
+};
+
+class Vehicle {
+ public:
+  // Validates the config (throws InputError). `seed` drives the estimator and IMU noise.
+  Vehicle(const VehicleConfig& config, std::uint64_t seed);
+
+  // Hovering at rest at `position` with heading `yaw`, at time t.
+  void reset(const geometry::Vec3& position, double yaw, double t);
+
+  // A setpoint received now (at truth().time_s). Setpoints with non-finite fields are ignored,
+  // as PX4 ignores them.
+  void setCommand(const msg::VelocityCommand& command);
+
+  // Advances by dt (a fixed step of at most a few ms) in the given wind (world, m/s).
+  void step(double dt, const geometry::Vec3& wind);
+
+  const VehicleTruth& truth() const { return truth_; }
+  const VehicleConfig& config() const { return config_; }
+  geometry::Isometry3 pose() const;  // body in world, from truth
+
+  const msg::Imu& imu() const { return imu_; }
+  msg::VelocityEstimate velocityEstimate() const;
+  // The estimate in the world frame and the autopilot's dead-reckoned position.
+  const geometry::Vec3& estimatedVelocity() const { return velocity_estimate_; }
+  const geometry::Vec3& estimatedPosition() const { return position_estimate_; }
+
+ private:
+  geometry::Vec3 velocitySetpoint();  // world frame, limited; updates the hold state
+  void updateEstimates(double dt);
+
+  VehicleConfig config_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+  VehicleTruth truth_;
+
+  msg::VelocityCommand command_;
+  double command_received_s_ = -1e300;
+  bool has_command_ = false;
+  geometry::Vec3 hold_target_ = geometry::Vec3::Zero();  // in the estimate's frame
+
+  geometry::Vec3 velocity_integral_ = geometry::Vec3::Zero();  // m/s²
+  double specific_thrust_ = kGravity;                          // m/s², lagged
+  double yaw_rate_setpoint_ = 0.0;
+
+  geometry::Vec3 velocity_bias_ = geometry::Vec3::Zero();
+  geometry::Vec3 velocity_estimate_ = geometry::Vec3::Zero();
+  geometry::Vec3 position_estimate_ = geometry::Vec3::Zero();
+  msg::Imu imu_;
+};
+
+}  // namespace bi::sim

@@ -1,0 +1,49 @@
+#include "sim/world.hpp"
+
+#include <utility>
+#include <vector>
+
+namespace bi::sim {
+namespace {
+
+// Triangles longer than this are split inside the BVHs (bench/sim: ray casts on the full-size
+// bridge are several times faster than without).
+constexpr double kSplitEdge = 4.0;
+
+std::vector<std::uint32_t> nonTerrainTriangles(const bridge::Solids& solids) {
+  std::vector<std::uint32_t> ids;
+  ids.reserve(solids.mesh.triangles.size());
+  for (std::uint32_t i = 0; i < solids.mesh.triangles.size(); ++i) {
+    const std::uint32_t tag = i < solids.mesh.tags.size() ? solids.mesh.tags[i] : 0;
+    const bool terrain =
+        tag < solids.parts.size() && solids.parts[tag].kind == bridge::SolidKind::Terrain;
+    if (!terrain) ids.push_back(i);
+  }
+  return ids;
+}
+
+}  // namespace
+
+World::World(bridge::Solids solids)
+    : solids_(std::move(solids)),
+      all_(solids_.mesh, kSplitEdge),
+      structure_(solids_.mesh, nonTerrainTriangles(solids_), kSplitEdge) {}
+
+std::optional<WorldHit> World::castRay(const geometry::Ray& ray, double max_distance) const {
+  const auto hit = all_.intersect(ray, max_distance);
+  if (!hit) return std::nullopt;
+  const std::uint32_t tag =
+      hit->triangle < solids_.mesh.tags.size() ? solids_.mesh.tags[hit->triangle] : 0;
+  return WorldHit{hit->distance, hit->triangle, tag};
+}
+
+std::optional<double> World::structureDistance(const geometry::Vec3& point,
+                                               double max_distance) const {
+  return structure_.nearestDistance(point, max_distance);
+}
+
+bridge::SolidKind World::kindOf(std::uint32_t part) const {
+  return part < solids_.parts.size() ? solids_.parts[part].kind : bridge::SolidKind::Clutter;
+}
+
+}  // namespace bi::sim

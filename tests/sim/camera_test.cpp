@@ -1,0 +1,146 @@
+#include "sim/camera.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "test_world.hpp"
+
+namespace bi::sim {
+namespace {
+
+using geometry::Vec3;
+
+// The camera sits at the body origin + (0.15, 0, −0.1): put the body so the camera is at
+// (0.5, 0, 10), 4.5 m from a wall face at x = 5.
+const geometry::Isometry3 kFacingWall = geometry::poseFromYaw({0.35, 0, 10.1}, 0.0);
+
+double coverageOf(const CameraConfig& config, const bridge::Solids& solids,
+                  const bridge::Surfaces& surfaces, const geometry::Isometry3& pose) {
+  const World world(solids);
+  CameraCoverage camera(config, surfaces);
+  camera.capture(world, pose);
+  return camera.coverage().at(0).coverage_pct;
+}
+
+TEST(CameraCoverage, AWallInsideTheFrustumIsFullyCoveredInOneFrame) {
+  const auto solids = test::wallSolids(5.0, -2, 2, 8, 12);
+  const auto surfaces = test::wallFace(5.0, -2, 2, 8, 12);
+  CameraCoverage camera(CameraConfig{}, surfaces);
+  EXPECT_EQ(camera.totalCells(), 64u);  // 4 m × 4 m in 0.5 m cells
+  const World world(solids);
+  EXPECT_EQ(camera.capture(world, kFacingWall), 64u);
+  EXPECT_EQ(camera.capture(world, kFacingWall), 0u);  // already covered
+  EXPECT_DOUBLE_EQ(camera.coverage()[0].coverage_pct, 100.0);
+  EXPECT_EQ(camera.coverage()[0].id, "A");
+}
+
+TEST(CameraCoverage, TheHorizontalFieldOfViewBoundsALongWall) {
+  CameraConfig config;
+  config.max_gsd_mm = 100.0;  // no GSD limit here
+  config.max_incidence_deg = 60.0;
+  // Half-width of the view at 4.5 m: 4.5 · tan(42.9°) = 4.18 m → cell columns centred within
+  // ±4.18 m: 16 of the 60 across 30 m.
+  const double pct = coverageOf(config, test::wallSolids(5.0, -15, 15, 8, 12),
+                                test::wallFace(5.0, -15, 15, 8, 12), kFacingWall);
+  EXPECT_NEAR(pct, 100.0 * 16.0 / 60.0, 1e-9);
+}
+
+TEST(CameraCoverage, TheIncidenceLimitCutsACircleAroundTheFootPoint) {
+  CameraConfig config;
+  config.max_gsd_mm = 100.0;
+  config.max_incidence_deg = 30.0;
+  // Cells within 4.5 · tan 30° = 2.598 m of the foot point (y = 0, z = 10).
+  int expected = 0;
+  for (int i = 0; i < 60; ++i) {
+    for (int j = 0; j < 8; ++j) {
+      const double y = -15 + 0.25 + 0.5 * i;
+      const double z = 8 + 0.25 + 0.5 * j - 10.0;
+      if (y * y + z * z < 4.5 * 4.5 * std::pow(std::tan(geometry::degToRad(30.0)), 2)) ++expected;
+    }
+  }
+  const double pct = coverageOf(config, test::wallSolids(5.0, -15, 15, 8, 12),
+                                test::wallFace(5.0, -15, 15, 8, 12), kFacingWall);
+  EXPECT_NEAR(pct * 480.0 / 100.0, expected, 2.0);  // the cell lift shifts borderline cells
+}
+
+TEST(CameraCoverage, TheGsdRequirementLimitsTheRange) {
+  CameraConfig config;
+  // GSD = d · ifov / cos(incidence) with ifov = 2 tan(42.9°) / 3840; for a point at lateral
+  // offset r on the wall, d = √(4.5² + r²) and cos = 4.5 / d: GSD = d² ifov / 4.5.
+  const double ifov = 2.0 * std::tan(geometry::degToRad(85.8 / 2)) / 3840.0;
+  config.max_gsd_mm = 2.5;
+  const double r_max = std::sqrt(2.5e-3 * 4.5 / ifov - 4.5 * 4.5);
+  int expected = 0;
+  for (int i = 0; i < 60; ++i) {
+    for (int j = 0; j < 8; ++j) {
+      const double y = -15 + 0.25 + 0.5 * i;
+      const double z = 8 + 0.25 + 0.5 * j - 10.0;
+      if (y * y + z * z < r_max * r_max) ++expected;
+    }
+  }
+  const double pct = coverageOf(config, test::wallSolids(5.0, -15, 15, 8, 12),
+                                test::wallFace(5.0, -15, 15, 8, 12), kFacingWall);
+  EXPECT_GT(expected, 10);
+  EXPECT_NEAR(pct * 480.0 / 100.0, expected, 2.0);
+  // Too far for the requirement: nothing.
+  const geometry::Isometry3 far = geometry::poseFromYaw({-5.0, 0, 10.1}, 0.0);
+  EXPECT_EQ(coverageOf(config, test::wallSolids(5.0, -15, 15, 8, 12),
+                       test::wallFace(5.0, -15, 15, 8, 12), far),
+            0.0);
+}
+
+TEST(CameraCoverage, AnOccluderCastsAShadowOfUncoveredCells) {
+  auto solids = test::wallSolids(5.0, -2, 2, 8, 12);
+  // A post 1.5–2 m in front of the camera, ±0.2 m wide: its shadow on the wall spans
+  // |y| < 0.2 · 4.5 / 1.5 = 0.6 m, i.e. the two cell columns centred at ±0.25 m.
+  geometry::appendBox(solids.mesh, {2.0, -0.2, 0}, {2.5, 0.2, 20}, 0);
+  const double pct =
+      coverageOf(CameraConfig{}, solids, test::wallFace(5.0, -2, 2, 8, 12), kFacingWall);
+  EXPECT_NEAR(pct, 75.0, 1e-9);
+}
+
+TEST(CameraCoverage, NothingIsCoveredFacingAwayOrFromBehindTheSurface) {
+  const auto solids = test::wallSolids(5.0, -2, 2, 8, 12);
+  const auto surfaces = test::wallFace(5.0, -2, 2, 8, 12);
+  EXPECT_EQ(coverageOf(CameraConfig{}, solids, surfaces,
+                       geometry::poseFromYaw({0.35, 0, 10.1}, geometry::kPi)),
+            0.0);
+  EXPECT_EQ(coverageOf(CameraConfig{}, solids, surfaces,
+                       geometry::poseFromYaw({9.0, 0, 10.1}, geometry::kPi)),
+            0.0);
+}
+
+TEST(CameraCoverage, TheGimbalKeepsTheCameraLevelAndCanLookUp) {
+  // A soffit 4 m above the camera, facing down.
+  bridge::Solids solids;
+  solids.parts.push_back({bridge::SolidKind::Deck, "deck"});
+  geometry::appendBox(solids.mesh, {-2, -2, 14}, {2, 2, 15}, 0);
+  bridge::Surfaces surfaces;
+  bridge::Surface soffit;
+  soffit.id = "S";
+  soffit.kind = bridge::SurfaceKind::Bottom;
+  soffit.outward_normal = -Vec3::UnitZ();
+  soffit.polygon.vertices = {{-2, -2, 14}, {-2, 2, 14}, {2, 2, 14}, {2, -2, 14}};
+  surfaces.surfaces.push_back(soffit);
+  CameraConfig up;
+  up.gimbal = GimbalMode::Up;
+  // Pitched 20° nose-down: the stabilised camera still looks straight up.
+  const auto tilted = geometry::poseFromYawPitchRoll({-0.15, 0, 10.1}, 0.3, 0.35, 0.0);
+  const auto frame = cameraFrame(up, tilted);
+  EXPECT_NEAR(frame.forward.z(), 1.0, 1e-12);
+  EXPECT_NEAR(frame.right.z(), 0.0, 1e-12);
+  EXPECT_GT(coverageOf(up, solids, surfaces, tilted), 90.0);
+  EXPECT_EQ(coverageOf(CameraConfig{}, solids, surfaces, tilted), 0.0);  // looking forward
+}
+
+TEST(CameraCoverage, AbsurdCellCountsAreRefused) {
+  CameraConfig config;
+  config.cell_size_m = 0.05;
+  EXPECT_THROW(CameraCoverage(config, test::wallFace(5.0, -5000, 5000, 0, 1000)), InputError);
+  config.cell_size_m = 0.0;
+  EXPECT_THROW(CameraCoverage(config, test::wallFace(5.0, -2, 2, 8, 12)), InputError);
+}
+
+}  // namespace
+}  // namespace bi::sim

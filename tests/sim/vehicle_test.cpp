@@ -1,0 +1,201 @@
+#include "sim/vehicle.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "test_world.hpp"
+
+namespace bi::sim {
+namespace {
+
+using geometry::Vec3;
+using test::perfectEstimate;
+
+constexpr double kDt = 1.0 / 500.0;
+
+msg::VelocityCommand command(const Vec3& linear_body, double yaw_rate = 0.0) {
+  msg::VelocityCommand c;
+  c.linear_body = linear_body;
+  c.yaw_rate = yaw_rate;
+  return c;
+}
+
+// Flies `seconds`, re-sending the setpoint at 20 Hz like a mission loop, in calm air.
+template <class Each>
+void fly(Vehicle& vehicle, const msg::VelocityCommand& setpoint, double seconds, Each each,
+         const Vec3& wind = Vec3::Zero()) {
+  const int steps = static_cast<int>(std::lround(seconds / kDt));
+  for (int k = 0; k < steps; ++k) {
+    if (k % 25 == 0) vehicle.setCommand(setpoint);
+    vehicle.step(kDt, wind);
+    each(vehicle.truth());
+  }
+}
+
+// Time for the response to reach 63.2 % of a step from 0 to `target`.
+double riseTime(Vehicle& vehicle, const Vec3& body_step, int axis) {
+  const double start = vehicle.truth().time_s;
+  const double target = body_step[axis];
+  double reached = -1.0;
+  fly(vehicle, command(body_step), 6.0, [&](const VehicleTruth& t) {
+    if (reached < 0 && t.velocity[axis] >= (1.0 - std::exp(-1.0)) * target) {
+      reached = t.time_s - start;
+    }
+  });
+  return reached;
+}
+
+TEST(Vehicle, GivenDefaultGainsWhenStepInForwardVelocityThenTimeConstantIsAboutPx4s) {
+  Vehicle vehicle(perfectEstimate(VehicleConfig{}), 1);
+  vehicle.reset({0, 0, 20}, 0.0, 0.0);
+  const double tau = riseTime(vehicle, Vec3(1.0, 0, 0), 0);
+  // 1/P = 0.56 s for the ideal loop; D, the attitude lag and the rotor drag move it a little.
+  EXPECT_GT(tau, 0.45);
+  EXPECT_LT(tau, 0.75);
+  EXPECT_NEAR(vehicle.truth().velocity.x(), 1.0, 0.02);  // the integrator removes drag's error
+  EXPECT_NEAR(vehicle.truth().velocity.y(), 0.0, 1e-9);
+}
+
+TEST(Vehicle, GivenDefaultGainsWhenStepInVerticalVelocityThenTimeConstantIsAboutAQuarterSecond) {
+  Vehicle vehicle(perfectEstimate(VehicleConfig{}), 1);
+  vehicle.reset({0, 0, 20}, 0.0, 0.0);
+  const double tau = riseTime(vehicle, Vec3(0, 0, 1.0), 2);
+  EXPECT_GT(tau, 0.2);
+  EXPECT_LT(tau, 0.36);
+  EXPECT_NEAR(vehicle.truth().velocity.z(), 1.0, 0.02);
+}
+
+TEST(Vehicle, BodyFrameSetpointsFollowTheHeading) {
+  Vehicle vehicle(perfectEstimate(VehicleConfig{}), 1);
+  vehicle.reset({0, 0, 20}, geometry::kPi / 2, 0.0);  // facing +y
+  fly(vehicle, command(Vec3(1.0, 0.5, 0)), 8.0, [](const VehicleTruth&) {});
+  // Body forward = world +y, body left = world −x.
+  EXPECT_NEAR(vehicle.truth().velocity.y(), 1.0, 0.02);
+  EXPECT_NEAR(vehicle.truth().velocity.x(), -0.5, 0.02);
+  EXPECT_NEAR(vehicle.velocityEstimate().velocity_body.x(), 1.0, 0.02);
+  EXPECT_NEAR(vehicle.velocityEstimate().velocity_body.y(), 0.5, 0.02);
+}
+
+TEST(Vehicle, WhenALargeStepIsCommandedThenTiltAndAccelerationAreLimited) {
+  const VehicleConfig config = perfectEstimate(VehicleConfig{});
+  Vehicle vehicle(config, 1);
+  vehicle.reset({0, 0, 20}, 0.0, 0.0);
+  double max_tilt = 0.0;
+  double max_thrust_acceleration = 0.0;
+  fly(vehicle, command(Vec3(12.0, 0, 0)), 3.0, [&](const VehicleTruth& t) {
+    max_tilt = std::max(max_tilt, std::acos(std::cos(t.roll) * std::cos(t.pitch)));
+    // What the thrust produces horizontally: the acceleration plus the drag it overcomes.
+    const double v = t.velocity.x();
+    const double drag = config.rotor_drag_per_s * v + config.quadratic_drag_per_m * v * std::abs(v);
+    max_thrust_acceleration = std::max(max_thrust_acceleration, t.acceleration.x() + drag);
+  });
+  EXPECT_LE(max_tilt, geometry::degToRad(45.0) + 1e-6);
+  EXPECT_GT(max_tilt, geometry::degToRad(44.0));  // the limit is reached, not avoided
+  // At 45° with the vertical thrust holding altitude: g·tan 45° (a little more while the
+  // thrust leads the lagging attitude).
+  EXPECT_NEAR(max_thrust_acceleration, kGravity, 0.1 * kGravity);
+  EXPECT_NEAR(vehicle.truth().position.z(), 20.0, 0.5);  // altitude is held first
+}
+
+TEST(Vehicle, WhenSetpointsStopForMoreThanASecondThenItHolds) {
+  Vehicle vehicle(perfectEstimate(VehicleConfig{}), 1);
+  vehicle.reset({0, 0, 20}, 0.0, 0.0);
+  fly(vehicle, command(Vec3(2.0, 0, 0)), 15.0, [](const VehicleTruth&) {});
+  EXPECT_NEAR(vehicle.truth().velocity.x(), 2.0, 0.05);
+  EXPECT_FALSE(vehicle.truth().holding);
+  // No more setpoints: the last one (sent 25 steps before the end) holds for 1 s.
+  for (int k = 0; k < 400; ++k) vehicle.step(kDt, Vec3::Zero());
+  EXPECT_FALSE(vehicle.truth().holding);
+  EXPECT_NEAR(vehicle.truth().velocity.x(), 2.0, 0.05);
+  double x_at_hold = 0.0;
+  double t_at_hold = 0.0;
+  for (int k = 0; k < 200 && !vehicle.truth().holding; ++k) {
+    x_at_hold = vehicle.truth().position.x();
+    t_at_hold = vehicle.truth().time_s;
+    vehicle.step(kDt, Vec3::Zero());
+  }
+  EXPECT_TRUE(vehicle.truth().holding);
+  EXPECT_NEAR(t_at_hold - (15.0 - 25 * kDt), 1.0, 2 * kDt);  // 1 s after the last setpoint
+  double farthest = 0.0;
+  for (int k = 0; k < 15000; ++k) {
+    vehicle.step(kDt, Vec3::Zero());
+    farthest = std::max(farthest, vehicle.truth().position.x() - x_at_hold);
+  }
+  EXPECT_LT(farthest, 2.0);  // it braked within 2 m from 2 m/s
+  EXPECT_NEAR(vehicle.truth().velocity.norm(), 0.0, 0.02);
+  // It returns to where it started holding (its estimate is perfect here).
+  EXPECT_NEAR(vehicle.truth().position.x(), x_at_hold, 0.2);
+}
+
+TEST(Vehicle, GivenSteadyWindWhenHoveringThenItLeansIntoTheWindByTheDragAngle) {
+  VehicleConfig config = perfectEstimate(VehicleConfig{});
+  Vehicle vehicle(config, 1);
+  vehicle.reset({0, 0, 20}, 0.0, 0.0);
+  const Vec3 wind(6.0, 0, 0);  // air moving towards +x
+  fly(vehicle, command(Vec3::Zero()), 30.0, [](const VehicleTruth&) {}, wind);
+  EXPECT_NEAR(vehicle.truth().velocity.norm(), 0.0, 0.01);
+  const double drag = config.rotor_drag_per_s * 6.0 + config.quadratic_drag_per_m * 36.0;
+  const double expected_pitch = -std::atan(drag / kGravity);  // nose up: thrust towards −x
+  EXPECT_NEAR(vehicle.truth().pitch, expected_pitch, 0.01 * std::abs(expected_pitch) + 1e-3);
+  EXPECT_NEAR(vehicle.truth().roll, 0.0, 1e-6);
+}
+
+TEST(Vehicle, RotorDragActsAgainstTheAirNotTheGround) {
+  // Flying with the wind at the wind's speed there is no drag: no steady tilt.
+  Vehicle vehicle(perfectEstimate(VehicleConfig{}), 1);
+  vehicle.reset({0, 0, 20}, 0.0, 0.0);
+  fly(vehicle, command(Vec3(3.0, 0, 0)), 20.0, [](const VehicleTruth&) {}, Vec3(3.0, 0, 0));
+  EXPECT_NEAR(vehicle.truth().velocity.x(), 3.0, 0.02);
+  EXPECT_NEAR(vehicle.truth().pitch, 0.0, 1e-3);
+}
+
+TEST(Vehicle, YawRateSetpointsAreFollowedAndLimited) {
+  Vehicle vehicle(perfectEstimate(VehicleConfig{}), 1);
+  vehicle.reset({0, 0, 20}, 0.0, 0.0);
+  fly(vehicle, command(Vec3::Zero(), 0.3), 3.0, [](const VehicleTruth&) {});
+  EXPECT_NEAR(vehicle.truth().yaw_rate, 0.3, 0.001);
+  fly(vehicle, command(Vec3::Zero(), 10.0), 3.0, [](const VehicleTruth&) {});
+  EXPECT_NEAR(vehicle.truth().yaw_rate, geometry::degToRad(60.0), 0.001);
+}
+
+TEST(Vehicle, VelocityLimitsApply) {
+  Vehicle vehicle(perfectEstimate(VehicleConfig{}), 1);
+  vehicle.reset({0, 0, 20}, 0.0, 0.0);
+  fly(vehicle, command(Vec3(0, 0, -5.0)), 5.0, [](const VehicleTruth&) {});
+  EXPECT_NEAR(vehicle.truth().velocity.z(), -1.0, 0.02);  // MPC_Z_VEL_MAX_DN
+  // Far above the limit for long enough for the integrator to take up the drag.
+  fly(vehicle, command(Vec3(30.0, 0, 0)), 40.0, [](const VehicleTruth&) {});
+  EXPECT_NEAR(vehicle.truth().velocity.head<2>().norm(), 12.0, 0.15);
+}
+
+TEST(Vehicle, TheEstimateDriftsAndTheVehicleFollowsTheEstimateNotTheTruth) {
+  VehicleConfig config;
+  config.velocity_bias_sigma_mps = 0.2;
+  config.velocity_bias_time_constant_s = 30.0;
+  Vehicle vehicle(config, 11);
+  vehicle.reset({0, 0, 20}, 0.0, 0.0);
+  double worst_gap = 0.0;
+  fly(vehicle, command(Vec3::Zero()), 60.0, [&](const VehicleTruth&) {
+    worst_gap = std::max(worst_gap, (vehicle.estimatedPosition() - vehicle.truth().position).norm());
+  });
+  // Commanded to stand still, the estimate says it does while the truth has wandered.
+  EXPECT_GT((vehicle.truth().position - Vec3(0, 0, 20)).norm(), 0.5);
+  EXPECT_GT(worst_gap, 0.5);
+}
+
+TEST(Vehicle, NonFiniteSetpointsAreIgnoredAndPresetsDiffer) {
+  Vehicle vehicle(perfectEstimate(VehicleConfig{}), 1);
+  vehicle.reset({0, 0, 20}, 0.0, 0.0);
+  msg::VelocityCommand bad = command(Vec3(std::nan(""), 0, 0));
+  vehicle.setCommand(bad);
+  for (int k = 0; k < 500; ++k) vehicle.step(kDt, Vec3::Zero());
+  EXPECT_TRUE(vehicle.truth().holding);
+  EXPECT_TRUE(vehicle.truth().position.allFinite());
+  EXPECT_EQ(vehiclePreset("iris").mass_kg, 1.5);
+  EXPECT_EQ(vehiclePreset("s900").mass_kg, 3.5);
+  EXPECT_THROW(vehiclePreset("f450"), InputError);
+}
+
+}  // namespace
+}  // namespace bi::sim
