@@ -78,6 +78,9 @@ Surface girderFace(const Model& model, std::size_t span, Face face, const std::s
     ring.emplace_back(x, sign * model.webTopHalfWidth(), z);
   }
   orientOutward(surface.polygon, surface.outward_normal);
+  // On a grade the web plane tilts along x too; the polygon knows its exact normal.
+  const Vec3 exact = surface.polygon.normal();
+  if (exact.dot(surface.outward_normal) > 0.5) surface.outward_normal = exact;
 
   // The node is at standoff along the web's normal and at the sweep altitude.
   const Vec3& n = surface.outward_normal;
@@ -148,7 +151,18 @@ Surface horizontalFace(const Model& model, std::size_t span, Face face,
     const Vec3 on_axis(x, 0.0, bottom ? model.girderBottomZ(x) : model.deckTopZ(x));
     return Node{0, on_axis + surface.standoff_m * surface.outward_normal};
   };
-  surface.nodes = {node(extent.node_x0), node(extent.node_x1)};
+  double x0 = extent.node_x0;
+  double x1 = extent.node_x1;
+  if (bottom) {
+    // Under the girder the supports are in the way: the soffit sweep ends the standoff short of
+    // each support's face, not at its centre line (which is inside the support).
+    const Support& first = model.supports[span];
+    const Support& second = model.supports[span + 1];
+    x0 = first.x_m + 0.5 * first.width_m + surface.standoff_m;
+    x1 = second.x_m - 0.5 * second.width_m - surface.standoff_m;
+    if (x0 > x1) x0 = x1 = 0.5 * (x0 + x1);
+  }
+  surface.nodes = {node(x0), node(x1)};
   surface.routines = bottom ? std::array{Routine::BR, Routine::BL}
                             : std::array{Routine::TR, Routine::TL};
   return surface;

@@ -34,6 +34,7 @@ LoadedBridge parseBridge(const std::string& yaml_text, const std::string& path_f
   loaded.form = DescriptionForm::Model;
   loaded.name = model.name;
   loaded.surfaces = buildSurfaces(model);
+  checkNodesClear(model, loaded.surfaces, root);
   loaded.solids = buildSolids(model);
   loaded.launch = model.launch;
   loaded.model = std::move(model);

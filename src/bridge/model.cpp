@@ -112,9 +112,14 @@ geometry::Aabb Model::columnBox(std::size_t index) const {
   const Support& s = supports[index];
   const double x0 = s.x_m - 0.5 * s.width_m;
   const double x1 = s.x_m + 0.5 * s.width_m;
-  // Up into the girder so that no gap opens under a sloping or haunched soffit.
-  const double top = std::max({girderBottomZ(x0), girderBottomZ(s.x_m), girderBottomZ(x1)}) +
-                     0.5 * (girderDepth(s.x_m) - girder.deck_thickness_m);
+  // A column reaches up into the girder so that no gap opens under a sloping or haunched
+  // soffit. An abutment is a seat under the girder's end: it stops at the soffit, so it never
+  // stands in front of the girder's side face where the side sweeps fly.
+  const double lowest = std::min({girderBottomZ(x0), girderBottomZ(s.x_m), girderBottomZ(x1)});
+  const double highest = std::max({girderBottomZ(x0), girderBottomZ(s.x_m), girderBottomZ(x1)});
+  const double top = s.kind == SupportKind::Abutment
+                         ? lowest
+                         : highest + 0.5 * (girderDepth(s.x_m) - girder.deck_thickness_m);
   geometry::Aabb box;
   box.extend(geometry::Vec3(x0, -0.5 * s.depth_m, s.ground_z_m));
   box.extend(geometry::Vec3(x1, 0.5 * s.depth_m, top));

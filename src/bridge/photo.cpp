@@ -133,6 +133,15 @@ PhotoDescription readPhoto(const MapReader& root) {
       }
       outline.pixels.vertices.push_back(pixel);
     }
+    const auto& corners = outline.pixels.vertices;
+    for (std::size_t a = 0; a < corners.size(); ++a) {
+      for (std::size_t b = a + 1; b < corners.size(); ++b) {
+        if (corners[a] == corners[b]) {
+          entry.fail("polygon_px", "is not a simple polygon: corner " + std::to_string(b) +
+                                       " repeats corner " + std::to_string(a));
+        }
+      }
+    }
     if (const auto crossing = outline.pixels.firstSelfIntersection()) {
       entry.fail("polygon_px", "is not a simple polygon: edge " + std::to_string(crossing->first) +
                                    " crosses edge " + std::to_string(crossing->second) +

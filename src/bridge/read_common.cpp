@@ -18,7 +18,13 @@ Inspection readInspection(const yaml::MapReader& root, bool allow_horizontal) {
       const YAML::Node item = faces->node(i);
       const std::string text = item.IsScalar() ? item.Scalar() : std::string();
       const auto face = faceFromString(text);
-      if (!face) faces->fail(i, "must be one of left, right, bottom, top");
+      if (!face) {
+        std::string message = "must be one of left, right, bottom, top";
+        if (const auto guess = yaml::nearestKey(text, {"left", "right", "bottom", "top"})) {
+          message += "; did you mean '" + *guess + "'?";
+        }
+        faces->fail(i, message);
+      }
       if (!allow_horizontal && (*face == Face::Bottom || *face == Face::Top)) {
         faces->fail(i, "'" + text + "' cannot be inspected from a side-view photo: use left or right");
       }

@@ -215,14 +215,45 @@ void checkGeometry(const MapReader& root, const Model& model) {
   if (model.girder.mid_span_depth_m) min_depth = std::min(min_depth, *model.girder.mid_span_depth_m);
   if ((model.inspection.left || model.inspection.right) &&
       model.inspection.sweep_below_top_m >= min_depth) {
-    const auto inspect = root.map("inspect");
-    inspect.fail("sweep_below_top_m", "= " + metres(model.inspection.sweep_below_top_m) +
-                                          " puts the side sweep at or below the soffit where the "
-                                          "girder is shallowest (depth " + metres(min_depth) + ")");
+    const std::string problem = " puts the side sweep at or below the soffit where the girder "
+                                "is shallowest (depth " + metres(min_depth) + ")";
+    const auto inspect = root.optionalMap("inspect");
+    if (inspect && inspect->has("sweep_below_top_m")) {
+      inspect->fail("sweep_below_top_m", "= " + metres(model.inspection.sweep_below_top_m) + problem);
+    }
+    root.failHere("the default inspect.sweep_below_top_m (" +
+                  metres(model.inspection.sweep_below_top_m) + ")" + problem +
+                  "; set a smaller one");
   }
 }
 
 }  // namespace
+
+void checkNodesClear(const Model& model, const Surfaces& surfaces, const MapReader& root) {
+  const auto inspect = root.optionalMap("inspect");
+  const SourceLocation where = inspect ? inspect->location() : root.location();
+  for (const auto& surface : surfaces.surfaces) {
+    for (const auto& node : surface.nodes) {
+      const geometry::Vec3& p = node.position;
+      const std::string name = "surface " + surface.id + ": node " + std::to_string(node.id) +
+                               " at (" + formatNumber(p.x()) + ", " + formatNumber(p.y()) + ", " +
+                               formatNumber(p.z()) + ") m";
+      const double ground = model.groundZ(p.x());
+      if (p.z() < ground + 0.5) {
+        failAt(where, name + " is not at least 0.5 m above the ground (z " + metres(ground) +
+                          "): raise the bridge, lower the terrain or reduce the standoff");
+      }
+      for (std::size_t i = 0; i < model.supports.size(); ++i) {
+        if (model.columnBox(i).contains(p)) {
+          failAt(model.supports[i].where,
+                 name + " is inside supports[" + std::to_string(i) +
+                     "], where no drone can fly: the support is too wide or deep (or too close "
+                     "to another) for this standoff");
+        }
+      }
+    }
+  }
+}
 
 Model readModel(const MapReader& root) {
   root.allowKeys({"format", "name", "description", "supports", "spans_m", "girder", "profile",

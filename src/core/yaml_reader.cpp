@@ -256,7 +256,7 @@ std::string MapReader::fieldPath(std::string_view key) const {
 
 SourceLocation MapReader::locationOf(std::string_view key) const {
   const YAML::Node value = node(key);
-  if (value.IsDefined()) {
+  if (value.IsDefined() && !value.IsNull()) {
     const SourceLocation where = bi::yaml::locationOf(value, file_);
     if (where.line > 0) return where;
   }

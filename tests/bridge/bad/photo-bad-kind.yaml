@@ -1,0 +1,11 @@
+# expect: :11:12: surfaces[1].kind must be one of girder, column, got 'grider'; did you mean 'girder'?
+format: photo
+name: small-photo
+photo:
+  width_px: 1000
+  height_px: 500
+  origin_px: [100, 400]
+  m_per_px: 0.1
+surfaces:
+  - {kind: column, polygon_px: [[90, 400], [110, 400], [110, 250], [90, 250]]}
+  - {kind: grider, polygon_px: [[90, 250], [500, 250], [500, 200], [90, 200]]}

@@ -1,0 +1,13 @@
+# expect: :13:11: inspect.faces[0] 'bottom' cannot be inspected from a side-view photo: use left or right
+format: photo
+name: small-photo
+photo:
+  width_px: 1000
+  height_px: 500
+  origin_px: [100, 400]
+  m_per_px: 0.1
+surfaces:
+  - {kind: column, polygon_px: [[90, 400], [110, 400], [110, 250], [90, 250]]}
+  - {kind: girder, polygon_px: [[90, 250], [500, 250], [500, 200], [90, 200]]}
+inspect:
+  faces: [bottom]

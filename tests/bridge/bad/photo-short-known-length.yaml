@@ -1,0 +1,11 @@
+# expect: :8:42: photo.known_length.to_px is only 3 px from from_px: a known length needs points at least 10 px apart
+format: photo
+name: small-photo
+photo:
+  width_px: 1000
+  height_px: 500
+  origin_px: [100, 400]
+  known_length: {from_px: [0, 0], to_px: [3, 0], length_m: 10}
+surfaces:
+  - {kind: column, polygon_px: [[90, 400], [110, 400], [110, 250], [90, 250]]}
+  - {kind: girder, polygon_px: [[90, 250], [500, 250], [500, 200], [90, 200]]}

@@ -1,0 +1,12 @@
+# expect: :6:5: supports[1] at x 40 m: the soffit (z 12 m) is not at least 0.5 m above the ground (z 14 m)
+format: model
+name: small
+supports:
+  - {kind: column, x_m: 0, width_m: 2, depth_m: 5, ground_z_m: 0}
+  - {kind: column, x_m: 40, width_m: 2, depth_m: 5, ground_z_m: 14}
+  - {kind: column, x_m: 80, width_m: 2, depth_m: 5, ground_z_m: 0}
+girder:
+  depth_m: 3
+  bottom_width_m: 5
+profile:
+  start_z_m: 15

@@ -1,0 +1,13 @@
+# expect: :13:10: spans_m lists 3 spans but the 3 supports make 2
+format: model
+name: small
+supports:
+  - {kind: column, x_m: 0, width_m: 2, depth_m: 5, ground_z_m: 0}
+  - {kind: column, x_m: 40, width_m: 2, depth_m: 5, ground_z_m: 0}
+  - {kind: column, x_m: 80, width_m: 2, depth_m: 5, ground_z_m: 0}
+girder:
+  depth_m: 3
+  bottom_width_m: 5
+profile:
+  start_z_m: 15
+spans_m: [40, 40, 40]

@@ -1,0 +1,14 @@
+# expect: :14:22: inspect.sweep_below_top_m = 3.5 m puts the side sweep at or below the soffit where the girder is shallowest (depth 3 m)
+format: model
+name: small
+supports:
+  - {kind: column, x_m: 0, width_m: 2, depth_m: 5, ground_z_m: 0}
+  - {kind: column, x_m: 40, width_m: 2, depth_m: 5, ground_z_m: 0}
+  - {kind: column, x_m: 80, width_m: 2, depth_m: 5, ground_z_m: 0}
+girder:
+  depth_m: 3
+  bottom_width_m: 5
+profile:
+  start_z_m: 15
+inspect:
+  sweep_below_top_m: 3.5

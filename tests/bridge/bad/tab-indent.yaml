@@ -1,0 +1,3 @@
+# expect: :3:2: YAML syntax error: illegal block entry
+supports:
+	- {x_m: 0}

@@ -1,0 +1,12 @@
+# expect: :2:9: format must be one of model, photo, got 'modle'; did you mean 'model'?
+format: modle
+name: small
+supports:
+  - {kind: column, x_m: 0, width_m: 2, depth_m: 5, ground_z_m: 0}
+  - {kind: column, x_m: 40, width_m: 2, depth_m: 5, ground_z_m: 0}
+  - {kind: column, x_m: 80, width_m: 2, depth_m: 5, ground_z_m: 0}
+girder:
+  depth_m: 3
+  bottom_width_m: 5
+profile:
+  start_z_m: 15

@@ -1,0 +1,12 @@
+# expect: :8:1: unknown key 'grilder'; did you mean 'girder'?
+format: model
+name: small
+supports:
+  - {kind: column, x_m: 0, width_m: 2, depth_m: 5, ground_z_m: 0}
+  - {kind: column, x_m: 40, width_m: 2, depth_m: 5, ground_z_m: 0}
+  - {kind: column, x_m: 80, width_m: 2, depth_m: 5, ground_z_m: 0}
+grilder:
+  depth_m: 3
+  bottom_width_m: 5
+profile:
+  start_z_m: 15

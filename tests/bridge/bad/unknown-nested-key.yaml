@@ -1,0 +1,12 @@
+# expect: :9:3: unknown key 'depht_m' in girder; did you mean 'depth_m'?
+format: model
+name: small
+supports:
+  - {kind: column, x_m: 0, width_m: 2, depth_m: 5, ground_z_m: 0}
+  - {kind: column, x_m: 40, width_m: 2, depth_m: 5, ground_z_m: 0}
+  - {kind: column, x_m: 80, width_m: 2, depth_m: 5, ground_z_m: 0}
+girder:
+  depht_m: 3
+  bottom_width_m: 5
+profile:
+  start_z_m: 15
