@@ -1,3 +1,3 @@
 bi_add_module(control
-  SOURCES pid.cpp
-  DEPS core geometry)
+  SOURCES pid.cpp control_config.cpp routine_table.cpp surface_follower.cpp
+  DEPS core geometry perception)

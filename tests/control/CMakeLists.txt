@@ -1,1 +1,2 @@
-bi_add_test(control_tests SOURCES pid_test.cpp LIBS bi::control)
+bi_add_test(control_tests SOURCES pid_test.cpp routine_table_test.cpp surface_follower_test.cpp
+            LIBS bi::control)
