@@ -208,6 +208,8 @@ void parseWeights(Cursor& cursor, Parsed& p, const Token& at) {
       return "EDGE_WEIGHT_SECTION (" + format + ", row " + std::to_string(i + 1) + ", column " +
              std::to_string(j + 1) + ")";
     });
+    // Extension (not TSPLIB): "inf" marks a forbidden edge.
+    if (token.text == "inf" || token.text == "INF") return kForbidden;
     return toNumber(cursor, token, [] { return "EDGE_WEIGHT_SECTION"; });
   };
   auto put = [&](int i, int j, double v, bool mirror) {
@@ -487,7 +489,7 @@ std::vector<int> parseTour(const std::string& text, const std::string& file_name
     if (!token || token->text == "EOF") break;
     const long v = toInteger(cursor, *token, [] { return "TOUR_SECTION node id"; });
     if (v == -1) break;
-    if (v < 1 || (dimension && v > *dimension))
+    if (v < 1 || v > kMaxGtsplibNodes)
       cursor.fail(token->line, token->column, "node id " + token->text + " out of range");
     tour.push_back(static_cast<int>(v - 1));
   }

@@ -3,7 +3,8 @@
 // distributions. Distances follow TSPLIB 95 exactly: EUC_2D (nint), CEIL_2D, ATT
 // (pseudo-Euclidean, rounded up), GEO (PI = 3.141592, RRR = 6378.388), MAN_2D, MAX_2D; EXPLICIT
 // with FULL_MATRIX, UPPER_ROW, LOWER_ROW, UPPER_DIAG_ROW, LOWER_DIAG_ROW and their _COL forms.
-// Malformed input throws ParseError naming file, line, column and the problem.
+// Extension: an EDGE_WEIGHT_SECTION entry "inf" is a forbidden edge. Malformed input throws
+// ParseError naming file, line, column and the problem.
 
 #include <string>
 #include <vector>

@@ -94,8 +94,9 @@ SolveResult solveLns(const Instance& instance, const SolveOptions& options) {
   const double cap = options.time_limit_s > 0.0 ? options.time_limit_s
                                                 : defaultLnsTimeCap(instance.clusterCount());
   const int m = problem.m;
-  const int stale_limit = std::max(30, static_cast<int>(tuning.iterations_per_cluster * m));
-  const int max_removal = std::max(1, static_cast<int>(tuning.max_removal_fraction * m));
+  // Small instances get a floor on both: their neighbourhoods are tiny, iterations cheap.
+  const int stale_limit = std::max(300, static_cast<int>(tuning.iterations_per_cluster * m));
+  const int max_removal = std::max(std::min(m - 1, 6), static_cast<int>(tuning.max_removal_fraction * m));
 
   std::vector<int> best;
   double best_cost = 1e300;
@@ -128,11 +129,14 @@ SolveResult solveLns(const Instance& instance, const SolveOptions& options) {
     };
     consider(tour, current);
     const double eps = 1e-9 * std::max(1.0, std::fabs(current) / m);
-    const double t_start = 0.3 * std::max(current, 1e-12) / m;  // a fraction of an average edge
+    const double t_start = tuning.start_temperature * std::max(current, 1e-12) / m;  // a fraction of an average edge
     Roulette<kRemovals> removals;
     Roulette<kInsertions> insertions;
     int stale = 0;
-    for (std::int64_t it = 0; stale < stale_limit; ++it) {
+    // Annealing over a planned number of iterations, cooling by 1000x; then descent until the
+    // trial stalls.
+    const double planned = static_cast<double>(stale_limit);
+    for (std::int64_t it = 0; static_cast<double>(it) < planned || stale < stale_limit / 4; ++it) {
       if (elapsed() > cap) {
         out_of_time = true;
         reason = "time limit (" + std::to_string(cap) + " s)";
@@ -147,7 +151,8 @@ SolveResult solveLns(const Instance& instance, const SolveOptions& options) {
                            kNoiseLevels[static_cast<std::size_t>(ins / static_cast<int>(Insertion::kCount))], k);
       ++result.iterations;
       const double c = search.cost(candidate);
-      const double temperature = t_start * std::exp(-6.0 * static_cast<double>(stale) / stale_limit);
+      const double temperature =
+          t_start * std::exp(-6.9 * std::min(1.0, static_cast<double>(it) / planned));
       double score = 0.0;
       const bool accept = c < current - eps ||
                           search.uniform() < std::exp(-(c - current) / std::max(temperature, 1e-300));

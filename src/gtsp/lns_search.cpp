@@ -5,6 +5,16 @@
 #include <numeric>
 
 namespace bi::gtsp::detail {
+namespace {
+
+// Position q in a cycle of `len`, for -len <= q < 2 len (avoids integer division in hot loops).
+inline int wrap(int q, int len) {
+  if (q < 0) return q + len;
+  if (q >= len) return q - len;
+  return q;
+}
+
+}  // namespace
 
 LnsSearch::LnsSearch(const LnsProblem& problem, std::uint64_t seed)
     : p_(problem), rng_(seed), noise_state_(seed * 0x9e3779b97f4a7c15ULL + 0x632be59bd9b4e019ULL) {
@@ -22,6 +32,9 @@ LnsSearch::LnsSearch(const LnsProblem& problem, std::uint64_t seed)
   offset_.assign(m + 1, 0);
   rotated_.reserve(m);
   scratch_.reserve(m);
+  active_.assign(m, 0);
+  queue_.reserve(m);
+  inserted_.reserve(m);
 }
 
 double LnsSearch::cost(const std::vector<int>& tour) const {
@@ -64,8 +77,17 @@ std::vector<int> LnsSearch::initialTour() {
 void LnsSearch::destroyRepair(std::vector<int>& tour, Removal removal, Insertion insertion,
                               double noise, int k) {
   removeClusters(tour, removal, k);
+  inserted_.assign(removed_.begin(), removed_.end());
   insertClusters(tour, insertion, noise);
-  localSearch(tour);
+  indexPositions(tour);
+  const int len = static_cast<int>(tour.size());
+  for (int c : inserted_) {
+    const int q = pos_[static_cast<std::size_t>(c)];
+    activate(c);
+    activateNode(tour[static_cast<std::size_t>((q + 1) % len)]);
+    activateNode(tour[static_cast<std::size_t>((q + len - 1) % len)]);
+  }
+  settle(tour);
 }
 
 void LnsSearch::removeClusters(std::vector<int>& tour, Removal removal, int k) {
@@ -255,154 +277,176 @@ void LnsSearch::insertClusters(std::vector<int>& tour, Insertion insertion, doub
   }
 }
 
-bool LnsSearch::twoOptPass(std::vector<int>& tour) {
-  const int len = static_cast<int>(tour.size());
-  if (len < 5) return false;
-  indexPositions(tour);
-  bool improved = false;
-  auto at = [&](int i) { return tour[static_cast<std::size_t>(((i % len) + len) % len)]; };
-  auto reverse = [&](int from, int to) {  // cyclic positions, inclusive
-    int count = ((to - from) % len + len) % len + 1;
-    if (2 * count > len) {  // the complement is shorter and gives the same cycle
-      const int f = to + 1;
-      to = from - 1;
-      from = f;
-      count = len - count;
-    }
-    for (int t = 0; t < count / 2; ++t)
-      std::swap(tour[static_cast<std::size_t>(((from + t) % len + len) % len)],
-                tour[static_cast<std::size_t>(((to - t) % len + len) % len)]);
-    indexPositions(tour);
-  };
-  for (int i = 0; i < len; ++i) {
-    bool again = true;
-    while (again) {
-      again = false;
-      const int a = at(i);
-      const auto& near = p_.near[static_cast<std::size_t>(p_.cluster_of[static_cast<std::size_t>(a)])];
-      for (int nc : near) {
-        const int j = pos_[static_cast<std::size_t>(nc)];
-        const int c = at(j);
-        {  // successors: (a,b) (c,d) -> (a,c) (b,d)
-          const int b = at(i + 1), d = at(j + 1);
-          if (c != b && d != a) {
-            const double gain = p_.c(a, b) + p_.c(c, d) - p_.c(a, c) - p_.c(b, d);
-            if (gain > eps_) {
-              reverse(i + 1, j);
-              improved = again = true;
-              break;
-            }
-          }
-        }
-        {  // predecessors: (b,a) (d,c) -> (c,a)... i.e. (b,d) (a,c)
-          const int b = at(i - 1), d = at(j - 1);
-          if (c != b && d != a) {
-            const double gain = p_.c(b, a) + p_.c(d, c) - p_.c(a, c) - p_.c(b, d);
-            if (gain > eps_) {
-              reverse(i, j - 1);
-              improved = again = true;
-              break;
-            }
-          }
-        }
-      }
-    }
+void LnsSearch::activate(int cluster) {
+  char& flag = active_[static_cast<std::size_t>(cluster)];
+  if (!flag) {
+    flag = 1;
+    queue_.push_back(cluster);
   }
-  return improved;
 }
 
-bool LnsSearch::orOptPass(std::vector<int>& tour) {
+void LnsSearch::activateNode(int node) { activate(p_.cluster_of[static_cast<std::size_t>(node)]); }
+
+void LnsSearch::reverseSegment(std::vector<int>& tour, int from, int to) {
   const int len = static_cast<int>(tour.size());
-  if (len < 3) return false;
-  indexPositions(tour);
-  bool improved = false;
-  auto at = [&](int i) { return tour[static_cast<std::size_t>(((i % len) + len) % len)]; };
-  auto cl = [&](int node) { return p_.cluster_of[static_cast<std::size_t>(node)]; };
-  for (int p = 0; p < len; ++p) {
-    for (int s = 1; s <= 3 && s + 2 <= len; ++s) {
-      const int f = at(p), l = at(p + s - 1), a = at(p - 1), b = at(p + s);
-      const double gain = p_.c(a, f) + p_.c(l, b) - p_.c(a, b);
-      auto inSegment = [&](int node) {
-        const int q = pos_[static_cast<std::size_t>(cl(node))];
-        return ((q - p) % len + len) % len < s;
-      };
-      double best = gain - eps_;
-      int best_u = -1, best_node = -1;
-      bool best_rev = false;
-      if (s == 1) {
-        for (int y : p_.clusters[static_cast<std::size_t>(cl(f))]) {  // same place, other node
-          const double d = p_.c(a, y) + p_.c(y, b) - p_.c(a, b);
-          if (d < best) {
-            best = d;
-            best_u = a;
-            best_node = y;
-          }
+  int count = ((to - from) % len + len) % len + 1;
+  if (2 * count > len) {  // the complement is shorter and gives the same (symmetric) cycle
+    const int f = to + 1;
+    to = from - 1;
+    from = f;
+    count = len - count;
+  }
+  for (int t = 0; t < count / 2; ++t) {
+    const std::size_t x = static_cast<std::size_t>(((from + t) % len + len) % len);
+    const std::size_t y = static_cast<std::size_t>(((to - t) % len + len) % len);
+    std::swap(tour[x], tour[y]);
+    pos_[static_cast<std::size_t>(p_.cluster_of[static_cast<std::size_t>(tour[x])])] = static_cast<int>(x);
+    pos_[static_cast<std::size_t>(p_.cluster_of[static_cast<std::size_t>(tour[y])])] = static_cast<int>(y);
+  }
+}
+
+bool LnsSearch::tryTwoOpt(std::vector<int>& tour, int i) {
+  const int len = static_cast<int>(tour.size());
+  auto at = [&](int q) { return tour[static_cast<std::size_t>(wrap(q, len))]; };
+  const int a = at(i);
+  for (int nc : p_.near[static_cast<std::size_t>(p_.cluster_of[static_cast<std::size_t>(a)])]) {
+    const int j = pos_[static_cast<std::size_t>(nc)];
+    const int c = at(j);
+    {  // successors: (a,b) (c,d) -> (a,c) (b,d)
+      const int b = at(i + 1), d = at(j + 1);
+      if (c != b && d != a) {
+        const double gain = p_.c(a, b) + p_.c(c, d) - p_.c(a, c) - p_.c(b, d);
+        if (gain > eps_) {
+          reverseSegment(tour, i + 1, j);
+          activateNode(a), activateNode(b), activateNode(c), activateNode(d);
+          return true;
         }
       }
-      for (int end = 0; end < (s == 1 ? 1 : 2); ++end) {
-        const int anchor = end == 0 ? f : l;
-        for (int nc : p_.near[static_cast<std::size_t>(cl(anchor))]) {
-          const int q = pos_[static_cast<std::size_t>(nc)];
-          for (int side = 0; side < 2; ++side) {
-            const int u = side == 0 ? at(q) : at(q - 1);
-            const int w = side == 0 ? at(q + 1) : at(q);
-            if (inSegment(u) || inSegment(w)) continue;
-            const double base = p_.c(u, w);
-            if (s == 1) {
-              for (int y : p_.clusters[static_cast<std::size_t>(cl(f))]) {
-                const double d = p_.c(u, y) + p_.c(y, w) - base;
-                if (d < best) {
-                  best = d;
-                  best_u = u;
-                  best_node = y;
-                }
-              }
-            } else {
-              const double fwd = p_.c(u, f) + p_.c(l, w) - base;
-              if (fwd < best) {
-                best = fwd;
-                best_u = u;
-                best_rev = false;
-              }
-              if (p_.symmetric) {
-                const double rev = p_.c(u, l) + p_.c(f, w) - base;
-                if (rev < best) {
-                  best = rev;
-                  best_u = u;
-                  best_rev = true;
-                }
-              }
-            }
-          }
+    }
+    {  // predecessors: (b,a) (d,c) -> (b,d) (a,c)
+      const int b = at(i - 1), d = at(j - 1);
+      if (c != b && d != a) {
+        const double gain = p_.c(b, a) + p_.c(d, c) - p_.c(a, c) - p_.c(b, d);
+        if (gain > eps_) {
+          reverseSegment(tour, i, j - 1);
+          activateNode(a), activateNode(b), activateNode(c), activateNode(d);
+          return true;
         }
       }
-      if (best_u < 0) continue;
-      if (s == 1 && best_u == a) {
-        tour[static_cast<std::size_t>(((p % len) + len) % len)] = best_node;
-      } else {
-        // Rebuild the cycle starting after the segment, dropping it and re-inserting after u.
-        scratch_.clear();
-        for (int t = 0; t < len - s; ++t) {
-          const int v = at(p + s + t);
-          scratch_.push_back(v);
-          if (v == best_u) {
-            if (s == 1) {
-              scratch_.push_back(best_node);
-            } else if (best_rev) {
-              for (int r = s - 1; r >= 0; --r) scratch_.push_back(at(p + r));
-            } else {
-              for (int r = 0; r < s; ++r) scratch_.push_back(at(p + r));
-            }
-          }
-        }
-        tour.assign(scratch_.begin(), scratch_.end());
-      }
-      indexPositions(tour);
-      improved = true;
-      break;
     }
   }
-  return improved;
+  return false;
+}
+
+bool LnsSearch::tryOrOpt(std::vector<int>& tour, int p, int s) {
+  const int len = static_cast<int>(tour.size());
+  if (s + 2 > len) return false;
+  auto at = [&](int i) { return tour[static_cast<std::size_t>(wrap(i, len))]; };
+  auto cl = [&](int node) { return p_.cluster_of[static_cast<std::size_t>(node)]; };
+  const int f = at(p), l = at(p + s - 1), a = at(p - 1), b = at(p + s);
+  const double gain = p_.c(a, f) + p_.c(l, b) - p_.c(a, b);
+  auto inSegment = [&](int node) {
+    const int q = pos_[static_cast<std::size_t>(cl(node))];
+    return wrap(q - wrap(p, len), len) < s;
+  };
+  double best = gain - eps_;
+  int best_u = -1, best_node = -1;
+  bool best_rev = false;
+  if (s == 1) {
+    for (int y : p_.clusters[static_cast<std::size_t>(cl(f))]) {  // same place, other node
+      const double d = p_.c(a, y) + p_.c(y, b) - p_.c(a, b);
+      if (d < best) {
+        best = d;
+        best_u = a;
+        best_node = y;
+      }
+    }
+  }
+  for (int end = 0; end < (s == 1 ? 1 : 2); ++end) {
+    const int anchor = end == 0 ? f : l;
+    for (int nc : p_.near[static_cast<std::size_t>(cl(anchor))]) {
+      const int q = pos_[static_cast<std::size_t>(nc)];
+      for (int side = 0; side < 2; ++side) {
+        const int u = side == 0 ? at(q) : at(q - 1);
+        const int w = side == 0 ? at(q + 1) : at(q);
+        if (inSegment(u) || inSegment(w)) continue;
+        const double base = p_.c(u, w);
+        if (s == 1) {
+          for (int y : p_.clusters[static_cast<std::size_t>(cl(f))]) {
+            const double d = p_.c(u, y) + p_.c(y, w) - base;
+            if (d < best) {
+              best = d;
+              best_u = u;
+              best_node = y;
+            }
+          }
+        } else {
+          const double fwd = p_.c(u, f) + p_.c(l, w) - base;
+          if (fwd < best) {
+            best = fwd;
+            best_u = u;
+            best_rev = false;
+          }
+          if (p_.symmetric) {
+            const double rev = p_.c(u, l) + p_.c(f, w) - base;
+            if (rev < best) {
+              best = rev;
+              best_u = u;
+              best_rev = true;
+            }
+          }
+        }
+      }
+    }
+  }
+  if (best_u < 0) return false;
+  activateNode(a), activateNode(b), activateNode(f), activateNode(l);
+  if (s == 1 && best_u == a) {
+    tour[static_cast<std::size_t>(wrap(p, len))] = best_node;
+    return true;
+  }
+  const int u_next = at(pos_[static_cast<std::size_t>(cl(best_u))] + 1);
+  activateNode(best_u), activateNode(u_next);
+  // Rebuild the cycle starting after the segment, dropping it and re-inserting after u.
+  scratch_.clear();
+  for (int t = 0; t < len - s; ++t) {
+    const int v = at(p + s + t);
+    scratch_.push_back(v);
+    if (v == best_u) {
+      if (s == 1) {
+        scratch_.push_back(best_node);
+      } else if (best_rev) {
+        for (int r = s - 1; r >= 0; --r) scratch_.push_back(at(p + r));
+      } else {
+        for (int r = 0; r < s; ++r) scratch_.push_back(at(p + r));
+      }
+    }
+  }
+  tour.assign(scratch_.begin(), scratch_.end());
+  indexPositions(tour);
+  return true;
+}
+
+bool LnsSearch::improveFrom(std::vector<int>& tour, int cluster) {
+  const int len = static_cast<int>(tour.size());
+  const int i = pos_[static_cast<std::size_t>(cluster)];
+  if (p_.symmetric && len >= 5 && tryTwoOpt(tour, i)) return true;
+  for (int s = 1; s <= 3; ++s)
+    if (tryOrOpt(tour, i, s)) return true;
+  for (int s = 2; s <= 3; ++s)
+    if (tryOrOpt(tour, i - s + 1, s)) return true;
+  return false;
+}
+
+void LnsSearch::drainQueue(std::vector<int>& tour) {
+  indexPositions(tour);
+  while (!queue_.empty()) {
+    const int cluster = queue_.back();
+    queue_.pop_back();
+    active_[static_cast<std::size_t>(cluster)] = 0;
+    if (tour.size() < 3) continue;
+    if (improveFrom(tour, cluster)) activate(cluster);
+  }
 }
 
 bool LnsSearch::reselectNodes(std::vector<int>& tour) {
@@ -472,13 +516,15 @@ bool LnsSearch::reselectNodes(std::vector<int>& tour) {
 }
 
 void LnsSearch::localSearch(std::vector<int>& tour) {
+  for (std::size_t i = 0; i < tour.size(); ++i) activateNode(tour[i]);
+  settle(tour);
+}
+
+void LnsSearch::settle(std::vector<int>& tour) {
   for (int round = 0; round < 100; ++round) {
-    for (int pass = 0; pass < 1000; ++pass) {
-      const bool a = p_.symmetric && twoOptPass(tour);
-      const bool b = orOptPass(tour);
-      if (!a && !b) break;
-    }
+    drainQueue(tour);
     if (!reselectNodes(tour)) break;
+    for (std::size_t i = 0; i < tour.size(); ++i) activateNode(tour[i]);
   }
 }
 

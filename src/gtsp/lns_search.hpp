@@ -39,8 +39,15 @@ class LnsSearch {
   void insertClusters(std::vector<int>& tour, Insertion insertion, double noise);
   void bestInsertion(const std::vector<int>& tour, int cluster, double noise, double& delta,
                      int& node, int& after) const;
-  bool twoOptPass(std::vector<int>& tour);
-  bool orOptPass(std::vector<int>& tour);
+  // Don't-look bits: only clusters whose surroundings changed are examined again.
+  void activate(int cluster);
+  void activateNode(int node);
+  void drainQueue(std::vector<int>& tour);
+  void settle(std::vector<int>& tour);
+  bool improveFrom(std::vector<int>& tour, int cluster);
+  bool tryTwoOpt(std::vector<int>& tour, int i);
+  bool tryOrOpt(std::vector<int>& tour, int p, int s);
+  void reverseSegment(std::vector<int>& tour, int from, int to);
   void indexPositions(const std::vector<int>& tour);
   double noisy(double delta, double noise) const;
 
@@ -60,6 +67,9 @@ class LnsSearch {
   std::vector<int> offset_;
   std::vector<int> rotated_;
   std::vector<int> scratch_;
+  std::vector<char> active_;
+  std::vector<int> queue_;
+  std::vector<int> inserted_;
 };
 
 }  // namespace bi::gtsp::detail

@@ -34,9 +34,9 @@ enum class SolveStatus {
 struct ExactLimits {
   int max_clusters = 25;                         // beyond: refused (2^m states)
   std::size_t max_memory_bytes = std::size_t{1} << 30;  // DP table size
-  // solver=auto only: the exact solver is chosen when its estimated work is below this (about a
-  // second on the development machine), else the LNS runs.
-  double auto_max_work = 1.5e9;
+  // solver=auto only: the exact solver is chosen when its estimated work is below this (about 0.8 s on the
+  // development machine), else the LNS runs.
+  double auto_max_work = 4e8;
 };
 
 // Tuning of the LNS. Defaults are the benchmarked settings; a user should not need to touch them.
@@ -47,6 +47,9 @@ struct LnsOptions {
   double iterations_per_cluster = 40.0;  // non-improving LNS iterations that end a trial, per cluster
   int neighbours = 10;           // neighbour-list length for local moves
   double max_removal_fraction = 0.3;  // a destroy step removes 1 .. this share of the clusters
+  // Simulated-annealing start temperature as a fraction of the tour's average edge; it cools
+  // as a trial stalls.
+  double start_temperature = 0.1;
 };
 
 struct SolveOptions {

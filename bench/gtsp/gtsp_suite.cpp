@@ -1,0 +1,156 @@
+// Runs the solver with its default settings on every GTSPLIB instance of the shared data folder
+// for several seeds and prints the table recorded in docs/benchmarks.md (GTSP section).
+//
+//   gtsp_suite [--data DIR] [--seeds N] [--first-seed S] [--solver auto|exact|lns]
+//              [--time-limit S] [--only SUBSTRING] [--max-clusters M]
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "gtsp/gtsplib.hpp"
+#include "gtsp/solve.hpp"
+
+namespace {
+
+struct Row {
+  std::string name;
+  int clusters = 0;
+  int nodes = 0;
+  double optimum = 0.0;
+};
+
+std::vector<Row> readOptima(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<Row> rows;
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    Row row;
+    std::string clusters, nodes, optimum;
+    std::getline(fields, row.name, '\t');
+    std::getline(fields, clusters, '\t');
+    std::getline(fields, nodes, '\t');
+    std::getline(fields, optimum, '\t');
+    if (row.name.empty()) continue;
+    row.clusters = std::atoi(clusters.c_str());
+    row.nodes = std::atoi(nodes.c_str());
+    row.optimum = std::atof(optimum.c_str());
+    rows.push_back(row);
+  }
+  std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) {
+    return a.nodes < b.nodes || (a.nodes == b.nodes && a.name < b.name);
+  });
+  return rows;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string data = std::string(BI_SHARED_DATA_DIR) + "/gtsplib";
+  int seeds = 5;
+  int first_seed = 1;
+  int max_clusters = 1 << 30;
+  std::string only;
+  bi::gtsp::SolveOptions options;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (arg == "--data" && has_value) data = argv[++i];
+    else if (arg == "--seeds" && has_value) seeds = std::atoi(argv[++i]);
+    else if (arg == "--first-seed" && has_value) first_seed = std::atoi(argv[++i]);
+    else if (arg == "--only" && has_value) only = argv[++i];
+    else if (arg == "--max-clusters" && has_value) max_clusters = std::atoi(argv[++i]);
+    else if (arg == "--time-limit" && has_value) options.time_limit_s = std::atof(argv[++i]);
+    else if (arg == "--solver" && has_value) {
+      const auto solver = bi::gtsp::parseSolver(argv[++i]);
+      if (!solver) {
+        std::fprintf(stderr, "unknown solver %s\n", argv[i]);
+        return 2;
+      }
+      options.solver = *solver;
+    } else {
+      std::fprintf(stderr, "usage: gtsp_suite [--data DIR] [--seeds N] [--first-seed S] "
+                           "[--solver auto|exact|lns] [--time-limit S] [--only SUBSTR] "
+                           "[--max-clusters M]\n");
+      return 2;
+    }
+  }
+  const auto rows = readOptima(data + "/OPTIMA.tsv");
+  if (rows.empty()) {
+    std::fprintf(stderr, "no instances: %s/OPTIMA.tsv not found or empty\n", data.c_str());
+    return 2;
+  }
+  std::printf("| instance | m | n | optimum | mean cost | best cost | mean gap %% | worst gap %% | "
+              "mean time s | max time s | mean time to best s | hits | solver |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
+  double total_time = 0.0, gap_sum = 0.0, worst_gap = 0.0;
+  int runs = 0, hits_total = 0, instances = 0, all_hit = 0;
+  struct Bucket {
+    double time = 0.0, gap = 0.0;
+    int runs = 0;
+  };
+  std::map<int, Bucket> scaling;  // by cluster-count bucket
+  std::vector<double> per_seed_time(static_cast<std::size_t>(seeds), 0.0);
+  for (const Row& row : rows) {
+    if (!only.empty() && row.name.find(only) == std::string::npos) continue;
+    if (row.clusters > max_clusters) continue;
+    const auto instance = bi::gtsp::readGtsplib(data + "/" + row.name + ".gtsp");
+    double cost_sum = 0.0, best = 1e300, time_sum = 0.0, max_time = 0.0, ttb_sum = 0.0, gsum = 0.0,
+           gworst = 0.0;
+    int hits = 0;
+    std::string solver;
+    for (int s = 0; s < seeds; ++s) {
+      options.seed = static_cast<std::uint64_t>(first_seed + s);
+      const auto result = bi::gtsp::solve(instance, options);
+      const double gap = 100.0 * (result.cost - row.optimum) / row.optimum;
+      cost_sum += result.cost;
+      best = std::min(best, result.cost);
+      time_sum += result.time_s;
+      max_time = std::max(max_time, result.time_s);
+      ttb_sum += result.time_to_best_s;
+      gsum += gap;
+      gworst = std::max(gworst, gap);
+      if (result.cost <= row.optimum + 1e-9) ++hits;
+      solver = std::string(bi::gtsp::toString(result.solver));
+      per_seed_time[static_cast<std::size_t>(s)] += result.time_s;
+      const int bucket = row.clusters < 50 ? 0 : row.clusters < 100 ? 50 : row.clusters < 150 ? 100 : 150;
+      scaling[bucket].time += result.time_s;
+      scaling[bucket].gap += gap;
+      scaling[bucket].runs += 1;
+    }
+    std::printf("| %s | %d | %d | %.0f | %.1f | %.0f | %.4f | %.4f | %.3f | %.3f | %.3f | %d/%d | %s |\n",
+                row.name.c_str(), row.clusters, row.nodes, row.optimum, cost_sum / seeds, best,
+                gsum / seeds, gworst, time_sum / seeds, max_time, ttb_sum / seeds, hits, seeds,
+                solver.c_str());
+    std::fflush(stdout);
+    total_time += time_sum;
+    gap_sum += gsum;
+    worst_gap = std::max(worst_gap, gworst);
+    runs += seeds;
+    hits_total += hits;
+    ++instances;
+    if (hits == seeds) ++all_hit;
+  }
+  std::printf("\n%d instances x %d seeds: mean gap %.5f %%, worst run %.4f %%, optimum in %d/%d runs "
+              "(%.1f %%), %d/%d instances optimal on every seed, total time %.1f s (%.1f s per pass)\n",
+              instances, seeds, runs ? gap_sum / runs : 0.0, worst_gap, hits_total, runs,
+              runs ? 100.0 * hits_total / runs : 0.0, all_hit, instances, total_time,
+              seeds ? total_time / seeds : 0.0);
+  std::printf("per-seed pass times (s):");
+  for (double t : per_seed_time) std::printf(" %.1f", t);
+  std::printf("\n\n| clusters | runs | mean time s | mean gap %% |\n|---|---:|---:|---:|\n");
+  const char* labels[] = {"3-49", "50-99", "100-149", "150-217"};
+  for (const auto& [bucket, b] : scaling)
+    std::printf("| %s | %d | %.3f | %.4f |\n", labels[bucket / 50], b.runs, b.time / b.runs,
+                b.gap / b.runs);
+  return 0;
+}

@@ -1,0 +1,139 @@
+// The exact solver against brute force on thousands of seeded random instances: asymmetric,
+// symmetric, real costs, forbidden edges, cycles and open paths with fixed ends.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "brute_force.hpp"
+#include "gtsp/solve.hpp"
+#include "random_instances.hpp"
+
+namespace bi::gtsp {
+namespace {
+
+struct Shape {
+  TourShape shape;
+  bool fix_start;
+  bool fix_end;
+};
+
+constexpr Shape kShapes[] = {{TourShape::kCycle, false, false},
+                             {TourShape::kPath, false, false},
+                             {TourShape::kPath, true, false},
+                             {TourShape::kPath, false, true},
+                             {TourShape::kPath, true, true}};
+
+void expectMatchesBruteForce(const Instance& instance, const SolveOptions& options,
+                             const std::string& what) {
+  const double reference = test::bruteForce(instance, options);
+  const SolveResult result = solveExact(instance, options);
+  if (reference == kForbidden) {
+    EXPECT_EQ(result.status, SolveStatus::kInfeasible) << what;
+    EXPECT_TRUE(result.tour.empty()) << what;
+    return;
+  }
+  ASSERT_EQ(result.status, SolveStatus::kOptimal) << what << ": " << result.stop_reason;
+  EXPECT_NEAR(result.cost, reference, 1e-9 * (1.0 + std::fabs(reference))) << what;
+  EXPECT_EQ(checkTour(instance, result.tour, options), "") << what;
+  EXPECT_NEAR(tourCost(instance, result.tour, options.shape), result.cost, 1e-9 * (1.0 + std::fabs(reference)))
+      << what;
+}
+
+TEST(ExactSolver, AgreesWithBruteForceOnThousandsOfRandomInstances) {
+  int checked = 0;
+  for (std::uint64_t seed = 1; seed <= 800; ++seed) {
+    test::RandomSpec spec;
+    spec.clusters = 1 + static_cast<int>(seed % 6);
+    spec.max_cluster_size = spec.clusters >= 6 ? 2 : 3;
+    spec.symmetric = seed % 3 == 0;
+    spec.real_costs = seed % 4 == 1;
+    spec.forbidden_probability = seed % 5 == 2 ? 0.5 : (seed % 5 == 3 ? 0.15 : 0.0);
+    const Instance instance = test::randomInstance(spec, seed);
+    ASSERT_EQ(instance.validate(), "");
+    for (const Shape& shape : kShapes) {
+      SolveOptions options;
+      options.shape = shape.shape;
+      const int m = instance.clusterCount();
+      if (shape.fix_start) options.start_cluster = static_cast<int>(seed % static_cast<std::uint64_t>(m));
+      if (shape.fix_end) {
+        if (m < 2) continue;
+        options.end_cluster = static_cast<int>((seed + 1) % static_cast<std::uint64_t>(m));
+      }
+      expectMatchesBruteForce(instance, options, "seed " + std::to_string(seed) + " shape " +
+                                                     std::string(toString(shape.shape)));
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 3000);
+}
+
+TEST(ExactSolver, SymmetricFlagIsDetected) {
+  test::RandomSpec spec;
+  spec.symmetric = true;
+  EXPECT_TRUE(test::randomInstance(spec, 7).symmetric());
+  spec.symmetric = false;
+  spec.clusters = 5;
+  EXPECT_FALSE(test::randomInstance(spec, 7).symmetric());
+}
+
+TEST(ExactSolver, RefusesBeyondItsLimitsInsteadOfRunning) {
+  test::RandomSpec spec;
+  spec.clusters = 40;
+  spec.max_cluster_size = 2;
+  const Instance instance = test::randomInstance(spec, 3);
+  SolveOptions options;
+  options.solver = Solver::kExact;
+  const SolveResult result = solve(instance, options);
+  EXPECT_EQ(result.status, SolveStatus::kInvalidInput);
+  EXPECT_NE(result.stop_reason.find("too large for exact"), std::string::npos) << result.stop_reason;
+  EXPECT_LT(result.time_s, 0.1);
+
+  options.exact.max_clusters = 60;
+  const SolveResult memory = solve(instance, options);
+  EXPECT_EQ(memory.status, SolveStatus::kInvalidInput);
+  EXPECT_NE(memory.stop_reason.find("MiB"), std::string::npos) << memory.stop_reason;
+}
+
+TEST(ExactSolver, TimeLimitGivesTimeoutNotAHang) {
+  test::RandomSpec spec;
+  spec.clusters = 18;
+  spec.max_cluster_size = 4;
+  const Instance instance = test::randomInstance(spec, 11);
+  SolveOptions options;
+  options.solver = Solver::kExact;
+  options.time_limit_s = 0.01;
+  const SolveResult result = solve(instance, options);
+  EXPECT_EQ(result.status, SolveStatus::kTimeout) << result.stop_reason;
+  EXPECT_LT(result.time_s, 1.0);
+}
+
+TEST(ExactSolver, AutoPicksExactWhenItFitsAndLabelsItOptimal) {
+  test::RandomSpec spec;
+  spec.clusters = 9;
+  const Instance instance = test::randomInstance(spec, 5);
+  const SolveResult result = solve(instance, SolveOptions{});
+  EXPECT_EQ(result.status, SolveStatus::kOptimal);
+  EXPECT_EQ(result.solver, Solver::kExact);
+  EXPECT_EQ(result.stop_reason, "proven optimal");
+}
+
+TEST(ExactSolver, BadOptionsAreInvalidInput) {
+  test::RandomSpec spec;
+  const Instance instance = test::randomInstance(spec, 5);
+  SolveOptions options;
+  options.start_cluster = 0;  // a cycle has no start
+  EXPECT_EQ(solveExact(instance, options).status, SolveStatus::kInvalidInput);
+  options.shape = TourShape::kPath;
+  options.start_cluster = 9;
+  EXPECT_EQ(solveExact(instance, options).status, SolveStatus::kInvalidInput);
+  options.start_cluster = 1;
+  options.end_cluster = 1;
+  EXPECT_EQ(solveExact(instance, options).status, SolveStatus::kInvalidInput);
+  options.end_cluster.reset();
+  options.time_limit_s = std::nan("");
+  EXPECT_EQ(solve(instance, options).status, SolveStatus::kInvalidInput);
+}
+
+}  // namespace
+}  // namespace bi::gtsp

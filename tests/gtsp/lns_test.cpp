@@ -1,0 +1,116 @@
+// The exact solver referees the LNS: on every instance both can solve they must agree.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "gtsp/solve.hpp"
+#include "random_instances.hpp"
+
+namespace bi::gtsp {
+namespace {
+
+TEST(LnsSolver, FindsTheExactOptimumOnRandomSmallInstances) {
+  int compared = 0;
+  for (std::uint64_t seed = 1; seed <= 150; ++seed) {
+    test::RandomSpec spec;
+    spec.clusters = 2 + static_cast<int>(seed % 9);
+    spec.max_cluster_size = 4;
+    spec.symmetric = seed % 2 == 0;
+    spec.real_costs = seed % 3 == 0;
+    spec.forbidden_probability = seed % 5 == 0 ? 0.3 : 0.0;
+    const Instance instance = test::randomInstance(spec, seed);
+    SolveOptions options;
+    options.seed = seed;
+    if (seed % 4 == 1) {
+      options.shape = TourShape::kPath;
+      options.start_cluster = 0;
+    } else if (seed % 4 == 2) {
+      options.shape = TourShape::kPath;
+      options.end_cluster = spec.clusters - 1;
+    } else if (seed % 4 == 3) {
+      options.shape = TourShape::kPath;
+    }
+    const SolveResult exact = solveExact(instance, options);
+    const SolveResult lns = solveLns(instance, options);
+    const std::string what = "seed " + std::to_string(seed);
+    if (exact.status == SolveStatus::kInfeasible) {
+      EXPECT_NE(lns.status, SolveStatus::kFeasible) << what;
+      continue;
+    }
+    ASSERT_EQ(exact.status, SolveStatus::kOptimal) << what;
+    ASSERT_EQ(lns.status, SolveStatus::kFeasible) << what << ": " << lns.stop_reason;
+    EXPECT_NEAR(lns.cost, exact.cost, 1e-9 * (1.0 + std::fabs(exact.cost))) << what;
+    EXPECT_EQ(checkTour(instance, lns.tour, options), "") << what;
+    EXPECT_NEAR(tourCost(instance, lns.tour, options.shape), lns.cost, 1e-6) << what;
+    EXPECT_LE(lns.time_to_best_s, lns.time_s);
+    ++compared;
+  }
+  EXPECT_GE(compared, 100);
+}
+
+TEST(LnsSolver, SameSeedSameTour) {
+  test::RandomSpec spec;
+  spec.clusters = 30;
+  spec.max_cluster_size = 4;
+  spec.symmetric = true;
+  const Instance instance = test::randomInstance(spec, 42);
+  SolveOptions options;
+  options.solver = Solver::kLns;
+  options.seed = 9;
+  options.time_limit_s = 120.0;  // far away: the search ends by its restart rule
+  const SolveResult a = solve(instance, options);
+  const SolveResult b = solve(instance, options);
+  ASSERT_EQ(a.status, SolveStatus::kFeasible);
+  // Stopped by the restart rule, not by the clock, so the runs are identical.
+  ASSERT_EQ(a.stop_reason.find("time limit"), std::string::npos) << a.stop_reason;
+  EXPECT_EQ(a.tour, b.tour);
+  EXPECT_EQ(a.cost, b.cost);
+  EXPECT_EQ(a.iterations, b.iterations);
+}
+
+TEST(LnsSolver, RespectsTheTimeLimit) {
+  test::RandomSpec spec;
+  spec.clusters = 150;
+  spec.max_cluster_size = 5;
+  const Instance instance = test::randomInstance(spec, 1);
+  SolveOptions options;
+  options.solver = Solver::kLns;
+  options.time_limit_s = 0.2;
+  const SolveResult result = solve(instance, options);
+  EXPECT_EQ(result.status, SolveStatus::kFeasible);
+  EXPECT_LT(result.time_s, 1.5);  // the limit plus one iteration and set-up, generously
+  EXPECT_NE(result.stop_reason.find("time limit"), std::string::npos) << result.stop_reason;
+  EXPECT_EQ(checkTour(instance, result.tour, options), "");
+}
+
+TEST(LnsSolver, ReportsNoTourWhenEveryEdgeIsForbidden) {
+  const auto instance = Instance::fromClusters({{0, 1}, {2}, {3, 4}}, [](int, int) { return kForbidden; });
+  SolveOptions options;
+  options.solver = Solver::kLns;
+  const SolveResult lns = solve(instance, options);
+  EXPECT_EQ(lns.status, SolveStatus::kTimeout);
+  EXPECT_TRUE(lns.tour.empty());
+  options.solver = Solver::kAuto;
+  EXPECT_EQ(solve(instance, options).status, SolveStatus::kInfeasible);
+}
+
+TEST(LnsSolver, OpenPathHonoursFixedEnds) {
+  test::RandomSpec spec;
+  spec.clusters = 25;
+  spec.max_cluster_size = 3;
+  const Instance instance = test::randomInstance(spec, 77);
+  SolveOptions options;
+  options.solver = Solver::kLns;
+  options.shape = TourShape::kPath;
+  options.start_cluster = 3;
+  options.end_cluster = 17;
+  const SolveResult result = solve(instance, options);
+  ASSERT_EQ(result.status, SolveStatus::kFeasible);
+  EXPECT_EQ(checkTour(instance, result.tour, options), "");
+  EXPECT_EQ(instance.clusterOf(result.tour.front()), 3);
+  EXPECT_EQ(instance.clusterOf(result.tour.back()), 17);
+}
+
+}  // namespace
+}  // namespace bi::gtsp
