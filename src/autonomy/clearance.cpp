@@ -1,0 +1,63 @@
+#include "autonomy/clearance.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace bi::autonomy {
+
+ClearanceMonitor::ClearanceMonitor(const perception::PerceptionConfig& perception,
+                                   const ClearanceConfig& config)
+    : config_(config),
+      horizontal_(perception::ScanRole::kHorizontal, perception.horizontal_mount),
+      vertical_(perception::ScanRole::kVertical, perception.vertical_mount) {
+  roi_.min_range_m = config.airframe_m;
+  roi_.max_range_m = 1.0e6;  // every measured return counts: the structure is wherever it is
+}
+
+void ClearanceMonitor::accumulate(const perception::ScanPoints& points, bool vertical,
+                                  double margin_m, geometry::Vec3& sum) {
+  last_.returns += points.counts.returns;
+  for (const geometry::Vec2& p : points.plane) {
+    const double r = p.norm();
+    if (!std::isfinite(r) || r <= 0.0) continue;
+    if (std::isnan(last_.min_range_m) || r < last_.min_range_m) last_.min_range_m = r;
+    if (r < config_.min_clearance_m + margin_m) ++last_.near_returns;
+    if (r < config_.min_clearance_m) {
+      ++last_.close_returns;
+      const geometry::Vec3 body = vertical ? geometry::Vec3(p.x(), 0.0, p.y())
+                                           : geometry::Vec3(p.x(), p.y(), 0.0);
+      sum += body / r;
+    }
+  }
+}
+
+const Clearance& ClearanceMonitor::update(const msg::SensorFrame& frame, double margin_m) {
+  horizontal_.convert(frame.horizontal, roi_, horizontal_points_);
+  vertical_.convert(frame.vertical, roi_, vertical_points_);
+  last_ = Clearance{};
+  geometry::Vec3 sum = geometry::Vec3::Zero();
+  accumulate(horizontal_points_, false, margin_m, sum);
+  accumulate(vertical_points_, true, margin_m, sum);
+  if (last_.close_returns > 0) {
+    const geometry::Vec3 mean = sum / static_cast<double>(last_.close_returns);
+    last_.coherence = std::min(1.0, mean.norm());
+    if (mean.norm() > 1e-9) last_.away_body = -mean.normalized();
+  }
+  return last_;
+}
+
+int ClearanceMonitor::returnsAhead(const geometry::Vec3& direction, double range_m) const {
+  const geometry::Vec2 axis(direction.x(), direction.y());
+  if (axis.norm() < 1e-9) return 0;
+  const geometry::Vec2 unit = axis.normalized();
+  const double cos_limit = std::cos(config_.ahead_cone_rad);
+  int count = 0;
+  for (const geometry::Vec2& p : horizontal_points_.plane) {
+    const double r = p.norm();
+    if (r <= 0.0 || r >= range_m) continue;
+    if (p.dot(unit) >= cos_limit * r) ++count;
+  }
+  return count;
+}
+
+}  // namespace bi::autonomy

@@ -1,0 +1,54 @@
+#pragma once
+// Clearance and look-ahead from the raw scans, independent of the routine's region of interest:
+// the nearest returns of both scans in the body frame, the direction to back away in, returns
+// ahead along a body direction, and whether the structure is in view at all. Converts with
+// perception's ScanConverter, so it never allocates once warmed up.
+
+#include "core/messages.hpp"
+#include "geometry/types.hpp"
+#include "perception/config.hpp"
+#include "perception/scan_points.hpp"
+
+namespace bi::autonomy {
+
+struct ClearanceConfig {
+  double airframe_m = 0.3;      // returns nearer are the drone itself
+  double min_clearance_m = 2.5;
+  int min_close_returns = 3;
+  double ahead_cone_rad = geometry::degToRad(25.0);
+};
+
+struct Clearance {
+  double min_range_m = perception::kNaN;  // nearest return of either scan, body origin
+  int close_returns = 0;                  // returns nearer than min_clearance_m
+  int near_returns = 0;                   // nearer than min_clearance_m + margin
+  geometry::Vec3 away_body = geometry::Vec3::Zero();  // unit direction away from the close returns
+  double coherence = 0.0;                 // |mean unit vector| of the close returns, 0..1
+  int returns = 0;                        // measured returns of both scans (structure in view)
+};
+
+class ClearanceMonitor {
+ public:
+  ClearanceMonitor(const perception::PerceptionConfig& perception, const ClearanceConfig& config);
+
+  // `margin_m`: the hysteresis band counted in near_returns.
+  const Clearance& update(const msg::SensorFrame& frame, double margin_m);
+  // Returns of the last horizontal scan within the cone about body direction `direction`
+  // (unit, in the x–y plane) nearer than `range_m`.
+  int returnsAhead(const geometry::Vec3& direction, double range_m) const;
+  const Clearance& last() const { return last_; }
+
+ private:
+  void accumulate(const perception::ScanPoints& points, bool vertical, double margin_m,
+                  geometry::Vec3& sum);
+
+  ClearanceConfig config_;
+  perception::ScanConverter horizontal_;
+  perception::ScanConverter vertical_;
+  perception::ScanPoints horizontal_points_;
+  perception::ScanPoints vertical_points_;
+  perception::RegionOfInterest roi_;
+  Clearance last_;
+};
+
+}  // namespace bi::autonomy

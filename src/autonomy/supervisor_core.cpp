@@ -1,0 +1,632 @@
+#include "autonomy/supervisor_core.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/input_error.hpp"
+
+namespace bi::autonomy {
+namespace {
+
+using control::RoutineId;
+using control::RoutineSpec;
+using geometry::Vec3;
+
+static_assert(static_cast<int>(bridge::Routine::GR) == static_cast<int>(RoutineId::kGR) &&
+                  static_cast<int>(bridge::Routine::GL) == static_cast<int>(RoutineId::kGL) &&
+                  static_cast<int>(bridge::Routine::CU) == static_cast<int>(RoutineId::kCU) &&
+                  static_cast<int>(bridge::Routine::CD) == static_cast<int>(RoutineId::kCD) &&
+                  static_cast<int>(bridge::Routine::BR) == static_cast<int>(RoutineId::kBR) &&
+                  static_cast<int>(bridge::Routine::BL) == static_cast<int>(RoutineId::kBL) &&
+                  static_cast<int>(bridge::Routine::TR) == static_cast<int>(RoutineId::kTR) &&
+                  static_cast<int>(bridge::Routine::TL) == static_cast<int>(RoutineId::kTL),
+              "control::RoutineId mirrors bridge::Routine");
+
+std::string num(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.2f", value);
+  return buffer;
+}
+
+Vec3 nominalDirection(const RoutineSpec& spec) {
+  Vec3 d = Vec3::Zero();
+  d[control::axisIndex(spec.nominal_axis)] = spec.nominal_sign;
+  return d;
+}
+
+Vec3 yawRotate(const Vec3& v, double yaw) { return Eigen::AngleAxisd(yaw, Vec3::UnitZ()) * v; }
+
+bool isGirder(RoutineId id) { return id == RoutineId::kGR || id == RoutineId::kGL; }
+
+ClearanceConfig clearanceConfig(const SupervisorConfig& c) {
+  ClearanceConfig out;
+  out.min_clearance_m = c.min_clearance_m;
+  out.min_close_returns = c.min_close_returns;
+  return out;
+}
+
+void checkInputs(const planning::Plan& plan, const SupervisorConfig& config,
+                 const perception::PerceptionConfig& perception_config) {
+  if (auto problem = validate(config)) {
+    throw InputError({}, "supervisor", "supervisor configuration: " + *problem);
+  }
+  if (const std::string problem = perception::checkConfig(perception_config); !problem.empty()) {
+    throw InputError({}, "perception", "perception configuration: " + problem);
+  }
+  for (std::size_t i = 0; i < plan.legs.size(); ++i) {
+    const planning::Leg& leg = plan.legs[i];
+    const std::string where = "plan leg " + std::to_string(i) + ": ";
+    if (leg.kind != planning::LegKind::Hop && !leg.routine) {
+      throw InputError({}, "legs", where + "a " + std::string(planning::toString(leg.kind)) +
+                                       " leg needs a routine");
+    }
+    bool finite = leg.entry.position.allFinite() && leg.exit.position.allFinite() &&
+                  std::isfinite(leg.length_m);
+    for (const Vec3& w : leg.waypoints) finite = finite && w.allFinite();
+    if (!finite) throw InputError({}, "legs", where + "positions and length must be finite");
+  }
+}
+
+}  // namespace
+
+SupervisorCore::SupervisorCore(const planning::Plan& plan, const SupervisorConfig& config,
+                               const perception::PerceptionConfig& perception_config)
+    : plan_((checkInputs(plan, config, perception_config), plan)),
+      config_(config),
+      perception_(perception_config),
+      follower_(config.control),
+      clearance_(perception_config, clearanceConfig(config)),
+      yaw_estimate_(config.initial_yaw_rad) {
+  events_.reserve(64 + 16 * plan_.legs.size());
+  switches_.reserve(8 + 2 * plan_.legs.size());
+  hop_points_.reserve(8);
+  if (plan_.legs.empty()) state_ = State::kFinished;
+}
+
+std::optional<RoutineId> SupervisorCore::routineOf(int leg) const {
+  if (leg < 0 || leg >= static_cast<int>(plan_.legs.size())) return std::nullopt;
+  const planning::Leg& l = plan_.legs[static_cast<std::size_t>(leg)];
+  if (l.kind == planning::LegKind::Hop || !l.routine) return std::nullopt;
+  return static_cast<RoutineId>(static_cast<int>(*l.routine));
+}
+
+// The world yaw at which the drone faces a horizontal sweep's surface: the routine's nominal
+// body direction (±y) must map onto the sweep's direction in the world.
+std::optional<double> SupervisorCore::facingYaw(int leg) const {
+  const auto routine = routineOf(leg);
+  if (!routine) return std::nullopt;
+  const RoutineSpec& spec = control::routineSpec(*routine);
+  if (spec.nominal_axis != control::BodyAxis::kY) return std::nullopt;
+  const planning::Leg& l = plan_.legs[static_cast<std::size_t>(leg)];
+  const Vec3 d = l.exit.position - l.entry.position;
+  const double horizontal = std::hypot(d.x(), d.y());
+  if (horizontal < 0.5) return std::nullopt;
+  const double s = spec.nominal_sign;
+  return std::atan2(-s * d.x() / horizontal, s * d.y() / horizontal);
+}
+
+std::string SupervisorCore::label(int leg) const {
+  if (leg < 0 || leg >= static_cast<int>(plan_.legs.size())) return "end";
+  const planning::Leg& l = plan_.legs[static_cast<std::size_t>(leg)];
+  if (l.kind == planning::LegKind::Hop) return l.surface.empty() ? "hop" : "hop to " + l.surface;
+  return std::string(control::toString(*routineOf(leg))) + " " + l.surface;
+}
+
+perception::SurfaceKind SupervisorCore::expectedSurface() const {
+  const State s = (state_ == State::kStale || state_ == State::kBackAway) ? resume_ : state_;
+  if (s == State::kPassColumn && transition_routine_) {
+    return control::routineSpec(*transition_routine_).surface;
+  }
+  if (s == State::kDescend) return perception::SurfaceKind::kColumn;
+  if (const auto r = routineOf(leg_)) return control::routineSpec(*r).surface;
+  if (const auto r = routineOf(leg_ + 1)) return control::routineSpec(*r).surface;
+  return perception::SurfaceKind::kGirder;
+}
+
+void SupervisorCore::snapshot(CueSnapshot& out) const {
+  out.horizontal_points = cues_.horizontal_points;
+  out.vertical_points = cues_.vertical_points;
+  out.horizontal_longest_m = cues_.horizontal_longest_m;
+  out.girder_in_horizontal = cues_.girder_in_horizontal.detected;
+  out.column_below = cues_.column_below.detected;
+  out.column_below_m = cues_.column_below.value;
+  out.ground_below_m = cues_.ground_near.value;
+  out.surface_end_left = cues_.surface_end_left.detected;
+  out.surface_end_right = cues_.surface_end_right.detected;
+  out.surface_end_top = cues_.surface_end_top.detected;
+  out.surface_end_bottom = cues_.surface_end_bottom.detected;
+  out.min_range_m = clearance_.last().min_range_m;
+  out.fix_valid = fix_.valid;
+  out.standoff_m = fix_.valid ? fix_.standoff_m : perception::kNaN;
+}
+
+void SupervisorCore::enter(State next, std::string_view decision, const std::string& reason) {
+  state_ = next;
+  state_t_ = t_;
+  settle_count_ = 0;
+  valid_count_ = 0;
+  cue_count_ = 0;
+  pending_cue_ = nullptr;
+  SupervisorEvent event;
+  event.t_s = t_;
+  event.state = next;
+  event.leg = leg_;
+  event.decision = std::string(decision);
+  event.reason = reason;
+  snapshot(event.cues);
+  events_.push_back(std::move(event));
+}
+
+void SupervisorCore::abort(const std::string& reason) {
+  enter(State::kAborted, "abort", reason + "; holding position, mission aborted");
+}
+
+State SupervisorCore::resumeState() const {
+  switch (state_) {
+    case State::kPassColumn:
+    case State::kDescend:
+    case State::kHop: return state_;
+    case State::kStale:
+    case State::kBackAway: return resume_;
+    default: return State::kAcquire;
+  }
+}
+
+void SupervisorCore::startHop() {
+  const planning::Leg& l = plan_.legs[static_cast<std::size_t>(leg_)];
+  hop_points_.clear();
+  hop_points_.push_back(l.entry.position);
+  for (const Vec3& w : l.waypoints) hop_points_.push_back(w);
+  hop_points_.push_back(l.exit.position);
+  hop_segment_ = 0;
+  hop_travelled_m_ = 0.0;
+  hop_blind_ = false;
+  // Face the next surface on arrival: the first horizontal sweep before the next hop says how.
+  hop_yaw_.reset();
+  for (int i = leg_ + 1; i < static_cast<int>(plan_.legs.size()); ++i) {
+    if (!routineOf(i)) break;
+    if ((hop_yaw_ = facingYaw(i))) break;
+  }
+  const Vec3 d = l.exit.position - l.entry.position;
+  enter(State::kHop, "hop",
+        "leg " + std::to_string(leg_) + " is a hop of " + num(l.length_m) + " m (" +
+            std::to_string(l.waypoints.size()) + " corners, net " + num(d.x()) + ", " +
+            num(d.y()) + ", " + num(d.z()) + " m) flown by dead reckoning");
+}
+
+void SupervisorCore::startCurrentLeg(std::string_view why, bool new_leg) {
+  if (new_leg) {
+    progress_m_ = 0.0;
+    edge_waived_ = false;
+  }
+  if (leg_ >= static_cast<int>(plan_.legs.size())) {
+    enter(State::kFinished, "finish", "all " + std::to_string(plan_.legs.size()) + " legs flown");
+    return;
+  }
+  if (!routineOf(leg_)) {
+    startHop();
+    return;
+  }
+  follower_.select(*routineOf(leg_));
+  enter(State::kAcquire, "acquire",
+        std::string(why) + ": acquire " + label(leg_) + " (standoff " +
+            num(follower_.standoffTarget()) + " m, no nominal motion until settled)");
+}
+
+void SupervisorCore::finishLeg(std::string_view cue, const std::string& reason) {
+  const std::optional<RoutineId> current =
+      state_ == State::kPassColumn ? transition_routine_ : routineOf(leg_);
+  // Re-anchor the yaw estimate: a converged girder sweep faces its surface.
+  if (current && isGirder(*current) && fix_.valid && fix_.heading_valid &&
+      std::abs(fix_.heading_error_rad) < geometry::degToRad(3.0)) {
+    if (const auto facing = facingYaw(leg_)) {
+      yaw_estimate_ = geometry::wrapAngle(*facing - fix_.heading_error_rad);
+    }
+  }
+  RoutineSwitch sw;
+  sw.t_s = t_;
+  sw.from = label(leg_);
+  sw.to = label(leg_ + 1);
+  sw.cue = std::string(cue);
+  switches_.push_back(sw);
+  SupervisorEvent done;
+  done.t_s = t_;
+  done.state = state_;
+  done.leg = leg_;
+  done.decision = "leg_done";
+  done.reason = sw.from + " done on " + sw.cue + ": " + reason;
+  snapshot(done.cues);
+  events_.push_back(std::move(done));
+
+  ++leg_;
+  reset_cues_ = true;
+  const std::optional<RoutineId> next = routineOf(leg_);
+  if (current && next && isGirder(*current) && *next == RoutineId::kCD) {
+    transition_routine_ = current;
+    progress_m_ = 0.0;
+    pass_m_ = 0.0;
+    enter(State::kPassColumn, "pass_column",
+          "girder to column: on " + num(config_.column_pass_m) +
+              " m to the column's centre line, then descend for " + label(leg_));
+    return;
+  }
+  transition_routine_.reset();
+  startCurrentLeg(sw.from + " done", true);
+}
+
+Vec3 SupervisorCore::deadReckonedVelocity() const {
+  if (config_.dead_reckoning == DeadReckoning::kVelocityEstimate && frame_ &&
+      frame_->velocity.valid && frame_->velocity.velocity_body.allFinite()) {
+    return frame_->velocity.velocity_body;
+  }
+  return last_command_.linear_body;
+}
+
+const char* SupervisorCore::endCue(const RoutineSpec& spec, const perception::Cues& cues) const {
+  switch (spec.end_cue) {
+    case control::EndCue::kColumnBelowOrSurfaceEnd:
+      if (cues.column_below.detected) return "column_below";
+      if (spec.nominal_sign < 0.0 && cues.surface_end_right.detected) return "surface_end_right";
+      if (spec.nominal_sign > 0.0 && cues.surface_end_left.detected) return "surface_end_left";
+      return nullptr;
+    case control::EndCue::kGirderInHorizontal:
+      return cues.girder_in_horizontal.detected ? "girder_in_horizontal" : nullptr;
+    case control::EndCue::kGroundNear:
+      return std::isfinite(cues.ground_near.value) &&
+                     cues.ground_near.value < config_.column_foot_height_m
+                 ? "ground_near"
+                 : nullptr;
+    case control::EndCue::kObstacleAhead:
+      return clearance_.returnsAhead(nominalDirection(spec), config_.obstacle_ahead_m) >=
+                     config_.min_close_returns
+                 ? "obstacle_ahead"
+                 : nullptr;
+  }
+  return nullptr;
+}
+
+msg::VelocityCommand SupervisorCore::step(const msg::SensorFrame& frame) {
+  if (reset_cues_) {
+    perception_.resetCues();
+    reset_cues_ = false;
+  }
+  return stepWith(frame, perception_.step(frame, expectedSurface()));
+}
+
+msg::VelocityCommand SupervisorCore::stepWith(const msg::SensorFrame& frame,
+                                              const perception::PerceptionResult& perceived) {
+  msg::VelocityCommand hold;
+  hold.stamp_s = frame.stamp_s;
+  if (state_ == State::kFinished || state_ == State::kAborted) {
+    fillStatus(hold);
+    return hold;
+  }
+  if (!std::isfinite(frame.stamp_s)) {
+    fillStatus(hold);  // no time, no decision: hover
+    return hold;
+  }
+  const bool first = !started_;
+  const double dt = first ? 0.0 : frame.stamp_s - t_;
+  if (!first && dt <= 0.0) {
+    // A repeated or backward stamp is not news: the stream is stuck.
+    fillStatus(hold);
+    return hold;
+  }
+  t_ = frame.stamp_s;
+  frame_ = &frame;
+  const bool fresh = frame.horizontal_fresh || frame.vertical_fresh;
+  if (first) {
+    started_ = true;
+    last_fresh_t_ = t_;
+    state_t_ = t_;
+    if (state_ != State::kFinished) {
+      startCurrentLeg("plan of " + std::to_string(plan_.legs.size()) + " legs starts", true);
+    }
+  }
+  if (fresh) last_fresh_t_ = t_;
+  if (!first && std::isfinite(frame.imu.yaw_rate) && dt <= config_.max_dt_s) {
+    yaw_estimate_ = geometry::wrapAngle(yaw_estimate_ + frame.imu.yaw_rate * dt);
+  }
+
+  msg::VelocityCommand command = hold;
+  if (t_ - last_fresh_t_ > config_.scan_timeout_s || dt > config_.max_dt_s) {
+    if (state_ != State::kStale) {
+      resume_ = resumeState();
+      follower_.reset();
+      enter(State::kStale, "hold",
+            "no fresh scan for " + num(t_ - last_fresh_t_) + " s (timeout " +
+                num(config_.scan_timeout_s) + " s) or a " + num(dt) +
+                " s gap between frames: zero velocity");
+    }
+  } else if (!fresh) {
+    command = last_command_;  // the last setpoint stands until new data (within the timeout)
+    command.stamp_s = t_;
+  } else {
+    command = decide(frame, perceived, first ? 0.0 : dt);
+  }
+  frame_ = nullptr;
+  last_command_ = command;
+  fillStatus(command);
+  return command;
+}
+
+msg::VelocityCommand SupervisorCore::decide(const msg::SensorFrame& frame,
+                                            const perception::PerceptionResult& perceived,
+                                            double dt) {
+  msg::VelocityCommand hold;
+  hold.stamp_s = t_;
+  fix_ = perceived.fix;
+  cues_ = perceived.cues;
+  follow_out_ = control::FollowerOutput{};
+
+  if (state_ == State::kStale) {
+    const State back = resume_;
+    state_ = back;  // enter() below logs the resumption with the right state
+    if (back == State::kAcquire) {
+      startCurrentLeg("scans are back after " + num(t_ - state_t_) + " s", false);
+    } else {
+      enter(back, "resume", "scans are back after " + num(t_ - state_t_) + " s");
+    }
+  }
+
+  const Clearance& clear = clearance_.update(frame, config_.clearance_margin_m);
+  if (state_ == State::kBackAway) {
+    if (clear.near_returns < config_.min_close_returns) {
+      const State back = resume_;
+      if (back == State::kAcquire) {
+        startCurrentLeg("clear again (nearest " + num(clear.min_range_m) + " m)", false);
+      } else {
+        enter(back, "resume", "clear again (nearest " + num(clear.min_range_m) + " m)");
+      }
+    }
+  } else if (clear.close_returns >= config_.min_close_returns) {
+    resume_ = resumeState();
+    follower_.reset();
+    enter(State::kBackAway, "back_away",
+          std::to_string(clear.close_returns) + " returns nearer than " +
+              num(config_.min_clearance_m) + " m (nearest " + num(clear.min_range_m) +
+              " m): back away before anything else");
+  }
+  if (state_ == State::kBackAway) {
+    if (clear.coherence >= config_.back_away_coherence) {
+      hold.linear_body = clear.away_body * config_.back_away_speed_mps;
+    }  // returns all around (noise, a cage of clutter): moving anywhere is a guess, hover
+    return hold;
+  }
+
+  switch (state_) {
+    case State::kAcquire: return acquire(perceived, dt);
+    case State::kFollow: return follow(perceived, dt);
+    case State::kLost: return lost(perceived);
+    case State::kPassColumn: return passColumn(perceived, dt);
+    case State::kDescend: return descend(perceived);
+    case State::kHop: return hop(dt);
+    default: return hold;
+  }
+}
+
+msg::VelocityCommand SupervisorCore::acquire(const perception::PerceptionResult&, double dt) {
+  follower_.select(*routineOf(leg_));
+  follow_out_ = follower_.step(fix_, dt, false);
+  msg::VelocityCommand command = follow_out_.command;
+  command.stamp_s = t_;
+  const double waited = t_ - state_t_;
+  if (!follow_out_.fix_valid) {
+    settle_count_ = 0;
+    if (waited > config_.acquire_timeout_s) {
+      abort("no valid fix of " + label(leg_) + " within " + num(config_.acquire_timeout_s) +
+            " s (" + std::string(perception::toString(fix_.status)) + ")");
+    }
+    return command;
+  }
+  if (!follow_out_.edge_valid && !edge_waived_ && waited > 0.5 * config_.acquire_timeout_s) {
+    edge_waived_ = true;
+    SupervisorEvent e;
+    e.t_s = t_;
+    e.state = state_;
+    e.leg = leg_;
+    e.decision = "waive_edge";
+    e.reason = "edge feature of " + label(leg_) + " not seen for " + num(waited) +
+               " s: follow on standoff and heading only";
+    snapshot(e.cues);
+    events_.push_back(std::move(e));
+  }
+  const bool standoff_ok =
+      std::abs(follow_out_.standoff_error_m) < config_.acquire_standoff_tolerance_m;
+  const bool edge_ok = follow_out_.edge_valid
+                           ? std::abs(follow_out_.edge_error_m) < config_.acquire_edge_tolerance_m
+                           : edge_waived_;
+  settle_count_ = standoff_ok && edge_ok ? settle_count_ + 1 : 0;
+  if (settle_count_ >= config_.settle_steps) {
+    enter(State::kFollow, "follow",
+          label(leg_) + " acquired: standoff error " + num(follow_out_.standoff_error_m) +
+              " m, edge error " + num(follow_out_.edge_error_m) + " m for " +
+              std::to_string(config_.settle_steps) + " steps");
+  }
+  return command;
+}
+
+msg::VelocityCommand SupervisorCore::follow(const perception::PerceptionResult&, double dt) {
+  const RoutineSpec& spec = control::routineSpec(*routineOf(leg_));
+  const planning::Leg& l = plan_.legs[static_cast<std::size_t>(leg_)];
+  progress_m_ += std::max(0.0, deadReckonedVelocity().dot(nominalDirection(spec))) * dt;
+
+  const bool far_enough = progress_m_ >= config_.min_progress_fraction * l.length_m;
+  const char* cue = far_enough ? endCue(spec, cues_) : nullptr;
+  cue_count_ = cue ? cue_count_ + 1 : 0;
+  if (cue && cue_count_ >= config_.cue_confirm_steps) {
+    finishLeg(cue, "confirmed " + std::to_string(cue_count_) + " steps after " +
+                       num(progress_m_) + " of " + num(l.length_m) + " m (dead reckoned)");
+    return msg::VelocityCommand{t_, Vec3::Zero(), 0.0};
+  }
+  // No cue can end a B*/T* sweep where nothing stands ahead: the distance does.
+  const double overrun = spec.end_cue == control::EndCue::kObstacleAhead ? 1.0
+                                                                          : config_.overrun_fraction;
+  if (l.length_m > 0.0 && progress_m_ >= overrun * l.length_m) {
+    finishLeg("dead_reckoning", "no end cue by " + num(progress_m_) + " m of " +
+                                    num(l.length_m) + " m planned");
+    return msg::VelocityCommand{t_, Vec3::Zero(), 0.0};
+  }
+
+  follow_out_ = follower_.step(fix_, dt, true);
+  if (!follow_out_.fix_valid) {
+    lost_since_t_ = t_;
+    enter(State::kLost, "hold",
+          "reference lost (" + std::string(perception::toString(fix_.status)) +
+              "): hold, re-acquire within " + num(config_.lost_timeout_s) + " s");
+    return msg::VelocityCommand{t_, Vec3::Zero(), 0.0};
+  }
+  msg::VelocityCommand command = follow_out_.command;
+  command.stamp_s = t_;
+  return command;
+}
+
+msg::VelocityCommand SupervisorCore::lost(const perception::PerceptionResult&) {
+  const msg::VelocityCommand hold{t_, Vec3::Zero(), 0.0};
+  const RoutineSpec& spec = control::routineSpec(*routineOf(leg_));
+  const planning::Leg& l = plan_.legs[static_cast<std::size_t>(leg_)];
+  // The surface may have ended under us: its end cue still counts.
+  if (progress_m_ >= config_.min_progress_fraction * l.length_m) {
+    const char* cue = endCue(spec, cues_);
+    cue_count_ = cue ? cue_count_ + 1 : 0;
+    if (cue && cue_count_ >= config_.cue_confirm_steps) {
+      finishLeg(cue, "seen while the reference was lost, after " + num(progress_m_) + " m");
+      return hold;
+    }
+  }
+  const bool valid = fix_.valid && fix_.kind == spec.surface && std::isfinite(fix_.standoff_m);
+  valid_count_ = valid ? valid_count_ + 1 : 0;
+  if (valid_count_ >= config_.reacquire_steps) {
+    const double lost_s = t_ - lost_since_t_;
+    startCurrentLeg("reference back after " + num(lost_s) + " s", false);
+    return hold;
+  }
+  if (t_ - lost_since_t_ > config_.lost_timeout_s) {
+    abort("reference of " + label(leg_) + " lost for " + num(t_ - lost_since_t_) +
+          " s (timeout " + num(config_.lost_timeout_s) + " s)");
+  }
+  return hold;
+}
+
+msg::VelocityCommand SupervisorCore::passColumn(const perception::PerceptionResult&, double dt) {
+  follower_.select(*transition_routine_);
+  const RoutineSpec& spec = control::routineSpec(*transition_routine_);
+  pass_m_ += std::max(0.0, deadReckonedVelocity().dot(nominalDirection(spec))) * dt;
+  if (pass_m_ >= config_.column_pass_m) {
+    enter(State::kDescend, "descend",
+          "at the column's centre line (" + num(pass_m_) + " m past the cue): descend at " +
+              num(config_.descend_speed_mps) + " m/s until the column is fixed");
+    return msg::VelocityCommand{t_, Vec3::Zero(), 0.0};
+  }
+  follow_out_ = follower_.step(fix_, dt, true);
+  if (!follow_out_.fix_valid && t_ - state_t_ > config_.lost_timeout_s) {
+    abort("girder lost for " + num(t_ - state_t_) + " s while passing on to the column");
+  }
+  msg::VelocityCommand command = follow_out_.command;
+  command.stamp_s = t_;
+  return command;
+}
+
+msg::VelocityCommand SupervisorCore::descend(const perception::PerceptionResult&) {
+  msg::VelocityCommand command{t_, Vec3::Zero(), 0.0};
+  const bool column = fix_.valid && fix_.kind == perception::SurfaceKind::kColumn &&
+                      std::isfinite(fix_.standoff_m);
+  valid_count_ = column ? valid_count_ + 1 : 0;
+  if (valid_count_ >= config_.reacquire_steps) {
+    startCurrentLeg("column fixed in the horizontal scan at " + num(fix_.standoff_m) + " m", true);
+    return command;
+  }
+  if (t_ - state_t_ > config_.descend_timeout_s) {
+    abort("no column fix within " + num(config_.descend_timeout_s) + " s of descending");
+    return command;
+  }
+  if (std::isfinite(cues_.ground_near.value) &&
+      cues_.ground_near.value < config_.column_foot_height_m) {
+    abort("ground " + num(cues_.ground_near.value) + " m below and still no column fix");
+    return command;
+  }
+  command.linear_body.z() = -config_.descend_speed_mps;
+  // Hold the distance to the column face the vertical scan sees below the web.
+  if (cues_.column_below.detected && std::isfinite(cues_.column_below.value)) {
+    const control::PidGains& g = config_.control.standoff;
+    command.linear_body.x() = std::clamp(
+        g.kp * (cues_.column_below.value - follower_.standoffTarget()), -g.output_limit,
+        g.output_limit);
+  }
+  return command;
+}
+
+msg::VelocityCommand SupervisorCore::hop(double dt) {
+  msg::VelocityCommand command{t_, Vec3::Zero(), 0.0};
+  const Clearance& clear = clearance_.last();
+  if (clear.returns < config_.hop_min_returns) {
+    if (!hop_blind_) {
+      hop_blind_ = true;
+      hop_blind_since_t_ = t_;
+      SupervisorEvent e;
+      e.t_s = t_;
+      e.state = state_;
+      e.leg = leg_;
+      e.decision = "hold";
+      e.reason = "structure out of LiDAR view during the hop (" + std::to_string(clear.returns) +
+                 " returns): hold";
+      snapshot(e.cues);
+      events_.push_back(std::move(e));
+    } else if (t_ - hop_blind_since_t_ > config_.lost_timeout_s) {
+      abort("structure out of view for " + num(t_ - hop_blind_since_t_) + " s during the hop");
+    }
+    return command;
+  }
+  hop_blind_ = false;
+
+  // Progress along the current segment, in the world through the yaw estimate.
+  while (hop_segment_ + 1 < hop_points_.size()) {
+    const Vec3 d = hop_points_[hop_segment_ + 1] - hop_points_[hop_segment_];
+    const double length = d.norm();
+    if (length < 1e-6 || hop_travelled_m_ >= length) {
+      hop_travelled_m_ = std::max(0.0, hop_travelled_m_ - length);
+      ++hop_segment_;
+      continue;
+    }
+    const Vec3 u = d / length;
+    const Vec3 world_velocity = yawRotate(deadReckonedVelocity(), yaw_estimate_);
+    hop_travelled_m_ += std::max(0.0, world_velocity.dot(u)) * dt;
+    command.linear_body = yawRotate(u * config_.hop_speed_mps, -yaw_estimate_);
+    if (hop_yaw_) {
+      const double error = geometry::wrapAngle(*hop_yaw_ - yaw_estimate_);
+      const control::PidGains& g = config_.control.heading;
+      command.yaw_rate = std::clamp(g.kp * error, -config_.control.max_yaw_rate_rad_s,
+                                    config_.control.max_yaw_rate_rad_s);
+    }
+    return command;
+  }
+  finishLeg("dead_reckoning", "hop flown: " + std::to_string(hop_points_.size() - 1) +
+                                  " segments by dead reckoning");
+  return command;
+}
+
+void SupervisorCore::fillStatus(const msg::VelocityCommand& command) {
+  SupervisorStatus& s = status_;
+  s.t_s = t_;
+  s.state = state_;
+  s.leg = leg_;
+  s.routine.reset();
+  if (leg_ < static_cast<int>(plan_.legs.size())) s.routine = plan_.legs[static_cast<std::size_t>(leg_)].routine;
+  s.surface = expectedSurface();
+  s.fix_valid = fix_.valid;
+  s.standoff_m = fix_.valid ? fix_.standoff_m : perception::kNaN;
+  s.standoff_target_m = follower_.standoffTarget();
+  s.standoff_error_m = follow_out_.standoff_error_m;
+  s.edge_valid = follow_out_.edge_valid;
+  s.edge_error_m = follow_out_.edge_error_m;
+  s.heading_error_rad = follow_out_.heading_error_rad;
+  s.correction_body = follow_out_.correction_body;
+  s.yaw_correction = follow_out_.yaw_correction;
+  s.nominal_body = follow_out_.nominal_body;
+  s.progress_m = state_ == State::kHop ? hop_travelled_m_ : progress_m_;
+  s.min_range_m = clearance_.last().min_range_m;
+  s.command = command;
+}
+
+}  // namespace bi::autonomy

@@ -1,0 +1,105 @@
+#pragma once
+// The supervisor's state machine behind the Supervisor facade (supervisor.hpp has the contract).
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "autonomy/clearance.hpp"
+#include "autonomy/supervisor_config.hpp"
+#include "autonomy/supervisor_types.hpp"
+#include "control/surface_follower.hpp"
+#include "core/messages.hpp"
+#include "perception/perception.hpp"
+#include "planning/plan.hpp"
+
+namespace bi::autonomy {
+
+class SupervisorCore {
+ public:
+  SupervisorCore(const planning::Plan& plan, const SupervisorConfig& config,
+                 const perception::PerceptionConfig& perception_config);
+
+  msg::VelocityCommand step(const msg::SensorFrame& frame);
+  msg::VelocityCommand stepWith(const msg::SensorFrame& frame,
+                                const perception::PerceptionResult& perceived);
+  perception::SurfaceKind expectedSurface() const;
+
+  State state() const { return state_; }
+  int currentLeg() const { return leg_; }
+  const SupervisorStatus& status() const { return status_; }
+  const std::vector<SupervisorEvent>& events() const { return events_; }
+  const std::vector<RoutineSwitch>& switches() const { return switches_; }
+  const planning::Plan& plan() const { return plan_; }
+
+ private:
+  msg::VelocityCommand decide(const msg::SensorFrame& frame,
+                              const perception::PerceptionResult& perceived, double dt);
+  msg::VelocityCommand acquire(const perception::PerceptionResult& perceived, double dt);
+  msg::VelocityCommand follow(const perception::PerceptionResult& perceived, double dt);
+  msg::VelocityCommand lost(const perception::PerceptionResult& perceived);
+  msg::VelocityCommand passColumn(const perception::PerceptionResult& perceived, double dt);
+  msg::VelocityCommand descend(const perception::PerceptionResult& perceived);
+  msg::VelocityCommand hop(double dt);
+
+  void enter(State next, std::string_view decision, const std::string& reason);
+  void finishLeg(std::string_view cue, const std::string& reason);
+  // new_leg: reset the progress estimate (false when re-acquiring the same leg).
+  void startCurrentLeg(std::string_view why, bool new_leg);
+  void startHop();
+  State resumeState() const;
+  void abort(const std::string& reason);
+
+  std::optional<control::RoutineId> routineOf(int leg) const;
+  std::optional<double> facingYaw(int leg) const;
+  std::string label(int leg) const;
+  const char* endCue(const control::RoutineSpec& spec, const perception::Cues& cues) const;
+  // Velocity along `direction_body` the progress estimate integrates (estimate or own command).
+  geometry::Vec3 deadReckonedVelocity() const;
+  void snapshot(CueSnapshot& out) const;
+  void fillStatus(const msg::VelocityCommand& command);
+
+  planning::Plan plan_;
+  SupervisorConfig config_;
+  perception::Perception perception_;
+  control::SurfaceFollower follower_;
+  ClearanceMonitor clearance_;
+
+  State state_ = State::kAcquire;
+  State resume_ = State::kAcquire;
+  int leg_ = 0;
+  bool started_ = false;
+  bool reset_cues_ = false;
+  double t_ = 0.0;
+  double last_fresh_t_ = 0.0;
+  double state_t_ = 0.0;      // when the current state was entered
+  double lost_since_t_ = 0.0;
+  double yaw_estimate_ = 0.0;
+  double progress_m_ = 0.0;
+  double pass_m_ = 0.0;
+  int settle_count_ = 0;
+  int valid_count_ = 0;
+  int cue_count_ = 0;
+  const char* pending_cue_ = nullptr;
+  bool edge_waived_ = false;
+  std::optional<control::RoutineId> transition_routine_;
+
+  std::vector<geometry::Vec3> hop_points_;
+  std::size_t hop_segment_ = 0;
+  double hop_travelled_m_ = 0.0;
+  std::optional<double> hop_yaw_;
+  bool hop_blind_ = false;
+  double hop_blind_since_t_ = 0.0;
+
+  msg::SensorFrame const* frame_ = nullptr;  // the frame being decided on (valid during step)
+  perception::Cues cues_;
+  perception::SurfaceFix fix_;
+  msg::VelocityCommand last_command_;
+  control::FollowerOutput follow_out_;
+  SupervisorStatus status_;
+  std::vector<SupervisorEvent> events_;
+  std::vector<RoutineSwitch> switches_;
+};
+
+}  // namespace bi::autonomy
