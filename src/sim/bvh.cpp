@@ -26,46 +26,6 @@ struct BuildItem {
   Vec3 a, b, c;
 };
 
-// Cap on the pieces that splitting long triangles may create, so memory stays bounded.
-constexpr std::size_t kMaxPieces = 4'000'000;
-
-// Halves a triangle across its longest edge until no edge is longer than max_edge. Long,
-// large triangles (terrain, girder webs) otherwise give boxes that overlap half the world.
-void splitInto(std::vector<BuildItem>& out, std::uint32_t id, const Vec3& a, const Vec3& b,
-               const Vec3& c, double max_edge, int depth) {
-  const double ab = (b - a).squaredNorm();
-  const double bc = (c - b).squaredNorm();
-  const double ca = (a - c).squaredNorm();
-  const double longest = std::max({ab, bc, ca});
-  if (max_edge <= 0.0 || longest <= max_edge * max_edge || depth >= 24 ||
-      out.size() >= kMaxPieces) {
-    BuildItem item;
-    item.box.extend(a);
-    item.box.extend(b);
-    item.box.extend(c);
-    item.centre = item.box.centre();
-    item.id = id;
-    item.a = a;
-    item.b = b;
-    item.c = c;
-    out.push_back(item);
-    return;
-  }
-  if (longest == ab) {
-    const Vec3 m = 0.5 * (a + b);
-    splitInto(out, id, a, m, c, max_edge, depth + 1);
-    splitInto(out, id, m, b, c, max_edge, depth + 1);
-  } else if (longest == bc) {
-    const Vec3 m = 0.5 * (b + c);
-    splitInto(out, id, a, b, m, max_edge, depth + 1);
-    splitInto(out, id, a, m, c, max_edge, depth + 1);
-  } else {
-    const Vec3 m = 0.5 * (c + a);
-    splitInto(out, id, a, b, m, max_edge, depth + 1);
-    splitInto(out, id, m, b, c, max_edge, depth + 1);
-  }
-}
-
 double surfaceArea(const Aabb& box) {
   if (box.empty()) return 0.0;
   const Vec3 e = box.extent();
@@ -111,19 +71,17 @@ double squaredDistanceToTriangle(const Vec3& p, const Vec3& a, const Vec3& b, co
 
 }  // namespace
 
-Bvh::Bvh(const geometry::TriangleMesh& mesh, double max_edge) {
+Bvh::Bvh(const geometry::TriangleMesh& mesh) {
   std::vector<std::uint32_t> ids(mesh.triangles.size());
   for (std::uint32_t i = 0; i < ids.size(); ++i) ids[i] = i;
-  build(mesh, std::move(ids), max_edge);
+  build(mesh, std::move(ids));
 }
 
-Bvh::Bvh(const geometry::TriangleMesh& mesh, const std::vector<std::uint32_t>& subset,
-         double max_edge) {
-  build(mesh, subset, max_edge);
+Bvh::Bvh(const geometry::TriangleMesh& mesh, const std::vector<std::uint32_t>& subset) {
+  build(mesh, subset);
 }
 
-void Bvh::build(const geometry::TriangleMesh& mesh, std::vector<std::uint32_t> ids,
-                double max_edge) {
+void Bvh::build(const geometry::TriangleMesh& mesh, std::vector<std::uint32_t> ids) {
   std::vector<BuildItem> items;
   items.reserve(ids.size());
   for (const std::uint32_t id : ids) {
@@ -137,8 +95,16 @@ void Bvh::build(const geometry::TriangleMesh& mesh, std::vector<std::uint32_t> i
         !mesh.vertices[t.c].allFinite()) {
       continue;  // unusable input: leave the triangle out rather than poison the tree
     }
-    splitInto(items, id, mesh.vertices[t.a], mesh.vertices[t.b], mesh.vertices[t.c], max_edge,
-              0);
+    BuildItem item;
+    item.a = mesh.vertices[t.a];
+    item.b = mesh.vertices[t.b];
+    item.c = mesh.vertices[t.c];
+    item.box.extend(item.a);
+    item.box.extend(item.b);
+    item.box.extend(item.c);
+    item.centre = item.box.centre();
+    item.id = id;
+    items.push_back(item);
   }
   nodes_.clear();
   triangles_.clear();
@@ -257,35 +223,42 @@ std::optional<BvhHit> Bvh::intersect(const geometry::Ray& ray, double max_distan
     return std::nullopt;
   }
   if (ray.direction.squaredNorm() < 1e-24) return std::nullopt;
-  float origin[3];
+  // Slab distances as t = bound * inverse - origin * inverse, one fused multiply-add each.
   float inverse[3];
+  float scaled_origin[3];
   for (int axis = 0; axis < 3; ++axis) {
-    origin[axis] = static_cast<float>(ray.origin[axis]);
     double d = ray.direction[axis];
     if (std::abs(d) < 1e-20) d = d < 0.0 ? -1e-20 : 1e-20;
     inverse[axis] = static_cast<float>(1.0 / d);
+    scaled_origin[axis] = static_cast<float>(ray.origin[axis]) * inverse[axis];
   }
   double best = max_distance;
   std::uint32_t best_index = std::numeric_limits<std::uint32_t>::max();
-  const auto far_limit = static_cast<float>(max_distance);
+  constexpr float kMiss = std::numeric_limits<float>::infinity();
 
-  // Entry distance of the ray into a node's box, or +inf when it misses within `best`.
+  // Entry distance of the ray into a node's box, or +inf when it misses before `limit`.
   const auto enter = [&](const Node& node, float limit) {
     float t_near = 0.0f;
     float t_far = limit;
     for (int axis = 0; axis < 3; ++axis) {
-      const float t0 = (node.min[axis] - origin[axis]) * inverse[axis];
-      const float t1 = (node.max[axis] - origin[axis]) * inverse[axis];
+      const float t0 = node.min[axis] * inverse[axis] - scaled_origin[axis];
+      const float t1 = node.max[axis] * inverse[axis] - scaled_origin[axis];
       t_near = std::max(t_near, std::min(t0, t1));
       t_far = std::min(t_far, std::max(t0, t1));
     }
-    return t_near <= t_far ? t_near : std::numeric_limits<float>::infinity();
+    return t_near <= t_far ? t_near : kMiss;
   };
 
-  std::uint32_t stack[kStackSize];
+  // The stack keeps each deferred node's entry distance, so a node that a closer hit has
+  // since ruled out is dropped without testing its box again.
+  struct Deferred {
+    std::uint32_t node;
+    float entry;
+  };
+  Deferred stack[kStackSize];
   int top = 0;
   std::uint32_t current = 0;
-  if (!std::isfinite(enter(nodes_[0], far_limit))) return std::nullopt;
+  if (enter(nodes_[0], static_cast<float>(max_distance)) == kMiss) return std::nullopt;
   while (true) {
     const Node& node = nodes_[current];
     if (node.count > 0) {
@@ -313,29 +286,28 @@ std::optional<BvhHit> Bvh::intersect(const geometry::Ray& ray, double max_distan
       const std::uint32_t right = node.index + 1;
       const float t_left = enter(nodes_[left], limit);
       const float t_right = enter(nodes_[right], limit);
-      const bool hit_left = std::isfinite(t_left);
-      const bool hit_right = std::isfinite(t_right);
-      if (hit_left && hit_right) {
+      if (t_left != kMiss && t_right != kMiss) {
         const bool left_first = t_left <= t_right;
         current = left_first ? left : right;
-        if (top < kStackSize) stack[top++] = left_first ? right : left;
+        if (top < kStackSize) stack[top++] = {left_first ? right : left, left_first ? t_right : t_left};
         continue;
       }
-      if (hit_left) {
+      if (t_left != kMiss) {
         current = left;
         continue;
       }
-      if (hit_right) {
+      if (t_right != kMiss) {
         current = right;
         continue;
       }
     }
     // Pop the next node still worth visiting.
     bool found = false;
+    const float limit = static_cast<float>(best) + 1e-3f;
     while (top > 0) {
-      const std::uint32_t candidate = stack[--top];
-      if (std::isfinite(enter(nodes_[candidate], static_cast<float>(best) + 1e-3f))) {
-        current = candidate;
+      const Deferred candidate = stack[--top];
+      if (candidate.entry <= limit) {
+        current = candidate.node;
         found = true;
         break;
       }

@@ -19,12 +19,9 @@ struct BvhHit {
 class Bvh {
  public:
   Bvh() = default;
-  // Over every triangle of the mesh, or only over `subset` (triangle indices). With
-  // max_edge > 0, triangles with longer edges are split (for the tree only: hits still name
-  // the mesh's triangle), which makes rays past large, long faces much cheaper.
-  explicit Bvh(const geometry::TriangleMesh& mesh, double max_edge = 0.0);
-  Bvh(const geometry::TriangleMesh& mesh, const std::vector<std::uint32_t>& subset,
-      double max_edge = 0.0);
+  // Over every triangle of the mesh, or only over `subset` (triangle indices).
+  explicit Bvh(const geometry::TriangleMesh& mesh);
+  Bvh(const geometry::TriangleMesh& mesh, const std::vector<std::uint32_t>& subset);
 
   // Nearest hit with distance in (0, max_distance]; a ray with a non-finite or zero direction
   // has no hit.
@@ -32,7 +29,7 @@ class Bvh {
   // Distance from a point to the nearest triangle, when closer than max_distance.
   std::optional<double> nearestDistance(const geometry::Vec3& point, double max_distance) const;
 
-  std::size_t triangleCount() const { return triangles_.size(); }  // after splitting
+  std::size_t triangleCount() const { return triangles_.size(); }
   std::size_t nodeCount() const { return nodes_.size(); }
   bool empty() const { return triangles_.empty(); }
 
@@ -52,7 +49,7 @@ class Bvh {
     geometry::Vec3 edge2;
   };
 
-  void build(const geometry::TriangleMesh& mesh, std::vector<std::uint32_t> ids, double max_edge);
+  void build(const geometry::TriangleMesh& mesh, std::vector<std::uint32_t> ids);
 
   std::vector<Node> nodes_;
   std::vector<Tri> triangles_;       // in leaf order

@@ -24,7 +24,7 @@ Lidar::Lidar(const LidarConfig& config, std::uint64_t seed) : config_(config), r
   directions_.reserve(static_cast<std::size_t>(samples_per_scan_));
   for (int i = 0; i < samples_per_scan_; ++i) {
     const double angle = angle_min_ + i * angle_increment_;
-    directions_.emplace_back(std::cos(angle), std::sin(angle), 0.0);
+    directions_.push_back(mount_.linear() * geometry::Vec3(std::cos(angle), std::sin(angle), 0.0));
   }
   start(0.0);
 }
@@ -64,10 +64,9 @@ float Lidar::measure(const World& world, const geometry::Isometry3& body_pose, i
   ++samples_taken_;
   const double gaussian = noise_(rng_);
   const double dropout_draw = uniform_(rng_);
-  const geometry::Isometry3 sensor = body_pose * mount_;
   geometry::Ray ray;
-  ray.origin = sensor.translation();
-  ray.direction = sensor.linear() * directions_[static_cast<std::size_t>(index)];
+  ray.origin = body_pose.linear() * mount_.translation() + body_pose.translation();
+  ray.direction = body_pose.linear() * directions_[static_cast<std::size_t>(index)];
   if (dropout_draw < config_.dropout_probability) {
     return std::numeric_limits<float>::quiet_NaN();
   }

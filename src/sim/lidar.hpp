@@ -76,7 +76,7 @@ class Lidar {
   double time_increment_ = 0.0;
   double angle_min_ = 0.0;
   double angle_increment_ = 0.0;
-  std::vector<geometry::Vec3> directions_;  // per sample, sensor frame
+  std::vector<geometry::Vec3> directions_;  // per sample, body frame
   std::mt19937_64 rng_;
   std::normal_distribution<double> noise_{0.0, 1.0};
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};

@@ -69,15 +69,18 @@ void Simulator::step() {
   const geometry::Isometry3 pose1 = vehicle_.pose();
 
   // The LiDARs sample at their own times within the step, from the pose interpolated between
-  // the step's ends (linear in position, spherical in rotation).
+  // the step's ends: linear in position, normalised-linear in rotation (a step turns the body
+  // by well under a degree, where that equals slerp to ~1e-9 and costs no trigonometry).
   const Eigen::Quaterniond q0(pose0.linear());
-  const Eigen::Quaterniond q1(pose1.linear());
+  Eigen::Quaterniond q1(pose1.linear());
+  if (q0.dot(q1) < 0.0) q1.coeffs() = -q1.coeffs();
   const geometry::Vec3 p0 = pose0.translation();
   const geometry::Vec3 p1 = pose1.translation();
   const auto pose_at = [&](double t) {
     const double s = std::clamp((t - t0) / dt_, 0.0, 1.0);
     geometry::Isometry3 pose = geometry::Isometry3::Identity();
-    pose.linear() = q0.slerp(s, q1).toRotationMatrix();
+    pose.linear() =
+        Eigen::Quaterniond((1.0 - s) * q0.coeffs() + s * q1.coeffs()).normalized().toRotationMatrix();
     pose.translation() = p0 + s * (p1 - p0);
     return pose;
   };

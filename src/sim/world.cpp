@@ -6,10 +6,6 @@
 namespace bi::sim {
 namespace {
 
-// Triangles longer than this are split inside the BVHs (bench/sim: ray casts on the full-size
-// bridge are several times faster than without).
-constexpr double kSplitEdge = 4.0;
-
 std::vector<std::uint32_t> nonTerrainTriangles(const bridge::Solids& solids) {
   std::vector<std::uint32_t> ids;
   ids.reserve(solids.mesh.triangles.size());
@@ -26,8 +22,8 @@ std::vector<std::uint32_t> nonTerrainTriangles(const bridge::Solids& solids) {
 
 World::World(bridge::Solids solids)
     : solids_(std::move(solids)),
-      all_(solids_.mesh, kSplitEdge),
-      structure_(solids_.mesh, nonTerrainTriangles(solids_), kSplitEdge) {}
+      all_(solids_.mesh),
+      structure_(solids_.mesh, nonTerrainTriangles(solids_)) {}
 
 std::optional<WorldHit> World::castRay(const geometry::Ray& ray, double max_distance) const {
   const auto hit = all_.intersect(ray, max_distance);

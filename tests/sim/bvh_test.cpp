@@ -37,20 +37,11 @@ Vec3 randomDirection(std::mt19937_64& rng) {
   return d.normalized();
 }
 
-class BvhAgainstBruteForce : public ::testing::TestWithParam<double> {};
-
-// Without splitting, and with long triangles split into pieces of at most 1 m and 4 m.
-INSTANTIATE_TEST_SUITE_P(SplitEdges, BvhAgainstBruteForce, ::testing::Values(0.0, 1.0, 4.0));
-
-TEST_P(BvhAgainstBruteForce, NearestHitMatchesOnRandomRays) {
+TEST(Bvh, NearestHitMatchesBruteForceOnRandomRays) {
   std::mt19937_64 rng(42);
   const auto mesh = randomScene(rng);
-  const Bvh bvh(mesh, GetParam());
-  if (GetParam() == 0.0) {
-    ASSERT_EQ(bvh.triangleCount(), mesh.size());
-  } else {
-    ASSERT_GT(bvh.triangleCount(), mesh.size());
-  }
+  const Bvh bvh(mesh);
+  ASSERT_EQ(bvh.triangleCount(), mesh.size());
   std::uniform_real_distribution<double> pos(-40.0, 40.0);
   int hits = 0;
   int distance_mismatches = 0;
@@ -77,10 +68,10 @@ TEST_P(BvhAgainstBruteForce, NearestHitMatchesOnRandomRays) {
   EXPECT_EQ(distance_mismatches, 0);
 }
 
-TEST_P(BvhAgainstBruteForce, NearestDistanceMatchesSampling) {
+TEST(Bvh, NearestDistanceMatchesSampling) {
   std::mt19937_64 rng(7);
   const auto mesh = randomScene(rng);
-  const Bvh bvh(mesh, GetParam());
+  const Bvh bvh(mesh);
   std::uniform_real_distribution<double> pos(-40.0, 40.0);
   for (int i = 0; i < 300; ++i) {
     const Vec3 p(pos(rng), pos(rng), pos(rng));
