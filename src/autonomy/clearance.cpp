@@ -21,9 +21,11 @@ void ClearanceMonitor::accumulate(const perception::ScanPoints& points, bool ver
     const double r = p.norm();
     if (!std::isfinite(r) || r <= 0.0) continue;
     if (std::isnan(last_.min_range_m) || r < last_.min_range_m) last_.min_range_m = r;
-    if (r < config_.min_clearance_m + margin_m) ++last_.near_returns;
-    if (r < config_.min_clearance_m) {
-      ++last_.close_returns;
+    if (r < config_.min_clearance_m) ++last_.close_returns;
+    if (r < config_.min_clearance_m + margin_m) {
+      // The direction comes from the whole hysteresis band, so backing away continues until
+      // the drone is clear of it, not only of the minimum.
+      ++last_.near_returns;
       const geometry::Vec3 body = vertical ? geometry::Vec3(p.x(), 0.0, p.y())
                                            : geometry::Vec3(p.x(), p.y(), 0.0);
       sum += body / r;
@@ -38,8 +40,8 @@ const Clearance& ClearanceMonitor::update(const msg::SensorFrame& frame, double 
   geometry::Vec3 sum = geometry::Vec3::Zero();
   accumulate(horizontal_points_, false, margin_m, sum);
   accumulate(vertical_points_, true, margin_m, sum);
-  if (last_.close_returns > 0) {
-    const geometry::Vec3 mean = sum / static_cast<double>(last_.close_returns);
+  if (last_.near_returns > 0) {
+    const geometry::Vec3 mean = sum / static_cast<double>(last_.near_returns);
     last_.coherence = std::min(1.0, mean.norm());
     if (mean.norm() > 1e-9) last_.away_body = -mean.normalized();
   }

@@ -22,8 +22,9 @@ struct Clearance {
   double min_range_m = perception::kNaN;  // nearest return of either scan, body origin
   int close_returns = 0;                  // returns nearer than min_clearance_m
   int near_returns = 0;                   // nearer than min_clearance_m + margin
-  geometry::Vec3 away_body = geometry::Vec3::Zero();  // unit direction away from the close returns
-  double coherence = 0.0;                 // |mean unit vector| of the close returns, 0..1
+  // Unit direction away from the near returns, and |mean unit vector| of them (0..1).
+  geometry::Vec3 away_body = geometry::Vec3::Zero();
+  double coherence = 0.0;
   int returns = 0;                        // measured returns of both scans (structure in view)
 };
 

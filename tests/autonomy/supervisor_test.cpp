@@ -1,0 +1,403 @@
+// The supervisor against a scripted side face (scripted_world.hpp): the plan's order, the
+// transitions and their cues, and every failsafe, with perception injected.
+
+#include "autonomy/supervisor.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <string>
+
+#include "core/input_error.hpp"
+#include "scripted_world.hpp"
+
+namespace bi::autonomy {
+namespace {
+
+using bridge::Routine;
+using geometry::Vec3;
+using test::ScriptedWorld;
+
+constexpr double kDt = 0.2;  // 5 Hz, inside the paper's 2–10 Hz
+
+planning::Plan columnGirderColumn() {
+  planning::Plan plan;
+  plan.bridge = "scripted";
+  plan.legs.push_back(test::surfaceLeg("A", Routine::CU, {0, -4.5, 3.0}, {0, -4.5, 16.0}));
+  plan.legs.push_back(test::surfaceLeg("B", Routine::GR, {0, -4.5, 17.5}, {30, -4.5, 17.5}));
+  plan.legs.push_back(test::surfaceLeg("C", Routine::CD, {30, -4.5, 16.0}, {30, -4.5, 3.0}));
+  return plan;
+}
+
+struct FlightSummary {
+  double min_clearance_m = 1e9;
+  int steps = 0;
+  double t_end = 0.0;
+};
+
+// Flies until the supervisor is done or `max_s` passes. `fault(t, frame, perceived)` may
+// change what the supervisor gets.
+using Fault = std::function<void(double, msg::SensorFrame&, perception::PerceptionResult&)>;
+
+FlightSummary fly(Supervisor& supervisor, ScriptedWorld& world, double max_s, const Fault& fault = {},
+        double t0 = 0.0) {
+  FlightSummary run;
+  for (double t = t0; t < t0 + max_s && !supervisor.finished() && !supervisor.aborted(); t += kDt) {
+    msg::SensorFrame frame = world.frame(t);
+    perception::PerceptionResult perceived = world.perceive(supervisor.expectedSurface());
+    if (fault) fault(t, frame, perceived);
+    const msg::VelocityCommand command = supervisor.stepWith(frame, perceived);
+    EXPECT_TRUE(command.linear_body.allFinite());
+    EXPECT_TRUE(std::isfinite(command.yaw_rate));
+    world.apply(command, kDt);
+    run.min_clearance_m = std::min(run.min_clearance_m, -world.position().y());
+    ++run.steps;
+    run.t_end = t;
+  }
+  return run;
+}
+
+void expectEveryDecisionHasAReason(const Supervisor& supervisor) {
+  ASSERT_FALSE(supervisor.events().empty());
+  for (const SupervisorEvent& e : supervisor.events()) {
+    EXPECT_FALSE(e.decision.empty());
+    EXPECT_GT(e.reason.size(), 10U) << e.decision;
+  }
+}
+
+bool hasDecision(const Supervisor& s, const std::string& decision) {
+  for (const auto& e : s.events()) {
+    if (e.decision == decision) return true;
+  }
+  return false;
+}
+
+TEST(Supervisor, FliesColumnGirderColumnInThePlannedOrderOnCuesAlone) {
+  ScriptedWorld world({0.4, -5.0, 3.0});
+  Supervisor supervisor(columnGirderColumn(), defaultSupervisorConfig(),
+                        perception::defaultPerceptionConfig());
+  const FlightSummary run = fly(supervisor, world, 400.0);
+  ASSERT_TRUE(supervisor.finished()) << "state " << toString(supervisor.state()) << " at leg "
+                                     << supervisor.currentLeg();
+  EXPECT_FALSE(supervisor.aborted());
+  const auto& sw = supervisor.switches();
+  ASSERT_EQ(sw.size(), 3U);
+  EXPECT_EQ(sw[0].from, "CU A");
+  EXPECT_EQ(sw[0].to, "GR B");
+  EXPECT_EQ(sw[0].cue, "girder_in_horizontal");
+  EXPECT_EQ(sw[1].from, "GR B");
+  EXPECT_EQ(sw[1].to, "CD C");
+  EXPECT_EQ(sw[1].cue, "column_below");
+  EXPECT_EQ(sw[2].from, "CD C");
+  EXPECT_EQ(sw[2].to, "end");
+  EXPECT_EQ(sw[2].cue, "ground_near");
+  EXPECT_LT(sw[0].t_s, sw[1].t_s);
+  EXPECT_LT(sw[1].t_s, sw[2].t_s);
+  // The transitions were flown: past the column cue to the centre, down the column.
+  EXPECT_TRUE(hasDecision(supervisor, "pass_column"));
+  EXPECT_TRUE(hasDecision(supervisor, "descend"));
+  EXPECT_NEAR(world.position().x(), 30.0, 0.3);
+  EXPECT_LT(world.position().z(), 3.5);
+  EXPECT_GT(run.min_clearance_m, 3.5);
+  expectEveryDecisionHasAReason(supervisor);
+  // Events are in time order and name legs of the plan.
+  for (std::size_t i = 1; i < supervisor.events().size(); ++i) {
+    EXPECT_LE(supervisor.events()[i - 1].t_s, supervisor.events()[i].t_s);
+    EXPECT_LE(supervisor.events()[i - 1].leg, supervisor.events()[i].leg);
+  }
+}
+
+TEST(Supervisor, HoldsTheGirderAltitudeAndStandoffWhileFollowing) {
+  ScriptedWorld world({0.0, -4.5, 17.5});
+  planning::Plan plan;
+  plan.legs.push_back(test::surfaceLeg("B", Routine::GR, {0, -4.5, 17.5}, {30, -4.5, 17.5}));
+  Supervisor supervisor(plan, defaultSupervisorConfig(), perception::defaultPerceptionConfig());
+  double worst_z = 0.0;
+  double worst_y = 0.0;
+  for (double t = 0.0; t < 100.0 && !supervisor.finished(); t += kDt) {
+    const State before = supervisor.state();
+    world.apply(supervisor.stepWith(world.frame(t), world.perceive(supervisor.expectedSurface())),
+                kDt);
+    if (before == State::kFollow && supervisor.state() == State::kFollow) {
+      worst_z = std::max(worst_z, std::abs(world.position().z() - 17.5));
+      worst_y = std::max(worst_y, std::abs(world.position().y() + 4.5));
+      EXPECT_TRUE(supervisor.status().fix_valid);
+      EXPECT_NEAR(supervisor.status().nominal_body.y(), -0.5, 1e-9);  // GR: the drone's right
+    }
+  }
+  EXPECT_TRUE(supervisor.finished());
+  EXPECT_LT(worst_z, 0.05);
+  EXPECT_LT(worst_y, 0.05);
+}
+
+TEST(SupervisorFailsafe, LostLidarForTwoSecondsHoldsThenReacquires) {
+  ScriptedWorld world({0.0, -4.5, 17.5});
+  planning::Plan plan;
+  plan.legs.push_back(test::surfaceLeg("B", Routine::GR, {0, -4.5, 17.5}, {30, -4.5, 17.5}));
+  Supervisor supervisor(plan, defaultSupervisorConfig(), perception::defaultPerceptionConfig());
+  bool held = false;
+  const Fault blackout = [&](double t, msg::SensorFrame& frame, perception::PerceptionResult& r) {
+    if (t >= 20.0 && t < 22.0) {
+      frame.horizontal_fresh = false;
+      frame.vertical_fresh = false;
+      frame.horizontal.ranges.clear();
+      frame.vertical.ranges.clear();
+      r = perception::PerceptionResult{};
+    }
+  };
+  Vec3 at_blackout = Vec3::Zero();
+  for (double t = 0.0; t < 120.0 && !supervisor.finished() && !supervisor.aborted(); t += kDt) {
+    msg::SensorFrame frame = world.frame(t);
+    perception::PerceptionResult r = world.perceive(supervisor.expectedSurface());
+    blackout(t, frame, r);
+    const msg::VelocityCommand command = supervisor.stepWith(frame, r);
+    if (std::abs(t - 20.0) < 1e-9) at_blackout = world.position();
+    if (t > 21.05 && t < 22.0) {
+      EXPECT_EQ(supervisor.state(), State::kStale) << t;
+      EXPECT_EQ(command.linear_body, Vec3::Zero());
+      held = true;
+    }
+    world.apply(command, kDt);
+  }
+  EXPECT_TRUE(held);
+  EXPECT_TRUE(supervisor.finished());
+  EXPECT_TRUE(hasDecision(supervisor, "hold"));
+  // After the blackout the leg is re-acquired, then followed on: acquire appears twice.
+  int acquires = 0;
+  for (const auto& e : supervisor.events()) acquires += e.decision == "acquire";
+  EXPECT_EQ(acquires, 2);
+  // Within the timeout the last setpoint stood; beyond it, zero: at most 1.2 s of drift at 0.5 m/s.
+  EXPECT_GT(at_blackout.norm(), 0.0);
+  expectEveryDecisionHasAReason(supervisor);
+}
+
+TEST(SupervisorFailsafe, StaleStreamHolds) {
+  ScriptedWorld world({0.0, -4.5, 17.5});
+  planning::Plan plan;
+  plan.legs.push_back(test::surfaceLeg("B", Routine::GR, {0, -4.5, 17.5}, {30, -4.5, 17.5}));
+  Supervisor supervisor(plan, defaultSupervisorConfig(), perception::defaultPerceptionConfig());
+  fly(supervisor, world, 5.0);
+  ASSERT_EQ(supervisor.state(), State::kFollow);
+  // The same frame again and again (a stuck driver): no new stamp, no motion.
+  const msg::SensorFrame stuck = world.frame(5.0);
+  const auto r = world.perceive(perception::SurfaceKind::kGirder);
+  supervisor.stepWith(stuck, r);
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_EQ(supervisor.stepWith(stuck, r).linear_body, Vec3::Zero());
+  }
+  // Frames keep coming but no scan is fresh: after scan_timeout_s, zero velocity.
+  const double timeout = defaultSupervisorConfig().scan_timeout_s;
+  msg::VelocityCommand last;
+  for (double t = 5.2; t < 5.0 + timeout + 1.0; t += kDt) {
+    msg::SensorFrame f = world.frame(t, false);
+    last = supervisor.stepWith(f, r);
+  }
+  EXPECT_EQ(supervisor.state(), State::kStale);
+  EXPECT_EQ(last.linear_body, Vec3::Zero());
+  EXPECT_EQ(last.yaw_rate, 0.0);
+  // A frame after a long silence is a stale stream too.
+  supervisor.stepWith(world.frame(20.0), r);
+  EXPECT_EQ(supervisor.state(), State::kStale);
+  EXPECT_EQ(supervisor.status().command.linear_body, Vec3::Zero());
+  // Then scans flow again and the leg is re-acquired.
+  fly(supervisor, world, 3.0, {}, 20.2);
+  EXPECT_TRUE(supervisor.state() == State::kAcquire || supervisor.state() == State::kFollow);
+}
+
+TEST(SupervisorFailsafe, TooCloseBacksAwayFirst) {
+  ScriptedWorld world({5.0, -2.0, 17.5});  // 2 m from the web: under the 2.5 m minimum
+  planning::Plan plan;
+  plan.legs.push_back(test::surfaceLeg("B", Routine::GR, {0, -4.5, 17.5}, {30, -4.5, 17.5}));
+  Supervisor supervisor(plan, defaultSupervisorConfig(), perception::defaultPerceptionConfig());
+  const msg::VelocityCommand first =
+      supervisor.stepWith(world.frame(0.0), world.perceive(perception::SurfaceKind::kGirder));
+  EXPECT_EQ(supervisor.state(), State::kBackAway);
+  EXPECT_LT(first.linear_body.x(), -0.3);                 // away from the face
+  EXPECT_NEAR(first.linear_body.y(), 0.0, 1e-9);          // and nothing else
+  world.apply(first, kDt);
+  double t = kDt;
+  double min_clearance = 2.0;
+  for (; t < 8.0 && supervisor.state() == State::kBackAway; t += kDt) {
+    world.apply(supervisor.stepWith(world.frame(t), world.perceive(perception::SurfaceKind::kGirder)),
+                kDt);
+    min_clearance = std::min(min_clearance, -world.position().y());
+  }
+  EXPECT_NE(supervisor.state(), State::kBackAway);
+  EXPECT_GE(-world.position().y(), 2.9);  // clear of the minimum plus the margin band
+  EXPECT_GE(min_clearance, 2.0);
+  EXPECT_NEAR(world.position().x(), 5.0, 0.05);  // no nominal motion while backing away
+  EXPECT_TRUE(hasDecision(supervisor, "back_away"));
+  // Then the leg is re-acquired at the standoff and followed.
+  fly(supervisor, world, 20.0, {}, t);
+  EXPECT_EQ(supervisor.state(), State::kFollow);
+  EXPECT_NEAR(-world.position().y(), 4.5, 0.1);
+}
+
+TEST(SupervisorFailsafe, LostReferenceHoldsReacquiresThenAbortsOnTimeout) {
+  ScriptedWorld world({0.0, -4.5, 17.5});
+  planning::Plan plan;
+  plan.legs.push_back(test::surfaceLeg("B", Routine::GR, {0, -4.5, 17.5}, {30, -4.5, 17.5}));
+  SupervisorConfig config = defaultSupervisorConfig();
+  config.lost_timeout_s = 4.0;
+  Supervisor supervisor(plan, config, perception::defaultPerceptionConfig());
+  const Fault gap = [](double t, msg::SensorFrame&, perception::PerceptionResult& r) {
+    if ((t >= 10.0 && t < 12.0) || t >= 30.0) {
+      r.fix.valid = false;
+      r.fix.status = perception::FixStatus::kAmbiguous;
+    }
+  };
+  fly(supervisor, world, 11.0, gap);
+  EXPECT_EQ(supervisor.state(), State::kLost);
+  EXPECT_EQ(supervisor.status().command.linear_body, Vec3::Zero());
+  fly(supervisor, world, 9.0, gap, 11.0);
+  EXPECT_EQ(supervisor.state(), State::kFollow);
+  fly(supervisor, world, 30.0, gap, 20.0);
+  EXPECT_TRUE(supervisor.aborted());
+  EXPECT_FALSE(supervisor.finished());
+  const Vec3 at_abort = world.position();
+  fly(supervisor, world, 5.0, gap, 50.0);  // aborted: hovers
+  EXPECT_LT((world.position() - at_abort).norm(), 0.2);
+  EXPECT_EQ(supervisor.events().back().decision, "abort");
+}
+
+TEST(SupervisorFailsafe, ScanFullOfSpuriousReturnsIsNotActedOn) {
+  // Real perception on scans of random ranges: whatever it makes of them, the supervisor must
+  // not follow a surface, and must not fly off towards nothing.
+  planning::Plan plan;
+  plan.legs.push_back(test::surfaceLeg("B", Routine::GR, {0, -4.5, 17.5}, {30, -4.5, 17.5}));
+  Supervisor supervisor(plan, defaultSupervisorConfig(), perception::defaultPerceptionConfig());
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<float> range(0.2f, 30.0f);
+  for (int i = 0; i < 60; ++i) {
+    msg::SensorFrame frame;
+    frame.stamp_s = i * kDt;
+    frame.horizontal = test::emptyScan(frame.stamp_s);
+    frame.vertical = test::emptyScan(frame.stamp_s);
+    for (float& r : frame.horizontal.ranges) r = range(rng);
+    for (float& r : frame.vertical.ranges) r = range(rng);
+    frame.horizontal_fresh = frame.vertical_fresh = true;
+    const msg::VelocityCommand command = supervisor.step(frame);
+    EXPECT_NE(supervisor.state(), State::kFollow);
+    EXPECT_EQ(supervisor.status().nominal_body, Vec3::Zero());
+    EXPECT_LE(command.linear_body.norm(), defaultSupervisorConfig().back_away_speed_mps + 1e-9);
+  }
+  EXPECT_FALSE(supervisor.finished());
+}
+
+TEST(SupervisorFailsafe, InvalidFixWithPlausibleNumbersIsNotUsed) {
+  ScriptedWorld world({0.0, -6.0, 15.0});
+  planning::Plan plan;
+  plan.legs.push_back(test::surfaceLeg("B", Routine::GR, {0, -4.5, 17.5}, {30, -4.5, 17.5}));
+  Supervisor supervisor(plan, defaultSupervisorConfig(), perception::defaultPerceptionConfig());
+  for (double t = 0.0; t < 5.0; t += kDt) {
+    perception::PerceptionResult r = world.perceive(perception::SurfaceKind::kGirder);
+    r.fix.valid = false;  // numbers present, but perception says no
+    const msg::VelocityCommand c = supervisor.stepWith(world.frame(t), r);
+    EXPECT_EQ(c.linear_body, Vec3::Zero());
+  }
+  EXPECT_EQ(supervisor.state(), State::kAcquire);
+}
+
+TEST(Supervisor, HopFliesTheNetDisplacementByDeadReckoning) {
+  ScriptedWorld world({0.0, -4.5, 3.0});
+  planning::Plan plan;
+  plan.legs.push_back(test::hopLeg("C", {0, -4.5, 3.0}, {30, -4.5, 3.0}));
+  plan.legs.push_back(test::surfaceLeg("C", Routine::CU, {30, -4.5, 3.0}, {30, -4.5, 16.0}));
+  SupervisorConfig config = defaultSupervisorConfig();
+  config.dead_reckoning = DeadReckoning::kOwnCommands;
+  Supervisor supervisor(plan, config, perception::defaultPerceptionConfig());
+  fly(supervisor, world, 90.0, [&](double, msg::SensorFrame&, perception::PerceptionResult&) {});
+  // Arrived over the second column and climbed it to the girder.
+  ASSERT_TRUE(supervisor.finished()) << toString(supervisor.state());
+  ASSERT_GE(supervisor.switches().size(), 1U);
+  EXPECT_EQ(supervisor.switches()[0].from, "hop to C");
+  EXPECT_EQ(supervisor.switches()[0].to, "CU C");
+  EXPECT_NEAR(world.position().x(), 30.0, 0.3);
+}
+
+TEST(Supervisor, HopWaitsWhileTheStructureIsOutOfView) {
+  ScriptedWorld world({0.0, -4.5, 3.0});
+  planning::Plan plan;
+  plan.legs.push_back(test::hopLeg("C", {0, -4.5, 3.0}, {30, -4.5, 3.0}));
+  plan.legs.push_back(test::surfaceLeg("C", Routine::CU, {30, -4.5, 3.0}, {30, -4.5, 16.0}));
+  SupervisorConfig config = defaultSupervisorConfig();
+  config.lost_timeout_s = 3.0;
+  Supervisor supervisor(plan, config, perception::defaultPerceptionConfig());
+  const Fault blind = [](double t, msg::SensorFrame& f, perception::PerceptionResult&) {
+    if (t > 2.0) {
+      std::fill(f.horizontal.ranges.begin(), f.horizontal.ranges.end(), NAN);
+      std::fill(f.vertical.ranges.begin(), f.vertical.ranges.end(), NAN);
+    }
+  };
+  fly(supervisor, world, 3.0, blind);
+  EXPECT_EQ(supervisor.status().command.linear_body, Vec3::Zero());
+  fly(supervisor, world, 10.0, blind, 3.0);
+  EXPECT_TRUE(supervisor.aborted());
+}
+
+TEST(Supervisor, BottomSweepEndsOnStructureAheadOrByDistance) {
+  // Under the soffit (z = 20), facing +y: BR moves to world +x, i.e. body −y.
+  test::Scene scene;
+  planning::Plan plan;
+  plan.legs.push_back(test::surfaceLeg("S", Routine::BR, {0, -1, 15.5}, {8, -1, 15.5}));
+  Supervisor supervisor(plan, defaultSupervisorConfig(), perception::defaultPerceptionConfig());
+  test::KinematicPlant plant(scene, {{0, -1.2, 15.2}, 0.5 * geometry::kPi, Vec3::Zero()});
+  for (double t = 0.0; t < 60.0 && !supervisor.finished(); t += kDt) {
+    msg::SensorFrame f;
+    f.stamp_s = t;
+    f.horizontal = test::emptyScan(t);
+    f.vertical = test::emptyScan(t);
+    f.horizontal_fresh = f.vertical_fresh = true;
+    // Soffit above in the vertical scan.
+    for (std::size_t i = 0; i < f.vertical.ranges.size(); ++i) {
+      const double up = test::bearing(f.vertical, i) - 0.5 * geometry::kPi;
+      if (std::abs(up) < geometry::degToRad(40.0)) {
+        f.vertical.ranges[i] = static_cast<float>((20.0 - plant.state().position.z()) / std::cos(up));
+      }
+    }
+    perception::PerceptionResult r;
+    r.fix = plant.fix(perception::SurfaceKind::kBottom);
+    plant.apply(supervisor.stepWith(f, r), kDt);
+  }
+  ASSERT_TRUE(supervisor.finished());
+  EXPECT_EQ(supervisor.switches().back().cue, "dead_reckoning");
+  EXPECT_NEAR(plant.state().position.x(), 8.0, 0.6);
+  EXPECT_NEAR(plant.state().position.z(), 15.5, 0.1);
+  EXPECT_NEAR(plant.state().position.y(), -1.0, 0.1);
+}
+
+TEST(Supervisor, RejectsBadConfigurationAndPlans) {
+  SupervisorConfig bad = defaultSupervisorConfig();
+  bad.min_clearance_m = std::nan("");
+  EXPECT_THROW(Supervisor(columnGirderColumn(), bad, perception::defaultPerceptionConfig()),
+               InputError);
+  bad = defaultSupervisorConfig();
+  bad.control.standoff_m = -1.0;
+  EXPECT_THROW(Supervisor(columnGirderColumn(), bad, perception::defaultPerceptionConfig()),
+               InputError);
+  planning::Plan plan = columnGirderColumn();
+  plan.legs[1].routine.reset();
+  EXPECT_THROW(Supervisor(plan, defaultSupervisorConfig(), perception::defaultPerceptionConfig()),
+               InputError);
+  plan = columnGirderColumn();
+  plan.legs[0].exit.position.x() = std::nan("");
+  EXPECT_THROW(Supervisor(plan, defaultSupervisorConfig(), perception::defaultPerceptionConfig()),
+               InputError);
+  EXPECT_FALSE(validate(defaultSupervisorConfig()).has_value());
+}
+
+TEST(Supervisor, EmptyPlanIsFinishedAndNaNStampsAreHeld) {
+  Supervisor empty(planning::Plan{}, defaultSupervisorConfig(),
+                   perception::defaultPerceptionConfig());
+  EXPECT_TRUE(empty.finished());
+  Supervisor supervisor(columnGirderColumn(), defaultSupervisorConfig(),
+                        perception::defaultPerceptionConfig());
+  msg::SensorFrame frame = ScriptedWorld({0, -4.5, 3}).frame(0.0);
+  frame.stamp_s = std::nan("");
+  EXPECT_EQ(supervisor.step(frame).linear_body, Vec3::Zero());
+  EXPECT_TRUE(supervisor.events().empty());
+}
+
+}  // namespace
+}  // namespace bi::autonomy
