@@ -1,0 +1,164 @@
+// `bridgeinspect simulate BRIDGE.yaml [--mission M.yaml] --out DIR`: plans the inspection,
+// flies the plan in the simulator in closed loop with the autonomy, and writes the mission's
+// summary, logs and report.
+
+#include <fmt/core.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "bridge/load.hpp"
+#include "command_registry.hpp"
+#include "core/exit_codes.hpp"
+#include "core/input_error.hpp"
+#include "mission/loop.hpp"
+#include "mission/settings.hpp"
+#include "planning/mission_planning.hpp"
+#include "planning/planner.hpp"
+#include "report/mission_json.hpp"
+#include "report/outputs.hpp"
+#include "sim/clutter.hpp"
+#ifdef BI_HAVE_SUPERVISOR
+#include "mission/supervisor_autopilot.hpp"
+#endif
+
+namespace {
+
+struct SimulateOptions {
+  std::string bridge;
+  std::string mission;
+  std::string out;
+  long long seed = -1;  // < 0: the file's sim.seed
+  double wind_mps = -1.0;  // < 0: the file's wind.mean_speed_mps
+  bool json = false;
+  bool quiet = false;
+};
+
+int runSimulate(const SimulateOptions& options) {
+  auto loaded = bi::bridge::loadBridge(options.bridge);
+  if (!loaded.solids) {
+    throw bi::InputError({options.bridge, 0, 0},
+                         "simulate needs a bridge in the model form (a photo description has no "
+                         "3D solids to fly around)");
+  }
+  bi::mission::MissionSettings settings;
+  if (!options.mission.empty()) settings = bi::mission::loadMissionSettings(options.mission);
+  if (options.seed >= 0) settings.simulator.sim.seed = static_cast<std::uint64_t>(options.seed);
+  if (options.wind_mps >= 0.0) settings.simulator.wind.mean_speed_mps = options.wind_mps;
+
+  bi::planning::PlannerOptions planner;
+  planner.launch = loaded.launch;
+  if (!options.mission.empty()) bi::planning::applyMissionPlanning(options.mission, planner);
+  const auto planned = bi::planning::planInspection(loaded, planner);
+  if (!planned.plan) {
+    fmt::print(stderr, "error: {}: no plan: {}\n", options.bridge, planned.failure);
+    return bi::kExitFailure;
+  }
+  const bi::planning::Plan& plan = *planned.plan;
+
+  bi::bridge::Solids solids = *loaded.solids;
+  bi::sim::appendClutter(solids, settings.clutter);
+  bi::mission::MissionSetup setup;
+  setup.world = std::make_shared<const bi::sim::World>(std::move(solids));
+  setup.surfaces = &loaded.surfaces;
+  setup.plan = &plan;
+  setup.simulator = settings.simulator;
+  setup.loop = settings.loop;
+
+#ifndef BI_HAVE_SUPERVISOR
+  fmt::print(stderr, "error: this build has no autonomy (src/autonomy is not built yet)\n");
+  return bi::kExitFailure;
+#else
+  auto supervisor_config = bi::autonomy::defaultSupervisorConfig();
+  // The operator knows which way the drone faces at launch; nothing else comes from the world.
+  supervisor_config.initial_yaw_rad = bi::mission::startState(plan, loaded.surfaces).yaw;
+  bi::mission::SupervisorAutopilot autopilot(plan, supervisor_config,
+                                             bi::perception::defaultPerceptionConfig());
+  if (!options.quiet) {
+    fmt::print(stderr, "simulate: {} legs, planned {:.0f} s; watchdog at {:.0f} s sim time\n",
+               plan.legs.size(), plan.duration_s, bi::mission::timeLimit(plan, setup.loop));
+  }
+  bi::mission::ProgressCallback progress;
+  if (!options.quiet) {
+    progress = [](const bi::mission::Progress& p) {
+      fmt::print(stderr, "{}\n", bi::mission::formatProgress(p));
+    };
+  }
+  const bi::mission::MissionRun run = bi::mission::runMission(setup, autopilot, progress);
+
+  bi::report::ReportInputs inputs;
+  inputs.bridge_path = options.bridge;
+  inputs.mission_path = options.mission;
+  inputs.surfaces = &loaded.surfaces;
+  inputs.plan = &plan;
+  inputs.run = &run;
+  const auto paths = bi::report::writeMissionOutputs(options.out, inputs);
+  const auto& r = run.result;
+  if (options.json) {
+    auto json = bi::report::missionJson(r);
+    json["outputs"] = {{"mission_json", paths.mission_json},
+                       {"trajectory_csv", paths.trajectory_csv},
+                       {"events_csv", paths.events_csv},
+                       {"report_html", paths.report_html}};
+    fmt::print("{}\n", json.dump());
+  } else {
+    fmt::print("{}: {} ({}), coverage min {:.1f}% mean {:.1f}%, closest {:.2f} m, standoff RMS "
+               "{:.3f} m, edge RMS {:.3f} m, {} switches, {:.0f} s simulated in {:.1f} s "
+               "({:.0f}x real time)\nreport: {}\n",
+               plan.bridge, r.completed ? "completed" : "FAILED", bi::mission::toString(r.outcome),
+               r.coverage_min_pct, r.coverage_mean_pct, r.min_clearance_m, r.standoff_rms_m,
+               r.edge_rms_m, r.switches.size(), r.sim_time_s, r.wall_time_s, r.real_time_factor,
+               paths.report_html);
+  }
+  return r.completed ? bi::kExitSuccess : bi::kExitFailure;
+#endif
+}
+
+bi::cli::CommandRunner setupSimulate(CLI::App& parent) {
+  auto options = std::make_shared<SimulateOptions>();
+  CLI::App* command = parent.add_subcommand(
+      "simulate",
+      "Plan the inspection of a bridge, then fly the plan in the built-in simulator in closed "
+      "loop: two simulated 2D LiDARs and the autopilot's IMU and velocity estimate feed the "
+      "autonomy (perception, the eight routines, the supervisor), whose body-frame velocity "
+      "commands drive a PX4-like multirotor in wind. The autonomy never sees ground truth; "
+      "truth is logged for the report only.\n"
+      "Inputs: BRIDGE, a bridge description in the model form (YAML, metres); --mission, a "
+      "mission settings file (YAML) with the sections mission (control rate, logging, watchdog), "
+      "vehicle, lidars, camera, wind, clutter, sim and planning — every field, unit, default and "
+      "range in docs/missions.md; without it the paper's defaults (S900, Scanse Sweep at 2 Hz, "
+      "4.5 m standoff, 0.5 m/s, no wind). --seed N sets sim.seed (every random process of the "
+      "simulator: noise, dropouts, turbulence, gusts); --wind M_PER_S sets the mean wind speed "
+      "(m/s, turbulence follows it). Options override the file.\n"
+      "Output: a progress line on stderr every mission.progress_interval_s simulated seconds "
+      "(sim time, leg i/n, routine, state, coverage so far, real-time factor), then a one-line "
+      "summary on stdout (with --json the mission.json object plus \"outputs\" paths), and in "
+      "DIR: mission.json (completed, legs with start_s/end_s/coverage_pct, coverage_min_pct, "
+      "coverage_mean_pct, min_clearance_m, standoff_rms_m, edge_rms_m, switches, sim_time_s, "
+      "wall_time_s, seed, ...), trajectory.csv (truth and commands over time), events.csv (the "
+      "supervisor's decisions with reasons) and report.html (self-contained page: plan, side "
+      "and top views of the flown path with switch points, control plots, coverage per "
+      "surface).\n"
+      "Exit codes: 0 the mission completed; 1 it failed (aborted, collision, watchdog timeout) "
+      "(then the outputs are still written) or no plan was found (nothing written); 2 bad input (unreadable or "
+      "invalid bridge or mission file, a photo-form bridge, an unwritable DIR).");
+  command->add_option("BRIDGE", options->bridge, "bridge description (YAML, model form)")
+      ->required();
+  command->add_option("--mission", options->mission, "mission settings file (YAML)");
+  command->add_option("--out", options->out, "directory for the outputs (created if missing)")
+      ->required();
+  command->add_option("--seed", options->seed, "simulator seed (default: the file's sim.seed, 1)")
+      ->check(CLI::Range(0LL, 1LL << 62));
+  command->add_option("--wind", options->wind_mps, "mean wind speed in m/s (0 to 40)")
+      ->check(CLI::Range(0.0, 40.0));
+  command->add_flag("--json", options->json, "print the summary as JSON");
+  command->add_flag("--quiet", options->quiet, "no progress lines on stderr");
+  return [options]() { return runSimulate(*options); };
+}
+
+const bool registered = bi::cli::registerCommand({"simulate", 60, &setupSimulate});
+
+}  // namespace

@@ -1,0 +1,35 @@
+#include "mission/supervisor_autopilot.hpp"
+
+namespace bi::mission {
+
+SupervisorAutopilot::SupervisorAutopilot(const planning::Plan& plan,
+                                         const autonomy::SupervisorConfig& config,
+                                         const perception::PerceptionConfig& perception)
+    : supervisor_(plan, config, perception) {}
+
+msg::VelocityCommand SupervisorAutopilot::step(const msg::SensorFrame& frame) {
+  const msg::VelocityCommand command = supervisor_.step(frame);
+  const autonomy::SupervisorStatus& s = supervisor_.status();
+  status_.leg = supervisor_.finished() ? static_cast<int>(supervisor_.plan().legs.size()) - 1
+                                       : s.leg;
+  status_.following = s.state == autonomy::State::kFollow && s.fix_valid;
+  status_.phase = std::string(autonomy::toString(s.state));
+  status_.standoff_measured_m = s.standoff_m;
+  status_.standoff_target_m = s.standoff_target_m;
+  status_.edge_error_measured_m = s.edge_error_m;
+  status_.correction_body = s.correction_body;
+  status_.nominal_body = s.nominal_body;
+  const auto& events = supervisor_.events();
+  for (std::size_t i = events_.size(); i < events.size(); ++i) {
+    const auto& e = events[i];
+    events_.push_back({e.t_s, e.leg, std::string(autonomy::toString(e.state)), e.decision,
+                       e.reason});
+  }
+  const auto& switches = supervisor_.switches();
+  for (std::size_t i = switches_.size(); i < switches.size(); ++i) {
+    switches_.push_back({switches[i].t_s, switches[i].from, switches[i].to, switches[i].cue});
+  }
+  return command;
+}
+
+}  // namespace bi::mission

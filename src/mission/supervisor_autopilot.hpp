@@ -1,0 +1,32 @@
+#pragma once
+// The autonomy's Supervisor as the mission loop's autopilot: frames in, commands out, and its
+// status, decisions and switches translated into the mission's log records.
+
+#include <vector>
+
+#include "autonomy/supervisor.hpp"
+#include "mission/autopilot.hpp"
+
+namespace bi::mission {
+
+class SupervisorAutopilot final : public Autopilot {
+ public:
+  // Throws InputError when the supervisor refuses the plan or a configuration.
+  SupervisorAutopilot(const planning::Plan& plan, const autonomy::SupervisorConfig& config,
+                      const perception::PerceptionConfig& perception);
+
+  msg::VelocityCommand step(const msg::SensorFrame& frame) override;
+  AutopilotStatus status() const override { return status_; }
+  bool finished() const override { return supervisor_.finished(); }
+  bool aborted() const override { return supervisor_.aborted(); }
+  const std::vector<AutopilotEvent>& events() const override { return events_; }
+  const std::vector<SwitchRecord>& switches() const override { return switches_; }
+
+ private:
+  autonomy::Supervisor supervisor_;
+  AutopilotStatus status_;
+  std::vector<AutopilotEvent> events_;
+  std::vector<SwitchRecord> switches_;
+};
+
+}  // namespace bi::mission
