@@ -266,10 +266,11 @@ Vec3 SupervisorCore::deadReckonedVelocity() const {
 const char* SupervisorCore::endCue(const RoutineSpec& spec, const perception::Cues& cues) const {
   switch (spec.end_cue) {
     case control::EndCue::kColumnBelowOrSurfaceEnd:
-      if (cues.column_below.detected) return "column_below";
+      // The girder ending ahead is the stronger statement: over the last support a column
+      // (or abutment) is below as well.
       if (spec.nominal_sign < 0.0 && cues.surface_end_right.detected) return "surface_end_right";
       if (spec.nominal_sign > 0.0 && cues.surface_end_left.detected) return "surface_end_left";
-      return nullptr;
+      return cues.column_below.detected ? "column_below" : nullptr;
     case control::EndCue::kGirderInHorizontal:
       return cues.girder_in_horizontal.detected ? "girder_in_horizontal" : nullptr;
     case control::EndCue::kGroundNear:
@@ -612,7 +613,11 @@ void SupervisorCore::fillStatus(const msg::VelocityCommand& command) {
   s.state = state_;
   s.leg = leg_;
   s.routine.reset();
-  if (leg_ < static_cast<int>(plan_.legs.size())) s.routine = plan_.legs[static_cast<std::size_t>(leg_)].routine;
+  if (state_ == State::kPassColumn && transition_routine_) {
+    s.routine = static_cast<bridge::Routine>(static_cast<int>(*transition_routine_));
+  } else if (leg_ < static_cast<int>(plan_.legs.size())) {
+    s.routine = plan_.legs[static_cast<std::size_t>(leg_)].routine;
+  }
   s.surface = expectedSurface();
   s.fix_valid = fix_.valid;
   s.standoff_m = fix_.valid ? fix_.standoff_m : perception::kNaN;

@@ -1,1 +1,1 @@
-bi_add_test(autonomy_tests SOURCES supervisor_test.cpp LIBS bi::autonomy)
+bi_add_test(autonomy_tests SOURCES supervisor_test.cpp transitions_test.cpp LIBS bi::autonomy)

@@ -1,0 +1,131 @@
+// More of the plan's transitions: the paper's order (CU, GL, CD), a girder-to-girder switch in
+// place over a column, the girder's end, and a deck sweep that ends on structure ahead.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "autonomy/event_log.hpp"
+#include "autonomy/supervisor.hpp"
+#include "scripted_world.hpp"
+
+namespace bi::autonomy {
+namespace {
+
+using bridge::Routine;
+using geometry::Vec3;
+using test::ScriptedWorld;
+
+constexpr double kDt = 0.2;
+
+void fly(Supervisor& supervisor, ScriptedWorld& world, double max_s) {
+  for (double t = 0.0; t < max_s && !supervisor.finished() && !supervisor.aborted(); t += kDt) {
+    world.apply(supervisor.stepWith(world.frame(t), world.perceive(supervisor.expectedSurface())),
+                kDt);
+  }
+}
+
+TEST(Transitions, ThePapersOrderColumnUpGirderLeftColumnDown) {
+  ScriptedWorld world({29.6, -4.8, 3.0});
+  planning::Plan plan;
+  plan.legs.push_back(test::surfaceLeg("K", Routine::CU, {30, -4.5, 3}, {30, -4.5, 16}));
+  plan.legs.push_back(test::surfaceLeg("J", Routine::GL, {30, -4.5, 17.5}, {0, -4.5, 17.5}));
+  plan.legs.push_back(test::surfaceLeg("I", Routine::CD, {0, -4.5, 16}, {0, -4.5, 3}));
+  Supervisor supervisor(plan, defaultSupervisorConfig(), perception::defaultPerceptionConfig());
+  fly(supervisor, world, 400.0);
+  ASSERT_TRUE(supervisor.finished()) << toString(supervisor.state());
+  const auto& sw = supervisor.switches();
+  ASSERT_EQ(sw.size(), 3U);
+  EXPECT_EQ(sw[0].from + ">" + sw[0].to + ":" + sw[0].cue, "CU K>GL J:girder_in_horizontal");
+  EXPECT_EQ(sw[1].from + ">" + sw[1].to + ":" + sw[1].cue, "GL J>CD I:column_below");
+  EXPECT_EQ(sw[2].from + ">" + sw[2].to + ":" + sw[2].cue, "CD I>end:ground_near");
+  EXPECT_NEAR(world.position().x(), 0.0, 0.3);  // GL on the right face runs towards −x
+}
+
+TEST(Transitions, GirderToGirderOverAColumnSwitchesInPlaceThenEndsAtTheGirderEnd) {
+  ScriptedWorld world({0.0, -4.5, 17.5});
+  planning::Plan plan;
+  plan.legs.push_back(test::surfaceLeg("B", Routine::GR, {0, -4.5, 17.5}, {30, -4.5, 17.5}));
+  plan.legs.push_back(test::surfaceLeg("D", Routine::GR, {30, -4.5, 17.5}, {32, -4.5, 17.5}));
+  Supervisor supervisor(plan, defaultSupervisorConfig(), perception::defaultPerceptionConfig());
+  fly(supervisor, world, 200.0);
+  ASSERT_TRUE(supervisor.finished()) << toString(supervisor.state());
+  const auto& sw = supervisor.switches();
+  ASSERT_EQ(sw.size(), 2U);
+  EXPECT_EQ(sw[0].cue, "column_below");
+  EXPECT_EQ(sw[0].to, "GR D");
+  EXPECT_EQ(sw[1].cue, "surface_end_right");
+  for (const auto& e : supervisor.events()) EXPECT_NE(e.decision, "pass_column");
+  EXPECT_LT(world.position().x(), 31.0);
+}
+
+TEST(Transitions, DeckSweepEndsOnStructureAhead) {
+  // Over the deck (z = 22), facing +y: TL moves to world −x (body +y); a parapet-like obstacle
+  // stands ahead once the drone passes x = −12.
+  test::Scene scene;
+  planning::Plan plan;
+  plan.legs.push_back(test::surfaceLeg("T", Routine::TL, {0, -1, 26.5}, {-20, -1, 26.5}));
+  Supervisor supervisor(plan, defaultSupervisorConfig(), perception::defaultPerceptionConfig());
+  test::KinematicPlant plant(scene, {{0, -1.0, 26.5}, 0.5 * geometry::kPi, Vec3::Zero()});
+  for (double t = 0.0; t < 120.0 && !supervisor.finished(); t += kDt) {
+    msg::SensorFrame f;
+    f.stamp_s = t;
+    f.horizontal = test::emptyScan(t);
+    f.vertical = test::emptyScan(t);
+    f.horizontal_fresh = f.vertical_fresh = true;
+    const double x = plant.state().position.x();
+    for (std::size_t i = 0; i < f.vertical.ranges.size(); ++i) {
+      const double down = test::bearing(f.vertical, i) + 0.5 * geometry::kPi;
+      if (std::abs(down) < geometry::degToRad(40.0)) {
+        f.vertical.ranges[i] = static_cast<float>((plant.state().position.z() - 22.0) / std::cos(down));
+      }
+      const double left = test::bearing(f.horizontal, i) - 0.5 * geometry::kPi;
+      if (x < -12.0 && std::abs(left) < geometry::degToRad(10.0)) f.horizontal.ranges[i] = 3.5f;
+    }
+    perception::PerceptionResult r;
+    r.fix = plant.fix(perception::SurfaceKind::kTop);
+    plant.apply(supervisor.stepWith(f, r), kDt);
+  }
+  ASSERT_TRUE(supervisor.finished());
+  EXPECT_EQ(supervisor.switches().back().cue, "obstacle_ahead");
+  EXPECT_LT(plant.state().position.x(), -12.0);
+  EXPECT_GT(plant.state().position.x(), -13.5);
+  EXPECT_NEAR(plant.state().position.z(), 26.5, 0.1);
+}
+
+TEST(EventLog, OneCsvRowPerDecisionWithQuotedReasons) {
+  ScriptedWorld world({0.4, -5.0, 3.0});
+  planning::Plan plan;
+  plan.legs.push_back(test::surfaceLeg("A", Routine::CU, {0, -4.5, 3.0}, {0, -4.5, 16.0}));
+  plan.legs.push_back(test::surfaceLeg("B", Routine::GR, {0, -4.5, 17.5}, {30, -4.5, 17.5}));
+  Supervisor supervisor(plan, defaultSupervisorConfig(), perception::defaultPerceptionConfig());
+  fly(supervisor, world, 200.0);
+  std::ostringstream out;
+  writeEventsCsv(out, supervisor.events());
+  std::istringstream in(out.str());
+  std::string line;
+  int rows = 0;
+  const auto columns = [](const std::string& text) {
+    int n = 1;
+    bool quoted = false;
+    for (const char c : text) {
+      if (c == '"') quoted = !quoted;
+      if (c == ',' && !quoted) ++n;
+    }
+    return n;
+  };
+  std::getline(in, line);
+  const int header_columns = columns(line);
+  EXPECT_EQ(header_columns, 19);
+  while (std::getline(in, line)) {
+    EXPECT_EQ(columns(line), header_columns) << line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, static_cast<int>(supervisor.events().size()));
+  EXPECT_GT(rows, 4);
+}
+
+}  // namespace
+}  // namespace bi::autonomy
