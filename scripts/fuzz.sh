@@ -19,6 +19,7 @@ if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=cc
 # The libraries get coverage instrumentation and the sanitizers; the fuzz targets link libFuzzer.
 cmake -S . -B "$build_dir" -G Ninja "${launcher[@]}" \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
   -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all" \
   -DBI_FUZZ=ON -DBI_BUILD_TESTS=OFF -DBI_BUILD_BENCH=OFF >/dev/null
 targets=(bridge_load_fuzzer)
