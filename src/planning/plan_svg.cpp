@@ -183,9 +183,7 @@ std::string planSvg(const bridge::Surfaces& surfaces, const Plan& plan) {
            });
   if (with_top) {
     drawView(svg, top, surfaces, plan, "Top view (x along the bridge, y to the left)",
-             [](const bridge::Surface& s) {
-               return s.face == bridge::Face::Bottom || s.face == bridge::Face::Top;
-             });
+             [](const bridge::Surface&) { return true; });
   }
   svg += "</svg>\n";
   return svg;

@@ -95,6 +95,18 @@ TEST(Planner, LnsFindsTheExactOptimumOnThePaperInstance) {
   EXPECT_NEAR(lns.plan->cost, exact.plan->cost, 1e-6);
 }
 
+TEST(Planner, SameSeedSamePlan) {
+  const auto bridge = paperSideFace();
+  PlannerOptions options = fromLaunch(gtsp::Solver::kLns);
+  options.seed = 42;
+  const auto a = planInspection(bridge.surfaces, &bridge.solids, options, "paper");
+  const auto b = planInspection(bridge.surfaces, &bridge.solids, options, "paper");
+  ASSERT_TRUE(a.plan && b.plan);
+  EXPECT_EQ(a.plan->tour, b.plan->tour);
+  EXPECT_EQ(a.plan->nodes, b.plan->nodes);
+  EXPECT_EQ(a.plan->legs.size(), b.plan->legs.size());
+}
+
 TEST(Planner, SolverOutputExpandsToEntryExitPairsAsInThePaper) {
   // The paper's Fig. GTSP: five clusters A..E, nodes 1..5 and 6..10.
   bridge::Surfaces surfaces;
