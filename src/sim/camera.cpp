@@ -82,7 +82,7 @@ CameraCoverage::CameraCoverage(const CameraConfig& config, const bridge::Surface
         const double nv = std::ceil((v_max - v_min) / cell);
         if (!(nu * nv <= static_cast<double>(kMaxCells))) {
           throw InputError({}, "camera.cell_size_m",
-                           "camera.cell_size_m = " + std::to_string(cell) + " gives surface " +
+                           "camera.cell_size_m = " + std::to_string(cell).substr(0, 6) + " gives surface " +
                                surface.id + " more than 20 million coverage cells");
         }
         grid.nu = std::max(1, static_cast<int>(nu));
@@ -103,7 +103,7 @@ CameraCoverage::CameraCoverage(const CameraConfig& config, const bridge::Surface
     total += grid.cells;
     if (total > kMaxCells) {
       throw InputError({}, "camera.cell_size_m",
-                       "camera.cell_size_m = " + std::to_string(cell) +
+                       "camera.cell_size_m = " + std::to_string(cell).substr(0, 6) +
                            " gives more than 20 million coverage cells in all");
     }
     grids_.push_back(std::move(grid));

@@ -1,18 +1,25 @@
 #include "sim/config.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <string>
 
 namespace bi::sim {
 namespace {
+
+std::string shortNumber(double value) {
+  std::ostringstream out;
+  out << value;  // 6 significant digits: "0.5", "100", "1e+06", "nan"
+  return out.str();
+}
 
 // Throws unless lo <= value <= hi (and finite). `field` is the dotted path users see.
 void requireRange(double value, double lo, double hi, const std::string& field,
                   const SourceLocation& where) {
   if (!std::isfinite(value) || value < lo || value > hi) {
     throw InputError(where, field,
-                     field + " = " + std::to_string(value) + " is outside [" +
-                         std::to_string(lo) + ", " + std::to_string(hi) + "]");
+                     field + " = " + shortNumber(value) + " is outside [" + shortNumber(lo) +
+                         ", " + shortNumber(hi) + "]");
   }
 }
 

@@ -2,3 +2,7 @@ bi_add_test(sim_tests
   SOURCES bvh_test.cpp lidar_test.cpp vehicle_test.cpp wind_test.cpp camera_test.cpp
           simulator_test.cpp
   LIBS bi::sim)
+
+# The `scan` command end to end; separate so the library tests do not wait for the whole CLI.
+bi_add_test(sim_cli_tests SOURCES scan_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(sim_cli_tests bridgeinspect)
