@@ -1,1 +1,2 @@
-bi_add_test(autonomy_tests SOURCES supervisor_test.cpp transitions_test.cpp LIBS bi::autonomy)
+bi_add_test(autonomy_tests SOURCES supervisor_test.cpp transitions_test.cpp closed_loop_test.cpp
+            LIBS bi::autonomy)
