@@ -25,6 +25,15 @@ double surfaceExtent(const LineSegment& segment) {
   return hi - lo;
 }
 
+double surfaceExtentBound(const LineSegment& segment) {
+  // An edge estimate is the middle of [last return, first ray past the surface].
+  const double lo = segment.start_edge_seen ? 2.0 * segment.start_edge_m - segment.start_offset_m
+                                            : segment.start_offset_m;
+  const double hi = segment.end_edge_seen ? 2.0 * segment.end_edge_m - segment.end_offset_m
+                                          : segment.end_offset_m;
+  return hi - lo;
+}
+
 int choosePrimary(const LineSet& lines, const SurfaceExpectation& expectation, FixStatus& status) {
   const double normal = expectation.primary_search.normal_rad;
   int best = -1;
@@ -34,8 +43,10 @@ int choosePrimary(const LineSet& lines, const SurfaceExpectation& expectation, F
     if (s.support < expectation.min_support) continue;
     if (angleOff(s.line.theta, normal) > expectation.angle_tolerance_rad) continue;
     if (s.line.rho < expectation.min_standoff_m || s.line.rho > expectation.max_standoff_m) continue;
-    const double extent = surfaceExtent(s);
-    if (extent < expectation.min_extent_m || extent > expectation.max_extent_m) continue;
+    if (expectation.require_edges && !(s.start_edge_seen && s.end_edge_seen)) continue;
+    // The true extent lies between the extreme returns and the far ends of the edge brackets.
+    if (s.length() > expectation.max_extent_m) continue;
+    if (surfaceExtentBound(s) < expectation.min_extent_m) continue;
     const double rho = s.line.rho;
     if (best < 0 || rho < lines.lines[static_cast<std::size_t>(best)].line.rho) {
       second = best;
@@ -53,6 +64,20 @@ int choosePrimary(const LineSet& lines, const SurfaceExpectation& expectation, F
                          expectation.ambiguity_gap_m) {
     status = FixStatus::kAmbiguous;
     return -1;
+  }
+  // A surface of the right orientation in front of the chosen one, too short or too long to
+  // be it, may be the real one broken up or partly hidden: then the chosen one could be
+  // something behind it (a column, a second girder).
+  const double chosen_rho = lines.lines[static_cast<std::size_t>(best)].line.rho;
+  for (const LineSegment& s : lines) {
+    if (s.support < expectation.min_support) continue;
+    if (angleOff(s.line.theta, normal) > expectation.angle_tolerance_rad) continue;
+    if (s.length() < 0.5 * expectation.min_extent_m) continue;
+    if (s.line.rho < chosen_rho - expectation.ambiguity_gap_m &&
+        s.line.rho >= expectation.min_standoff_m) {
+      status = FixStatus::kAmbiguous;
+      return -1;
+    }
   }
   status = FixStatus::kValid;
   return best;

@@ -26,5 +26,7 @@ SurfaceFix makeFix(SurfaceKind kind, const SurfaceExpectation& expectation,
 
 // The extent of a segment between its edges where seen, else between its extreme returns.
 double surfaceExtent(const LineSegment& segment);
+// The largest extent its returns allow: out to the first rays past the surface where seen.
+double surfaceExtentBound(const LineSegment& segment);
 
 }  // namespace bi::perception

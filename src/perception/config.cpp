@@ -82,6 +82,9 @@ PerceptionConfig defaultPerceptionConfig() {
   SurfaceExpectation& girder = config.expectation(SurfaceKind::kGirder);
   girder.primary = ScanRole::kVertical;          // the web's cross-section: ≈90°, 3–5 m
   girder.primary_search = frontSearch(0.0, 12.0);
+  // The web meets the deck overhang's underside: a concave corner up to the overhang's width
+  // in front of the web (1.5 m covers usual box girder decks).
+  girder.primary_search.corner_distance_m = 1.5;
   girder.secondary_search = frontSearch(0.0, 12.0);  // the web at the drone's height
   girder.min_extent_m = 3.0;
   girder.max_extent_m = 5.0;
@@ -100,6 +103,7 @@ PerceptionConfig defaultPerceptionConfig() {
   bottom.primary_search = frontSearch(90.0, 15.0);
   bottom.secondary_search = frontSearch(0.0, 12.0);
   bottom.use_secondary = false;
+  bottom.require_edges = false;  // the soffit may reach beyond the region across a wide box
   bottom.min_extent_m = 2.0;
   bottom.max_extent_m = 25.0;
 
@@ -108,6 +112,7 @@ PerceptionConfig defaultPerceptionConfig() {
   top.primary_search = frontSearch(-90.0, 15.0);
   top.secondary_search = frontSearch(0.0, 12.0);
   top.use_secondary = false;
+  top.require_edges = false;
   top.min_extent_m = 2.0;
   top.max_extent_m = 30.0;
   return config;

@@ -44,7 +44,7 @@ struct LineSearch {
   double inlier_band_m = 0.05;  // inliers of the refined line
   int refinements = 3;          // TLS refits, each on the inliers of the previous
   double min_gap_m = 0.35;      // a gap wider than this splits a segment...
-  double gap_spacings = 4.0;    // ...and wider than this many expected ray spacings
+  double gap_spacings = 2.5;    // ...and wider than this many expected ray spacings
   // A return this close to a line beyond its end is a concave corner (the web meeting the deck
   // overhang): the edge is seen. Farther in front it occludes the edge.
   double corner_distance_m = 0.3;
@@ -57,14 +57,17 @@ struct SurfaceExpectation {
   LineSearch secondary_search;
   bool use_secondary = true;        // the other scan sees the same surface (girder, column)
   double angle_tolerance_rad = geometry::degToRad(15.0);  // classification window about normal
+  // Both ends of the primary segment must be seen (not hidden, not cut by the scan or the
+  // region): a surface with a hidden end could be anything longer.
+  bool require_edges = true;
   double min_extent_m = 3.0;        // primary segment length
   double max_extent_m = 5.0;
   double min_standoff_m = 1.0;
   double max_standoff_m = 12.0;
-  int min_support = 10;
+  int min_support = 5;
   double secondary_min_extent_m = 2.0;
   // Another matching line this close in range to the chosen one makes the fix ambiguous.
-  double ambiguity_gap_m = 0.5;
+  double ambiguity_gap_m = 0.25;
   // The two scans must agree on the standoff within this, else the fix is ambiguous.
   double consistency_tolerance_m = 0.3;
 };

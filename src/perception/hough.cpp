@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "perception/line_fit.hpp"
 
@@ -32,57 +33,177 @@ int neighbourRay(const ScanPoints& points, int ray, int step) {
 }
 
 // The edge beyond the extreme inlier `ray` (offset `t`), looking outwards (`outward` = +1 for
-// larger offsets). Seen when the next ray outwards misses the surface: it has no return or
-// returns from behind the line.
+// larger offsets). Seen when the next ray outwards misses the surface: it has no return,
+// returns from behind the line, or meets another surface at a concave corner (the web under
+// the deck overhang). Not seen when something in front hides it, when the scan ends, or when
+// the silence is a dropout (a ray just beyond returns from the line again).
 void findEdge(const ScanPoints& points, const geometry::Line2& line, const geometry::Vec2& dir,
               int ray, double t, double outward, double band, double corner, bool& seen,
               double& edge) {
   seen = false;
   edge = kNaN;
   int chosen = -1;
+  int chosen_step = 0;
   double chosen_offset = 0.0;
   double chosen_range = 0.0;
   bool chosen_hits = false;
+  // Outwards is judged on where the rays meet the line, not on the noisy returns.
+  double reference = t;
+  {
+    double offset = 0.0;
+    double range = 0.0;
+    if (rayHit(points, ray, line, dir, offset, range)) reference = offset;
+  }
   for (int step : {-1, 1}) {
     const int j = neighbourRay(points, ray, step);
     if (j < 0) continue;
     double offset = 0.0;
     double range = 0.0;
     const bool hits = rayHit(points, j, line, dir, offset, range);
-    if (hits && (offset - t) * outward > 0.0) {
+    if (hits && (offset - reference) * outward > 0.0 &&
+        (!chosen_hits || (offset - chosen_offset) * outward > 0.0)) {
       chosen = j;
+      chosen_step = step;
       chosen_offset = offset;
       chosen_range = range;
       chosen_hits = true;
-      break;
+    } else if (!hits && chosen < 0) {  // a ray that never meets the line lies beyond it
+      chosen = j;
+      chosen_step = step;
     }
-    if (!hits && chosen < 0) chosen = j;  // a ray that never meets the line lies beyond it
   }
   if (chosen < 0) return;
-  const RayState state = points.state[chosen];
-  const double measured = static_cast<double>(points.range[chosen]);
-  const double margin = std::max(3.0 * band, 0.1);
-  bool miss = false;
-  switch (state) {
-    case RayState::kNoReturn:
-      // Silence proves a miss only where the scanner would have measured the surface.
-      miss = !chosen_hits || chosen_range <= points.max_range;
-      break;
-    case RayState::kTooNear: miss = false; break;
-    case RayState::kReturn:
-    case RayState::kBeyondRegion:
-    case RayState::kOutsideWindow:
-      if (!chosen_hits || measured > chosen_range + margin) {
-        miss = true;
-      } else if (measured < chosen_range - margin) {
-        const geometry::Vec2 hit = points.origin + measured * points.ray_dir[chosen];
-        miss = std::abs(line.signedDistance(hit)) <= corner;  // a concave corner, not occlusion
+  auto hitPoint = [&](int j) {
+    return geometry::Vec2(points.origin + static_cast<double>(points.range[j]) * points.ray_dir[j]);
+  };
+  auto measured = [&](int j) {
+    const RayState state = points.state[j];
+    return state == RayState::kReturn || state == RayState::kBeyondRegion ||
+           state == RayState::kOutsideWindow;
+  };
+  auto between = [&](double a, double lo, double hi) {
+    return std::clamp(a, std::min(lo, hi), std::max(lo, hi));
+  };
+  double last = t;  // offset of the last return on the surface
+  int j = chosen;
+  double offset = chosen_offset;
+  double range = chosen_range;
+  bool hits = chosen_hits;
+  // Returns just past the last inlier that still lie on the line (a corner return, noise) are
+  // walked over: the decision is made on the first ray that clearly leaves the surface.
+  for (int walk = 0; walk < 3; ++walk) {
+    switch (points.state[j]) {
+      case RayState::kNoReturn: {
+        // Silence proves a miss only where the scanner would have measured the surface, and
+        // only if the surface does not come back a ray or two later (a dropout).
+        bool miss = !hits || range <= points.max_range;
+        int k = j;
+        for (int n = 0; miss && n < 3; ++n) {
+          k = neighbourRay(points, k, chosen_step);
+          if (k < 0 || k == ray) break;
+          if (points.state[k] == RayState::kNoReturn) continue;
+          if (measured(k) && std::abs(line.signedDistance(hitPoint(k))) <= band) miss = false;
+          break;
+        }
+        if (!miss) return;
+        seen = true;
+        edge = hits ? 0.5 * (last + offset) : last;
+        return;
       }
-      break;
+      case RayState::kTooNear: return;  // something at the airframe hides it
+      case RayState::kReturn:
+      case RayState::kBeyondRegion:
+      case RayState::kOutsideWindow: break;
+    }
+    if (!hits) {  // the ray runs away from the line: the surface ended before it
+      seen = true;
+      edge = last;
+      return;
+    }
+    const geometry::Vec2 hit = hitPoint(j);
+    const double distance = line.signedDistance(hit);  // > 0: behind the surface
+    if (std::abs(distance) <= band) {
+      const double along = dir.dot(hit);
+      if ((along - last) * outward > 0.0) last = along;
+      const int next = neighbourRay(points, j, chosen_step);
+      if (next < 0 || next == ray) return;
+      j = next;
+      hits = rayHit(points, j, line, dir, offset, range);
+      continue;
+    }
+    if (distance > 0.0) {  // the ray got past the surface
+      seen = true;
+      edge = 0.5 * (last + offset);
+      return;
+    }
+    // In front: a concave corner if the surface it hit, extended through the next return,
+    // meets this line between the last return and this ray (the web under the deck overhang).
+    const int next = neighbourRay(points, j, chosen_step);
+    if (next >= 0 && measured(next)) {
+      const geometry::Vec2 other = hitPoint(next);
+      const geometry::Vec2 along = other - hit;
+      const double denom = line.normal().dot(along);
+      if (std::abs(denom) > 1e-9 && line.signedDistance(other) < band) {
+        const double meet = dir.dot(hit + (-distance / denom) * along);
+        const double slack = std::max(band, 0.25 * std::abs(offset - last));
+        if ((meet - last) * outward >= -slack && (offset - meet) * outward >= -slack) {
+          seen = true;
+          edge = between(meet, last, offset);
+          return;
+        }
+      }
+    }
+    // In front, beyond the end, on a ray still heading outwards: a surface meeting this one
+    // there (the deck overhang, up to `corner` in front). A ray heading back along the line
+    // that hits something in front is looking at a surface before this one: occlusion.
+    const double projected = dir.dot(hit);
+    const double heading_out = dir.dot(points.ray_dir[j]) * outward;
+    const bool near = -distance <= std::min(corner, 0.3);
+    if ((near || (-distance <= corner && heading_out > 0.09)) &&
+        (projected - last) * outward >= -band) {
+      seen = true;
+      edge = between(projected, last, offset);
+    }
+    return;  // farther in front: something hides the edge
   }
-  if (!miss) return;
-  seen = true;
-  edge = chosen_hits ? 0.5 * (t + chosen_offset) : t;
+}
+
+// Whether the rays strictly between rays a and b (the shorter way round a full circle) show a
+// real gap in the surface: one of them got past it (a return from behind, or a long silence).
+// Returns in front of the line are occlusion and a short silence is dropouts: the surface
+// goes on behind them.
+bool realGap(const ScanPoints& points, const geometry::Line2& line, double band, int a, int b) {
+  constexpr int kMaxDropoutRun = 8;
+  const int rays = static_cast<int>(points.state.size());
+  const int lo = std::min(a, b);
+  const int hi = std::max(a, b);
+  int run = hi - lo - 1;
+  bool wrap = false;
+  if (points.full_circle && rays - run - 2 < run) {
+    run = rays - run - 2;
+    wrap = true;
+  }
+  if (run < 1) return false;
+  int silence = 0;
+  for (int k = 1; k <= run; ++k) {
+    const int j = wrap ? (hi + k) % rays : lo + k;
+    switch (points.state[j]) {
+      case RayState::kNoReturn:
+        if (++silence > kMaxDropoutRun) return true;
+        break;
+      case RayState::kTooNear: silence = 0; break;
+      case RayState::kReturn:
+      case RayState::kBeyondRegion:
+      case RayState::kOutsideWindow: {
+        silence = 0;
+        const geometry::Vec2 hit =
+            points.origin + static_cast<double>(points.range[j]) * points.ray_dir[j];
+        if (line.signedDistance(hit) > band) return true;
+        break;
+      }
+    }
+  }
+  return false;
 }
 
 }  // namespace
@@ -195,6 +316,18 @@ void LineExtractor::finishSegment(const ScanPoints& points, const int* members, 
   describeSegment(points, fit->line, members, count, search_.inlier_band_m,
                   search_.corner_distance_m, segment);
   segment.rms_m = fit->rms_m;
+  // A near-duplicate of a line already found (the leftovers of its band) is not a new line.
+  for (int i = 0; i < out.count; ++i) {
+    const LineSegment& other = out.lines[static_cast<std::size_t>(i)];
+    const bool parallel =
+        std::abs(geometry::wrapAngle(other.line.theta - segment.line.theta)) < 2.0 * search_.theta_step_rad;
+    const bool close = std::abs(other.line.rho - segment.line.rho) < 2.0 * search_.inlier_band_m;
+    const double a = other.direction.dot(segment.direction) >= 0.0 ? 1.0 : -1.0;
+    const double lo = std::min(a * other.start_offset_m, a * other.end_offset_m);
+    const double hi = std::max(a * other.start_offset_m, a * other.end_offset_m);
+    const bool overlaps = segment.end_offset_m >= lo && segment.start_offset_m <= hi;
+    if (parallel && close && overlaps) return;
+  }
   ++out.count;
 }
 
@@ -211,14 +344,26 @@ void LineExtractor::addSegments(const ScanPoints& points, const geometry::Line2&
   piece_.clear();
   for (std::size_t k = 0; k < order_.size(); ++k) {
     if (!piece_.empty()) {
-      const geometry::Vec2& p = points.plane[static_cast<std::size_t>(order_[k - 1].member)];
-      const geometry::Vec2 from_sensor = p - points.origin;
-      const double range = from_sensor.norm();
-      const double cos_incidence =
-          range > 1e-9 ? std::abs(normal.dot(from_sensor)) / range : 1.0;
-      const double spacing = range * points.angle_increment / std::max(cos_incidence, 0.1);
-      const double gap = std::max(search_.min_gap_m, search_.gap_spacings * spacing);
-      if (order_[k].offset - order_[k - 1].offset > gap) {
+      const double step = order_[k].offset - order_[k - 1].offset;
+      bool split = false;
+      if (step > search_.min_gap_m) {
+        // Far apart even for the sparser of the two rays' spacings on this line...
+        double spacing = std::numeric_limits<double>::infinity();
+        for (const int member : {order_[k - 1].member, order_[k].member}) {
+          const geometry::Vec2 from_sensor =
+              points.plane[static_cast<std::size_t>(member)] - points.origin;
+          const double range = from_sensor.norm();
+          const double cos_incidence =
+              range > 1e-9 ? std::abs(normal.dot(from_sensor)) / range : 1.0;
+          spacing = std::min(spacing, range * points.angle_increment / std::max(cos_incidence, 0.1));
+        }
+        split = step > search_.gap_spacings * spacing;
+        // ...or the rays between got past the surface.
+        split = split || realGap(points, line, search_.inlier_band_m,
+                                 points.index[static_cast<std::size_t>(order_[k - 1].member)],
+                                 points.index[static_cast<std::size_t>(order_[k].member)]);
+      }
+      if (split) {
         finishSegment(points, piece_.data(), static_cast<int>(piece_.size()), line.theta, out);
         piece_.clear();
       }
@@ -240,22 +385,28 @@ void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
   }
   std::fill(used_.begin(), used_.begin() + n, std::uint8_t{0});
   std::fill(acc_.begin(), acc_.end(), std::int16_t{0});
-  // Votes are 16-bit; a scan larger than that would overflow a cell, so it votes a subsample.
-  const int stride = n > 30000 ? (n + 29999) / 30000 : 1;
+  // Votes are 16-bit and peaks sum two cells; a larger scan votes a subsample.
+  const int stride = n > 16000 ? (n + 15999) / 16000 : 1;
   for (int i = 0; i < n; i += stride) vote(points.plane[static_cast<std::size_t>(i)], 1);
 
   const int min_votes = std::max(2, search_.min_support / stride);
   const int attempts = 3 * search_.max_lines + 2;
   for (int attempt = 0; attempt < attempts && out.count < search_.max_lines; ++attempt) {
+    // Peaks are scored over two neighbouring ρ bins: a surface whose ρ falls on a bin
+    // boundary splits its votes, and would otherwise lose to a worse line through clutter.
+    const std::size_t cells = acc_.size() - 1;
+    const std::int16_t* a = acc_.data();
     std::int16_t best = 0;
-    for (const std::int16_t v : acc_) best = std::max(best, v);
+    for (std::size_t i = 0; i < cells; ++i) {
+      best = std::max(best, static_cast<std::int16_t>(a[i] + a[i + 1]));
+    }
     if (best < min_votes) break;
-    const auto peak = static_cast<std::size_t>(
-        std::find(acc_.begin(), acc_.end(), best) - acc_.begin());
+    std::size_t peak = 0;
+    while (peak < cells && a[peak] + a[peak + 1] != best) ++peak;
     const int k = static_cast<int>(peak / static_cast<std::size_t>(n_rho_));
     const int j = static_cast<int>(peak % static_cast<std::size_t>(n_rho_));
     const double theta = theta_lo_ + k * search_.theta_step_rad;
-    geometry::Line2 line{(j + 0.5) * search_.rho_step_m, theta};
+    geometry::Line2 line{(j + 1.0) * search_.rho_step_m, theta};
 
     bool ok = collect(points, line, search_.coarse_band_m + 0.5 * search_.rho_step_m) >=
               search_.min_support;
@@ -273,16 +424,27 @@ void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
     if (ok) ok = collect(points, line, search_.inlier_band_m) >= search_.min_support;
     if (!ok) {
       acc_[peak] = 0;  // this peak explains too few returns: do not try it again
+      acc_[peak + 1] = 0;
       continue;
     }
+    const int before = out.count;
     addSegments(points, line, out);
+    if (out.count == before) {
+      // No piece of it is long enough: leave its returns to other lines.
+      acc_[peak] = 0;
+      acc_[peak + 1] = 0;
+      continue;
+    }
     // Remove everything near the line from the accumulator, so no near-duplicate follows.
-    collect(points, line, std::max(search_.coarse_band_m, search_.inlier_band_m));
+    collect(points, line, 2.0 * search_.inlier_band_m);
     for (int member : inliers_) {
       used_[static_cast<std::size_t>(member)] = 1;
       if (member % stride == 0) vote(points.plane[static_cast<std::size_t>(member)], -1);
     }
-    if (acc_[peak] >= best) acc_[peak] = 0;  // guarantees progress whatever the band
+    if (acc_[peak] + acc_[peak + 1] >= best) {  // guarantees progress whatever the band
+      acc_[peak] = 0;
+      acc_[peak + 1] = 0;
+    }
   }
 }
 

@@ -24,6 +24,7 @@ struct Clutter {
   bool second_girder = false;
   bool column_behind = false;
   double column_setback_m = 0.6;  // column face behind the web face
+  double second_girder_setback_m = 2.0;
 };
 
 // The girder's cross-section in the vertical scan plane (x–z) and the web at the drone's
@@ -54,8 +55,9 @@ inline GirderScene makeGirderScene(const GirderTruth& truth, const Clutter& clut
     addBox(scene.vertical, d + clutter.column_setback_m / c, bottom, d + box * 0.6, truth.bottom_m);
   }
   if (clutter.second_girder) {
-    const double x = d + box + 3.0 / c;
-    addBox(scene.vertical, x, truth.bottom_m - 0.3, x + box, truth.top_m);
+    // Another girder behind and lower (a parallel bridge): a web of the expected shape.
+    const double x = d + clutter.second_girder_setback_m / c;
+    addBox(scene.vertical, x, truth.bottom_m - 6.0, x + box, truth.bottom_m - 2.5);
   }
   if (clutter.vegetation) {
     const double floor = clutter.ground ? -clutter.ground_depth_m : truth.bottom_m - 6.0;

@@ -1,0 +1,121 @@
+// Accuracy on seeded synthetic scans of known geometry: σ = 1 cm range noise, 1 cm range
+// quantisation, surfaces 2–10 m away, 360 to 1,000 rays a scan. Goals (issue 5): standoff
+// ≤ 5 mm RMS, heading ≤ 0.1° RMS, girder top edge and column side edges ≤ 5 cm RMS.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "perception/perception.hpp"
+#include "scenes.hpp"
+
+namespace {
+
+using bi::geometry::degToRad;
+using bi::geometry::radToDeg;
+using bi::perception::SurfaceKind;
+
+struct Rms {
+  double sum = 0.0;
+  int n = 0;
+  void add(double e) {
+    sum += e * e;
+    ++n;
+  }
+  double value() const { return n > 0 ? std::sqrt(sum / n) : std::nan(""); }
+};
+
+constexpr int kRays[] = {360, 720, 1000};
+
+TEST(Accuracy, GivenSeededGirderScansWhenFixedThenWithinGoals) {
+  std::mt19937_64 rng(20261212);
+  std::uniform_real_distribution<double> standoff(2.0, 9.0);
+  std::uniform_real_distribution<double> heading(degToRad(-10.0), degToRad(10.0));
+  std::uniform_real_distribution<double> top(0.8, 2.5);
+  std::uniform_real_distribution<double> depth(3.3, 4.7);
+  bi::perception::Perception perception;
+  Rms standoff_rms, heading_rms, top_rms, bottom_rms;
+  int cases = 0;
+  int valid = 0;
+  for (int i = 0; i < 300; ++i) {
+    bi::test::GirderTruth truth;
+    truth.standoff_m = standoff(rng);
+    truth.heading_rad = heading(rng);
+    truth.top_m = top(rng);
+    truth.bottom_m = truth.top_m - depth(rng);
+    const auto scene = bi::test::makeGirderScene(truth, {}, rng);
+    bi::test::ScanSpec spec;
+    spec.rays = kRays[i % 3];
+    const auto& fix = perception
+                          .process(bi::test::renderScan(scene.horizontal, spec, rng),
+                                   bi::test::renderScan(scene.vertical, spec, rng),
+                                   SurfaceKind::kGirder)
+                          .fix;
+    ++cases;
+    if (!fix.valid) continue;
+    ++valid;
+    standoff_rms.add(fix.standoff_m - truth.standoff_m);
+    if (fix.heading_valid) heading_rms.add(fix.heading_error_rad - truth.heading_rad);
+    if (fix.top.valid) top_rms.add(fix.top.offset_m - truth.top_m);
+    if (fix.bottom.valid) bottom_rms.add(fix.bottom.offset_m - truth.bottom_m);
+  }
+  std::printf("girder: %d/%d valid; standoff RMS %.2f mm (n=%d), heading RMS %.3f deg (n=%d), "
+              "top edge RMS %.1f mm (n=%d), bottom edge RMS %.1f mm (n=%d)\n",
+              valid, cases, 1e3 * standoff_rms.value(), standoff_rms.n,
+              radToDeg(heading_rms.value()), heading_rms.n, 1e3 * top_rms.value(), top_rms.n,
+              1e3 * bottom_rms.value(), bottom_rms.n);
+  EXPECT_EQ(valid, cases);
+  EXPECT_GE(heading_rms.n, cases * 99 / 100);
+  EXPECT_GE(top_rms.n, cases * 95 / 100);
+  EXPECT_LE(standoff_rms.value(), 0.005);
+  EXPECT_LE(heading_rms.value(), degToRad(0.1));
+  EXPECT_LE(top_rms.value(), 0.05);
+  EXPECT_LE(bottom_rms.value(), 0.05);
+}
+
+TEST(Accuracy, GivenSeededColumnScansWhenFixedThenWithinGoals) {
+  std::mt19937_64 rng(4242);
+  std::uniform_real_distribution<double> standoff(2.0, 8.5);
+  std::uniform_real_distribution<double> heading(degToRad(-10.0), degToRad(10.0));
+  std::uniform_real_distribution<double> centre(-1.0, 1.0);
+  std::uniform_real_distribution<double> width(1.7, 2.3);
+  bi::perception::Perception perception;
+  Rms standoff_rms, heading_rms, edge_rms, centre_rms;
+  int cases = 0;
+  int valid = 0;
+  for (int i = 0; i < 300; ++i) {
+    bi::test::ColumnTruth truth;
+    truth.standoff_m = standoff(rng);
+    truth.heading_rad = heading(rng);
+    truth.centre_m = centre(rng);
+    truth.width_m = width(rng);
+    const auto scene = bi::test::makeColumnScene(truth, {}, rng);
+    bi::test::ScanSpec spec;
+    spec.rays = kRays[i % 3];
+    const auto& fix = perception
+                          .process(bi::test::renderScan(scene.horizontal, spec, rng),
+                                   bi::test::renderScan(scene.vertical, spec, rng),
+                                   SurfaceKind::kColumn)
+                          .fix;
+    ++cases;
+    if (!fix.valid) continue;
+    ++valid;
+    standoff_rms.add(fix.standoff_m - truth.standoff_m);
+    heading_rms.add(fix.heading_error_rad - truth.heading_rad);
+    if (fix.left.valid) edge_rms.add(fix.left.offset_m - (truth.centre_m + 0.5 * truth.width_m));
+    if (fix.right.valid) edge_rms.add(fix.right.offset_m - (truth.centre_m - 0.5 * truth.width_m));
+    if (fix.centre.valid) centre_rms.add(fix.centre.offset_m - truth.centre_m);
+  }
+  std::printf("column: %d/%d valid; standoff RMS %.2f mm, heading RMS %.3f deg, side edges RMS "
+              "%.1f mm (n=%d), centre RMS %.1f mm (n=%d)\n",
+              valid, cases, 1e3 * standoff_rms.value(), radToDeg(heading_rms.value()),
+              1e3 * edge_rms.value(), edge_rms.n, 1e3 * centre_rms.value(), centre_rms.n);
+  EXPECT_EQ(valid, cases);
+  EXPECT_GE(centre_rms.n, cases * 95 / 100);
+  EXPECT_LE(standoff_rms.value(), 0.005);
+  EXPECT_LE(edge_rms.value(), 0.05);
+  EXPECT_LE(centre_rms.value(), 0.05);
+}
+
+}  // namespace

@@ -1,0 +1,72 @@
+// Its own binary: replaces the global operator new to count allocations, proving that a
+// warmed-up perception step allocates nothing.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <random>
+
+#include "perception/perception.hpp"
+#include "scenes.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  ++g_allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace {
+
+using bi::perception::SurfaceKind;
+
+TEST(Allocation, GivenWarmedUpPerceptionWhenSteppingThenNoAllocation) {
+  std::mt19937_64 rng(7);
+  bi::test::Clutter clutter;
+  clutter.ground = clutter.vegetation = clutter.column_behind = true;
+  std::vector<bi::msg::SensorFrame> frames;
+  for (int i = 0; i < 6; ++i) {
+    bi::test::GirderTruth truth;
+    truth.standoff_m = 3.0 + i;
+    const auto girder = bi::test::makeGirderScene(truth, clutter, rng);
+    const auto column = bi::test::makeColumnScene({}, clutter, rng);
+    bi::test::ScanSpec spec;
+    spec.rays = i % 2 == 0 ? 1000 : 360;
+    spec.dropout = 0.1;
+    bi::msg::SensorFrame frame;
+    frame.horizontal = bi::test::renderScan(i < 3 ? girder.horizontal : column.horizontal, spec, rng);
+    frame.vertical = bi::test::renderScan(i < 3 ? girder.vertical : column.vertical, spec, rng);
+    frame.horizontal_fresh = frame.vertical_fresh = true;
+    frames.push_back(frame);
+  }
+  bi::perception::Perception perception;
+  // Warm up: every kind on the largest scans.
+  for (const auto& frame : frames) {
+    for (int k = 0; k < bi::perception::kSurfaceKindCount; ++k) {
+      perception.step(frame, static_cast<SurfaceKind>(k));
+    }
+  }
+  const long before = g_allocations.load();
+  int valid = 0;
+  for (int round = 0; round < 3; ++round) {
+    for (const auto& frame : frames) {
+      for (int k = 0; k < bi::perception::kSurfaceKindCount; ++k) {
+        valid += perception.step(frame, static_cast<SurfaceKind>(k)).fix.valid ? 1 : 0;
+      }
+      valid += perception.processSingle(frame.vertical, SurfaceKind::kGirder).fix.valid ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_GT(valid, 0);  // it did real work
+}
+
+}  // namespace
