@@ -35,7 +35,9 @@ inline double hit(const Box& box, const geometry::Vec3& origin, const geometry::
   double t1 = std::numeric_limits<double>::infinity();
   for (int a = 0; a < 3; ++a) {
     if (std::abs(dir[a]) < 1e-12) {
-      if (origin[a] < box.min[a] || origin[a] > box.max[a]) return t1;
+      if (origin[a] < box.min[a] || origin[a] > box.max[a]) {
+        return std::numeric_limits<double>::infinity();
+      }
       continue;
     }
     double near = (box.min[a] - origin[a]) / dir[a];

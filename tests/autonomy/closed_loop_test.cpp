@@ -101,5 +101,78 @@ TEST(ClosedLoopRealPerception, ColumnUpGirderRightColumnDown) {
   if (HasFailure()) std::printf("%s\n", describe(supervisor).c_str());
 }
 
+TEST(ClosedLoopRealPerception, GirderLeftRunsTheOtherWay) {
+  planning::Plan plan;
+  plan.legs.push_back(test::surfaceLeg("B", Routine::GL, {28, -4.5, 17.5}, {0, -4.5, 17.5}));
+  Supervisor supervisor(plan, defaultSupervisorConfig(), perception::defaultPerceptionConfig());
+  test::KinematicPlant plant({}, {{28.0, -4.3, 17.8}, 0.5 * geometry::kPi - 0.05, Vec3::Zero()});
+  const Flight flight = flyBoxWorld(supervisor, plant, 300.0);
+  ASSERT_TRUE(supervisor.finished()) << describe(supervisor);
+  EXPECT_EQ(supervisor.switches().back().cue, "column_below");
+  EXPECT_NEAR(plant.state().position.x(), 1.0, 0.6);  // the column's far side edge, seen first
+  EXPECT_NEAR(plant.state().position.z(), 17.5, 0.15);
+  EXPECT_GT(flight.min_clearance_m, 3.0);
+}
+
+// Under the soffit (the box's underside, z = 16, y 0…5) and over the deck (z = 20.25,
+// y −1.2…6.2), facing +y: the sweep holds the standoff from the slab and the offset from its
+// near edge, and runs to +x (BR, TR).
+struct SlabCase {
+  Routine routine;
+  Vec3 start;
+  Vec3 entry;
+  Vec3 exit;
+  double target_y;
+  double target_z;
+  const char* end_cue;
+};
+
+class ClosedLoopSlab : public ::testing::TestWithParam<SlabCase> {};
+
+TEST_P(ClosedLoopSlab, SweepsAlongTheSlab) {
+  const SlabCase& c = GetParam();
+  planning::Plan plan;
+  plan.legs.push_back(test::surfaceLeg("S", c.routine, c.entry, c.exit));
+  Supervisor supervisor(plan, defaultSupervisorConfig(), perception::defaultPerceptionConfig());
+  test::KinematicPlant plant({}, {c.start, 0.5 * geometry::kPi, Vec3::Zero()});
+  const auto world = test::boxGirderFace();
+  double y_sq = 0.0;
+  double z_sq = 0.0;
+  int n = 0;
+  for (double t = 0.0; t < 200.0 && !supervisor.finished() && !supervisor.aborted(); t += kDt) {
+    msg::SensorFrame frame;
+    frame.stamp_s = t;
+    frame.horizontal = test::castScan(world, plant.state().position, plant.state().yaw, false, t);
+    frame.vertical = test::castScan(world, plant.state().position, plant.state().yaw, true, t);
+    frame.horizontal_fresh = frame.vertical_fresh = true;
+    plant.apply(supervisor.step(frame), kDt);
+    if (supervisor.state() == State::kFollow) {
+      const Vec3& p = plant.state().position;
+      y_sq += (p.y() - c.target_y) * (p.y() - c.target_y);
+      z_sq += (p.z() - c.target_z) * (p.z() - c.target_z);
+      ++n;
+    }
+  }
+  ASSERT_TRUE(supervisor.finished()) << describe(supervisor);
+  EXPECT_EQ(supervisor.switches().back().cue, c.end_cue) << describe(supervisor);
+  ASSERT_GT(n, 50);
+  EXPECT_LT(std::sqrt(z_sq / n), 0.15) << "standoff from the slab";
+  EXPECT_LT(std::sqrt(y_sq / n), 0.2) << "offset from the slab's near edge";
+  EXPECT_GT(plant.state().position.x() - c.start.x(), 10.0);  // BR/TR: towards +x
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    BottomAndTop, ClosedLoopSlab,
+    ::testing::Values(
+        // The column at x = 29 stands ahead under the soffit: the sweep ends on it.
+        SlabCase{Routine::BR, {5.0, 2.3, 11.8}, {5, 2, 11.5}, {35, 2, 11.5}, 2.0, 11.5,
+                 "obstacle_ahead"},
+        // Nothing ahead over the deck: the planned length ends it.
+        SlabCase{Routine::TR, {5.0, 0.6, 24.5}, {5, 0.8, 24.75}, {20, 0.8, 24.75}, 0.8, 24.75,
+                 "dead_reckoning"}),
+    [](const ::testing::TestParamInfo<SlabCase>& param_info) {
+      return std::string(bridge::toString(param_info.param.routine));
+    });
+
 }  // namespace
 }  // namespace bi::autonomy
