@@ -344,7 +344,12 @@ msg::VelocityCommand SupervisorCore::stepWith(const msg::SensorFrame& frame,
     command = last_command_;  // the last setpoint stands until new data (within the timeout)
     command.stamp_s = t_;
   } else {
-    command = decide(frame, perceived, first ? 0.0 : dt);
+    // The loops and the progress estimate run at the scan rate, which may be below the frame
+    // rate: their step is the time since the last decision.
+    const double decide_dt = has_decided_ ? std::min(t_ - last_decide_t_, config_.max_dt_s) : 0.0;
+    has_decided_ = true;
+    last_decide_t_ = t_;
+    command = decide(frame, perceived, decide_dt);
   }
   frame_ = nullptr;
   last_command_ = command;

@@ -73,6 +73,8 @@ class SupervisorCore {
   bool reset_cues_ = false;
   double t_ = 0.0;
   double last_fresh_t_ = 0.0;
+  double last_decide_t_ = 0.0;
+  bool has_decided_ = false;
   double state_t_ = 0.0;      // when the current state was entered
   double lost_since_t_ = 0.0;
   double yaw_estimate_ = 0.0;

@@ -131,6 +131,26 @@ TEST(Supervisor, HoldsTheGirderAltitudeAndStandoffWhileFollowing) {
   EXPECT_LT(worst_y, 0.05);
 }
 
+TEST(Supervisor, FramesFasterThanScansKeepTheLastSetpointAndTheLoopsStepAtTheScanRate) {
+  // 10 Hz frames, a fresh scan every fifth (the paper's 2 Hz LiDAR).
+  ScriptedWorld world({0.0, -5.2, 17.0});
+  planning::Plan plan;
+  plan.legs.push_back(test::surfaceLeg("B", Routine::GR, {0, -4.5, 17.5}, {30, -4.5, 17.5}));
+  Supervisor supervisor(plan, defaultSupervisorConfig(), perception::defaultPerceptionConfig());
+  const double dt = 0.1;
+  int frames = 0;
+  double worst = 0.0;
+  for (double t = 0.0; t < 150.0 && !supervisor.finished() && !supervisor.aborted(); t += dt) {
+    const bool fresh = frames++ % 5 == 0;
+    const msg::VelocityCommand command =
+        supervisor.stepWith(world.frame(t, fresh), world.perceive(supervisor.expectedSurface()));
+    world.apply(command, dt);
+    if (t > 30.0) worst = std::max(worst, std::abs(world.position().y() + 4.5));
+  }
+  EXPECT_TRUE(supervisor.finished()) << toString(supervisor.state());
+  EXPECT_LT(worst, 0.1);
+}
+
 TEST(SupervisorFailsafe, LostLidarForTwoSecondsHoldsThenReacquires) {
   ScriptedWorld world({0.0, -4.5, 17.5});
   planning::Plan plan;
