@@ -17,7 +17,7 @@ using Clock = std::chrono::steady_clock;
 using detail::Insertion;
 using detail::Removal;
 
-constexpr std::array<double, 3> kNoiseLevels{0.0, 0.5, 2.0};
+constexpr std::array<double, 2> kNoiseLevels{0.25, 0.75};
 constexpr int kRemovals = static_cast<int>(Removal::kCount);
 constexpr int kInsertions = static_cast<int>(Insertion::kCount) * static_cast<int>(kNoiseLevels.size());
 
@@ -25,8 +25,7 @@ constexpr int kInsertions = static_cast<int>(Insertion::kCount) * static_cast<in
 template <int N>
 class Roulette {
  public:
-  Roulette() {
-    weight_.fill(1.0);
+  explicit Roulette(const std::array<double, N>& initial) : weight_(initial) {
     score_.fill(0.0);
     uses_.fill(0);
   }
@@ -98,6 +97,7 @@ SolveResult solveLns(const Instance& instance, const SolveOptions& options) {
   const int stale_limit = std::max(300, static_cast<int>(tuning.iterations_per_cluster * m));
   const int max_removal = std::max(std::min(m - 1, 6), static_cast<int>(tuning.max_removal_fraction * m));
 
+  const int polish_width = tuning.polish_width;
   std::vector<int> best;
   double best_cost = 1e300;
   std::vector<int> tour, candidate;
@@ -117,7 +117,11 @@ SolveResult solveLns(const Instance& instance, const SolveOptions& options) {
     }
     ++result.restarts;
     const double before = best_cost;
-    tour = search.initialTour();
+    if (tuning.warm_restarts && !best.empty()) {
+      tour = best;
+    } else {
+      tour = search.initialTour();
+    }
     double current = search.cost(tour);
     double trial_best = current;
     auto consider = [&](const std::vector<int>& t, double c) {
@@ -130,13 +134,22 @@ SolveResult solveLns(const Instance& instance, const SolveOptions& options) {
     consider(tour, current);
     const double eps = 1e-9 * std::max(1.0, std::fabs(current) / m);
     const double t_start = tuning.start_temperature * std::max(current, 1e-12) / m;  // a fraction of an average edge
-    Roulette<kRemovals> removals;
-    Roulette<kInsertions> insertions;
+    // Start biased to the spatially local removals, which measured best on GTSPLIB; the
+    // weights then adapt.
+    Roulette<kRemovals> removals({0.2, 1.0, 0.2, 1.0});
+    std::array<double, kInsertions> insertion_start;
+    insertion_start.fill(1.0);
+    Roulette<kInsertions> insertions(insertion_start);
     int stale = 0;
     // Annealing over a planned number of iterations, cooling by 1000x; then descent until the
     // trial stalls.
     const double planned = static_cast<double>(stale_limit);
     for (std::int64_t it = 0; static_cast<double>(it) < planned || stale < stale_limit / 4; ++it) {
+      if (tuning.max_iterations > 0 && result.iterations >= tuning.max_iterations) {
+        out_of_time = true;
+        reason = "iteration cap (" + std::to_string(tuning.max_iterations) + ")";
+        break;
+      }
       if (elapsed() > cap) {
         out_of_time = true;
         reason = "time limit (" + std::to_string(cap) + " s)";
@@ -150,7 +163,7 @@ SolveResult solveLns(const Instance& instance, const SolveOptions& options) {
                            static_cast<Insertion>(ins % static_cast<int>(Insertion::kCount)),
                            kNoiseLevels[static_cast<std::size_t>(ins / static_cast<int>(Insertion::kCount))], k);
       ++result.iterations;
-      const double c = search.cost(candidate);
+      double c = search.cost(candidate);
       const double temperature =
           t_start * std::exp(-6.9 * std::min(1.0, static_cast<double>(it) / planned));
       double score = 0.0;
@@ -158,8 +171,12 @@ SolveResult solveLns(const Instance& instance, const SolveOptions& options) {
                           search.uniform() < std::exp(-(c - current) / std::max(temperature, 1e-300));
       if (c < best_cost - eps) score = 3.0;
       else if (c < current - eps) score = 1.0;
-      else if (accept) score = 0.3;
+      else if (accept && c > current + eps) score = 0.3;  // a real move, not the same tour back
       if (c < trial_best - eps) {
+        if (polish_width > 0 && search.windowPolish(candidate, polish_width)) {
+          search.localSearch(candidate);
+          c = search.cost(candidate);
+        }
         trial_best = c;
         stale = 0;
       } else {

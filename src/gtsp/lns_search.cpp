@@ -1,5 +1,7 @@
 #include "gtsp/lns_search.hpp"
 
+#include "gtsp/exact.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -66,6 +68,7 @@ std::vector<int> LnsSearch::initialTour() {
   tour.reserve(static_cast<std::size_t>(p_.m));
   removed_.resize(static_cast<std::size_t>(p_.m));
   std::iota(removed_.begin(), removed_.end(), 0);
+  std::fill(pos_.begin(), pos_.end(), -1);
   insertClusters(tour, Insertion::kRandom, 0.0);
   const double c = cost(tour);
   if (c < p_.penalty && !tour.empty()) edge_scale_ = std::max(1e-12, c / static_cast<double>(tour.size()));
@@ -132,7 +135,7 @@ void LnsSearch::removeClusters(std::vector<int>& tour, Removal removal, int k) {
         return key_[static_cast<std::size_t>(x)] < key_[static_cast<std::size_t>(y)];
       });
       // Ropke–Pisinger style bias: mostly the best-ranked, sometimes further down.
-      const double power = removal == Removal::kWorst ? 3.0 : 2.0;
+      const double power = removal == Removal::kWorst ? 5.0 : 8.0;
       for (int i = 0; i < k; ++i) {
         const int remaining = len - i;
         int pick = static_cast<int>(std::pow(uniform(), power) * remaining);
@@ -152,6 +155,7 @@ void LnsSearch::removeClusters(std::vector<int>& tour, Removal removal, int k) {
   for (std::size_t i = 0; i < tour.size(); ++i)
     if (pos_[static_cast<std::size_t>(cl(tour[i]))] >= 0) tour[out++] = tour[i];
   tour.resize(out);
+  indexPositions(tour);
 }
 
 void LnsSearch::bestInsertion(const std::vector<int>& tour, int cluster, double noise,
@@ -165,9 +169,9 @@ void LnsSearch::bestInsertion(const std::vector<int>& tour, int cluster, double 
     delta = 0.0;
     return;
   }
-  for (std::size_t i = 0; i < len; ++i) {
+  auto tryEdge = [&](std::size_t i) {
     const int u = tour[i];
-    const int w = tour[(i + 1) % len];
+    const int w = tour[i + 1 == len ? 0 : i + 1];
     const double base = p_.c(u, w);
     for (int y : members) {
       const double d = noisy(p_.c(u, y) + p_.c(y, w) - base, noise);
@@ -177,17 +181,32 @@ void LnsSearch::bestInsertion(const std::vector<int>& tour, int cluster, double 
         after = u;
       }
     }
+  };
+  // Only the edges beside the cluster's nearest clusters that are in the tour: a good insertion
+  // point is next to a near neighbour. Without any in the tour, every edge.
+  bool any = false;
+  if (len > 2 * p_.near[static_cast<std::size_t>(cluster)].size()) {
+    for (int nc : p_.near[static_cast<std::size_t>(cluster)]) {
+      const int q = pos_[static_cast<std::size_t>(nc)];
+      if (q < 0) continue;
+      any = true;
+      tryEdge(static_cast<std::size_t>(q));
+      tryEdge(static_cast<std::size_t>(q == 0 ? static_cast<int>(len) - 1 : q - 1));
+    }
   }
+  if (!any)
+    for (std::size_t i = 0; i < len; ++i) tryEdge(i);
 }
 
 void LnsSearch::insertClusters(std::vector<int>& tour, Insertion insertion, double noise) {
   auto place = [&](int node, int after) {
     if (after < 0) {
       tour.push_back(node);
-      return;
+    } else {
+      const auto it = std::find(tour.begin(), tour.end(), after);
+      tour.insert(it + 1, node);
     }
-    const auto it = std::find(tour.begin(), tour.end(), after);
-    tour.insert(it + 1, node);
+    indexPositions(tour);  // bestInsertion looks up neighbours' positions
   };
   if (removed_.empty()) return;
   if (tour.empty()) {  // start from a random node of a random removed cluster
@@ -196,6 +215,7 @@ void LnsSearch::insertClusters(std::vector<int>& tour, Insertion insertion, doub
     const auto& members = p_.clusters[static_cast<std::size_t>(c)];
     tour.push_back(members[static_cast<std::size_t>(below(static_cast<int>(members.size())))]);
     removed_.erase(removed_.begin() + pick);
+    indexPositions(tour);
   }
   if (insertion == Insertion::kRandom) {
     std::shuffle(removed_.begin(), removed_.end(), rng_);
@@ -433,8 +453,6 @@ bool LnsSearch::improveFrom(std::vector<int>& tour, int cluster) {
   if (p_.symmetric && len >= 5 && tryTwoOpt(tour, i)) return true;
   for (int s = 1; s <= 3; ++s)
     if (tryOrOpt(tour, i, s)) return true;
-  for (int s = 2; s <= 3; ++s)
-    if (tryOrOpt(tour, i - s + 1, s)) return true;
   return false;
 }
 
@@ -526,6 +544,54 @@ void LnsSearch::settle(std::vector<int>& tour) {
     if (!reselectNodes(tour)) break;
     for (std::size_t i = 0; i < tour.size(); ++i) activateNode(tour[i]);
   }
+}
+
+bool LnsSearch::windowPolish(std::vector<int>& tour, int width) {
+  const int len = static_cast<int>(tour.size());
+  if (width < 2 || len < width + 3) return false;
+  bool improved = false;
+  std::vector<std::vector<int>> clusters;
+  std::vector<int> global;  // local node -> LnsProblem node
+  for (int start = 0; start < len; start += std::max(1, width / 2)) {
+    // Re-order and re-choose the `width` clusters after position `start`, between fixed anchors.
+    const int a = tour[static_cast<std::size_t>(start)];
+    const int b = tour[static_cast<std::size_t>(wrap(start + width + 1, len))];
+    clusters.clear();
+    global.clear();
+    clusters.push_back({0});
+    global.push_back(a);
+    double current = 0.0;
+    int prev = a;
+    for (int i = 1; i <= width; ++i) {
+      const int v = tour[static_cast<std::size_t>(wrap(start + i, len))];
+      current += p_.c(prev, v);
+      prev = v;
+      std::vector<int> members;
+      for (int u : p_.clusters[static_cast<std::size_t>(p_.cluster_of[static_cast<std::size_t>(v)])]) {
+        members.push_back(static_cast<int>(global.size()));
+        global.push_back(u);
+      }
+      clusters.push_back(std::move(members));
+    }
+    current += p_.c(prev, b);
+    clusters.push_back({static_cast<int>(global.size())});
+    global.push_back(b);
+    const Instance window = Instance::fromClusters(clusters, [&](int from, int to) {
+      return p_.c(global[static_cast<std::size_t>(from)], global[static_cast<std::size_t>(to)]);
+    });
+    SolveOptions options;
+    options.shape = TourShape::kPath;
+    options.start_cluster = 0;
+    options.end_cluster = width + 1;
+    const SolveResult exact = solveExact(window, options);
+    if (exact.status != SolveStatus::kOptimal || !(exact.cost < current - eps_)) continue;
+    for (int i = 1; i <= width; ++i)
+      tour[static_cast<std::size_t>(wrap(start + i, len))] =
+          global[static_cast<std::size_t>(exact.tour[static_cast<std::size_t>(i)])];
+    improved = true;
+  }
+  if (improved) indexPositions(tour);
+  return improved;
 }
 
 }  // namespace bi::gtsp::detail

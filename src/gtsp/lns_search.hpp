@@ -30,6 +30,10 @@ class LnsSearch {
   // started from every node of the smallest cluster). Returns true if it improved.
   bool reselectNodes(std::vector<int>& tour);
 
+  // Exact re-optimisation (subset DP) of every window of `width` consecutive clusters between
+  // its two fixed neighbours: order and nodes. Returns true if the tour improved.
+  bool windowPolish(std::vector<int>& tour, int width);
+
   std::mt19937_64& rng() { return rng_; }
   double uniform() { return std::uniform_real_distribution<double>(0.0, 1.0)(rng_); }
   int below(int bound) { return static_cast<int>(std::uniform_int_distribution<int>(0, bound - 1)(rng_)); }

@@ -42,14 +42,24 @@ struct ExactLimits {
 // Tuning of the LNS. Defaults are the benchmarked settings; a user should not need to touch them.
 struct LnsOptions {
   int min_restarts = 2;          // independent trials always run (time permitting)
-  int stall_restarts = 2;        // then stop after this many trials without a new best
+  int stall_restarts = 5;        // then stop after this many trials without a new best
   int max_restarts = 50;         // hard cap on trials
-  double iterations_per_cluster = 40.0;  // non-improving LNS iterations that end a trial, per cluster
+  // A trial anneals over this many iterations per cluster, then ends once a quarter of that
+  // passes without improving its best.
+  double iterations_per_cluster = 20.0;
   int neighbours = 10;           // neighbour-list length for local moves
   double max_removal_fraction = 0.3;  // a destroy step removes 1 .. this share of the clusters
   // Simulated-annealing start temperature as a fraction of the tour's average edge; it cools
   // as a trial stalls.
-  double start_temperature = 0.1;
+  double start_temperature = 0.03;
+  // Trials after the first start from the best tour so far (re-heated) instead of from scratch.
+  bool warm_restarts = false;
+  // Each new best of a trial is polished by the exact subset DP on every window of this many
+  // consecutive clusters (order and nodes); 0 disables it.
+  int polish_width = 8;
+  // Total destroy/repair iterations over all trials; 0 = no cap. With a cap (and no time limit
+  // reached) a run is fully deterministic.
+  std::int64_t max_iterations = 0;
 };
 
 struct SolveOptions {
