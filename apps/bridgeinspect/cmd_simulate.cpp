@@ -10,19 +10,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bridge/load.hpp"
 #include "command_registry.hpp"
 #include "core/exit_codes.hpp"
 #include "core/input_error.hpp"
 #include "mission/loop.hpp"
-#include "mission/settings.hpp"
-#include "planning/mission_planning.hpp"
-#include "planning/planner.hpp"
 #include "report/mission_json.hpp"
 #include "report/outputs.hpp"
-#include "sim/clutter.hpp"
 #ifdef BI_HAVE_SUPERVISOR
-#include "mission/supervisor_autopilot.hpp"
+#include "mission/fly_bridge.hpp"
 #endif
 
 namespace {
@@ -38,65 +33,37 @@ struct SimulateOptions {
 };
 
 int runSimulate(const SimulateOptions& options) {
-  auto loaded = bi::bridge::loadBridge(options.bridge);
-  if (!loaded.solids) {
-    throw bi::InputError({options.bridge, 0, 0},
-                         "simulate needs a bridge in the model form (a photo description has no "
-                         "3D solids to fly around)");
-  }
-  bi::mission::MissionSettings settings;
-  if (!options.mission.empty()) settings = bi::mission::loadMissionSettings(options.mission);
-  if (options.seed >= 0) settings.simulator.sim.seed = static_cast<std::uint64_t>(options.seed);
-  if (options.wind_mps >= 0.0) settings.simulator.wind.mean_speed_mps = options.wind_mps;
-
-  bi::planning::PlannerOptions planner;
-  planner.launch = loaded.launch;
-  if (!options.mission.empty()) bi::planning::applyMissionPlanning(options.mission, planner);
-  const auto planned = bi::planning::planInspection(loaded, planner);
-  if (!planned.plan) {
-    fmt::print(stderr, "error: {}: no plan: {}\n", options.bridge, planned.failure);
-    return bi::kExitFailure;
-  }
-  const bi::planning::Plan& plan = *planned.plan;
-
-  bi::bridge::Solids solids = *loaded.solids;
-  bi::sim::appendClutter(solids, settings.clutter);
-  bi::mission::MissionSetup setup;
-  setup.world = std::make_shared<const bi::sim::World>(std::move(solids));
-  setup.surfaces = &loaded.surfaces;
-  setup.plan = &plan;
-  setup.simulator = settings.simulator;
-  setup.loop = settings.loop;
-
 #ifndef BI_HAVE_SUPERVISOR
+  (void)options;
   fmt::print(stderr, "error: this build has no autonomy (src/autonomy is not built yet)\n");
   return bi::kExitFailure;
 #else
-  auto supervisor_config = bi::autonomy::defaultSupervisorConfig();
-  // The operator knows which way the drone faces at launch; nothing else comes from the world.
-  supervisor_config.initial_yaw_rad = bi::mission::startState(plan, loaded.surfaces).yaw;
-  bi::mission::SupervisorAutopilot autopilot(plan, supervisor_config,
-                                             bi::perception::defaultPerceptionConfig());
+  bi::mission::FlyOptions fly;
+  fly.mission_path = options.mission;
+  if (options.seed >= 0) fly.seed = static_cast<std::uint64_t>(options.seed);
+  if (options.wind_mps >= 0.0) fly.wind_mps = options.wind_mps;
   if (!options.quiet) {
-    fmt::print(stderr, "simulate: {} legs, planned {:.0f} s; watchdog at {:.0f} s sim time\n",
-               plan.legs.size(), plan.duration_s, bi::mission::timeLimit(plan, setup.loop));
-  }
-  bi::mission::ProgressCallback progress;
-  if (!options.quiet) {
-    progress = [](const bi::mission::Progress& p) {
+    fly.on_plan = [](const bi::planning::Plan& plan, double limit) {
+      fmt::print(stderr, "simulate: {} legs, planned {:.0f} s; watchdog at {:.0f} s sim time\n",
+                 plan.legs.size(), plan.duration_s, limit);
+    };
+    fly.progress = [](const bi::mission::Progress& p) {
       fmt::print(stderr, "{}\n", bi::mission::formatProgress(p));
     };
   }
-  const bi::mission::MissionRun run = bi::mission::runMission(setup, autopilot, progress);
-
+  const auto flown = bi::mission::flyBridge(options.bridge, fly);
+  if (!flown.plan) {
+    fmt::print(stderr, "error: {}: no plan: {}\n", options.bridge, flown.plan_failure);
+    return bi::kExitFailure;
+  }
   bi::report::ReportInputs inputs;
   inputs.bridge_path = options.bridge;
   inputs.mission_path = options.mission;
-  inputs.surfaces = &loaded.surfaces;
-  inputs.plan = &plan;
-  inputs.run = &run;
+  inputs.surfaces = &flown.bridge.surfaces;
+  inputs.plan = &*flown.plan;
+  inputs.run = &flown.run;
   const auto paths = bi::report::writeMissionOutputs(options.out, inputs);
-  const auto& r = run.result;
+  const auto& r = flown.run.result;
   if (options.json) {
     auto json = bi::report::missionJson(r);
     json["outputs"] = {{"mission_json", paths.mission_json},
@@ -108,10 +75,10 @@ int runSimulate(const SimulateOptions& options) {
     fmt::print("{}: {} ({}), coverage min {:.1f}% mean {:.1f}%, closest {:.2f} m, standoff RMS "
                "{:.3f} m, edge RMS {:.3f} m, {} switches, {:.0f} s simulated in {:.1f} s "
                "({:.0f}x real time)\nreport: {}\n",
-               plan.bridge, r.completed ? "completed" : "FAILED", bi::mission::toString(r.outcome),
-               r.coverage_min_pct, r.coverage_mean_pct, r.min_clearance_m, r.standoff_rms_m,
-               r.edge_rms_m, r.switches.size(), r.sim_time_s, r.wall_time_s, r.real_time_factor,
-               paths.report_html);
+               flown.plan->bridge, r.completed ? "completed" : "FAILED",
+               bi::mission::toString(r.outcome), r.coverage_min_pct, r.coverage_mean_pct,
+               r.min_clearance_m, r.standoff_rms_m, r.edge_rms_m, r.switches.size(), r.sim_time_s,
+               r.wall_time_s, r.real_time_factor, paths.report_html);
   }
   return r.completed ? bi::kExitSuccess : bi::kExitFailure;
 #endif

@@ -274,7 +274,7 @@ std::string reportHtml(const ReportInputs& in) {
       "td,th{{border:1px solid #ccc;padding:3px 8px;font-size:13px;text-align:left}}\n"
       "table.summary th{{background:#f4f4f4}}\n"
       ".verdict{{font-size:20px;font-weight:bold;color:{1}}}\n"
-      "svg{{display:block;margin:6px 0}}\n</style>\n</head>\n<body>\n"
+      "svg{{display:block;margin:6px 0;max-width:100%;height:auto}}\n</style>\n</head>\n<body>\n"
       "<h1>Inspection mission: {0}</h1>\n<p class=\"verdict\">{2}</p>\n",
       escapeXml(in.plan->bridge.empty() ? in.bridge_path : in.plan->bridge),
       r.completed ? "#2ca02c" : "#d62728",

@@ -230,7 +230,8 @@ std::string Chart::svg() const {
           points += fmt::format("{:.1f},{:.1f} ", px(s.x[i]), py(s.y[i]));
         }
         out += fmt::format(
-            "<polygon points=\"{}\" fill=\"{}\" stroke=\"{}\" stroke-width=\"1\"><title>{}"
+            "<polygon points=\"{}\" fill=\"{}\" fill-opacity=\"0.55\" stroke=\"{}\" "
+            "stroke-width=\"1\"><title>{}"
             "</title></polygon>\n",
             points, e.fill, s.color, escapeXml(e.label));
         break;

@@ -1,0 +1,60 @@
+#include "mission/fly_bridge.hpp"
+
+#include <cmath>
+
+#include "mission/supervisor_autopilot.hpp"
+#include "planning/mission_planning.hpp"
+#include "planning/planner.hpp"
+#include "sim/clutter.hpp"
+
+namespace bi::mission {
+
+FlownBridge flyBridge(const std::string& bridge_path, const FlyOptions& options) {
+  FlownBridge flown;
+  flown.bridge = bridge::loadBridge(bridge_path);
+  if (!flown.bridge.solids) {
+    throw InputError({bridge_path, 0, 0},
+                     "simulate needs a bridge in the model form (a photo description has no "
+                     "3D solids to fly around)");
+  }
+  if (!options.mission_path.empty()) flown.settings = loadMissionSettings(options.mission_path);
+  auto& simulator = flown.settings.simulator;
+  if (options.seed) simulator.sim.seed = *options.seed;
+  if (options.wind_mps) {
+    if (!(std::isfinite(*options.wind_mps) && *options.wind_mps >= 0.0 &&
+          *options.wind_mps <= 40.0)) {
+      throw InputError({"--wind", 0, 0}, "--wind", "the mean wind must be within [0, 40] m/s");
+    }
+    simulator.wind.mean_speed_mps = *options.wind_mps;
+  }
+
+  planning::PlannerOptions planner;
+  planner.launch = flown.bridge.launch;
+  if (!options.mission_path.empty()) planning::applyMissionPlanning(options.mission_path, planner);
+  auto planned = planning::planInspection(flown.bridge, planner);
+  if (!planned.plan) {
+    flown.plan_failure = planned.failure;
+    return flown;
+  }
+  flown.plan = std::move(planned.plan);
+  const planning::Plan& plan = *flown.plan;
+
+  bridge::Solids solids = *flown.bridge.solids;
+  sim::appendClutter(solids, flown.settings.clutter);
+  MissionSetup setup;
+  setup.world = std::make_shared<const sim::World>(std::move(solids));
+  setup.surfaces = &flown.bridge.surfaces;
+  setup.plan = &plan;
+  setup.simulator = simulator;
+  setup.loop = flown.settings.loop;
+
+  auto config = autonomy::defaultSupervisorConfig();
+  // The operator knows which way the drone faces at launch; nothing else comes from the world.
+  config.initial_yaw_rad = startState(plan, flown.bridge.surfaces).yaw;
+  SupervisorAutopilot autopilot(plan, config, perception::defaultPerceptionConfig());
+  if (options.on_plan) options.on_plan(plan, timeLimit(plan, setup.loop));
+  flown.run = runMission(setup, autopilot, options.progress);
+  return flown;
+}
+
+}  // namespace bi::mission
