@@ -199,3 +199,28 @@ TEST(Vehicle, NonFiniteSetpointsAreIgnoredAndPresetsDiffer) {
 
 }  // namespace
 }  // namespace bi::sim
+
+namespace bi::sim {
+namespace {
+
+TEST(Vehicle, ImuNoiseHasTheConfiguredSigma) {
+  Vehicle vehicle(VehicleConfig{}, 3);
+  vehicle.reset({0, 0, 20}, 0.0, 0.0);
+  double roll_sq = 0.0, pitch_sq = 0.0, rate_sq = 0.0;
+  const int n = 20000;
+  for (int k = 0; k < n; ++k) {
+    vehicle.step(kDt, Vec3::Zero());
+    const auto& t = vehicle.truth();
+    const auto& imu = vehicle.imu();
+    EXPECT_EQ(imu.stamp_s, t.time_s);
+    roll_sq += (imu.roll - t.roll) * (imu.roll - t.roll);
+    pitch_sq += (imu.pitch - t.pitch) * (imu.pitch - t.pitch);
+    rate_sq += (imu.yaw_rate - t.yaw_rate) * (imu.yaw_rate - t.yaw_rate);
+  }
+  EXPECT_NEAR(std::sqrt(roll_sq / n), geometry::degToRad(0.3), geometry::degToRad(0.02));
+  EXPECT_NEAR(std::sqrt(pitch_sq / n), geometry::degToRad(0.3), geometry::degToRad(0.02));
+  EXPECT_NEAR(std::sqrt(rate_sq / n), geometry::degToRad(0.5), geometry::degToRad(0.03));
+}
+
+}  // namespace
+}  // namespace bi::sim
