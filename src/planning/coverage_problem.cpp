@@ -290,6 +290,7 @@ void CoverageProblem::appendTransition(int from, int to, std::vector<Leg>& legs)
       const auto& surface = surfaces_.surfaces[static_cast<std::size_t>(edge.surface)];
       leg.kind = LegKind::Transit;
       leg.surface = surface.id;
+      leg.standoff_m = surface.standoff_m;
       leg.routine = surface.routines[static_cast<std::size_t>(a.end)];
     } else {
       leg.kind = LegKind::Hop;
@@ -325,6 +326,7 @@ Plan CoverageProblem::toPlan(const gtsp::SolveResult& result) const {
     Leg leg;
     leg.kind = LegKind::Inspect;
     leg.surface = surface.id;
+    leg.standoff_m = surface.standoff_m;
     leg.routine = surface.routines[end];
     leg.entry = {surface.nodes[end].id, surface.nodes[end].position};
     leg.exit = {surface.nodes[1 - end].id, surface.nodes[1 - end].position};

@@ -39,6 +39,9 @@ struct Leg {
   std::optional<bridge::Routine> routine;  // none for a hop
   PlanNode entry;
   PlanNode exit;
+  // Inspect/Transit: the distance the routine holds from the surface (the bridge description's
+  // standoff for the surface); 0 for a hop.
+  double standoff_m = 0.0;
   // Corners a hop turns at, in order (empty: a straight line from entry to exit).
   std::vector<geometry::Vec3> waypoints;
   double length_m = 0.0;

@@ -128,6 +128,10 @@ Leg legFromJson(const Reader& in, const json& value, const std::string& field) {
       leg.waypoints.push_back(in.vec((*found)[i], field + ".waypoints[" + std::to_string(i) + "]"));
     }
   }
+  if (const auto found = value.find("standoff_m"); found != value.end()) {
+    leg.standoff_m = in.number(*found, field + ".standoff_m");
+    if (leg.standoff_m < 0.0) in.fail(field + ".standoff_m", "negative");
+  }
   leg.length_m = in.number(in.member(value, "length_m", field), field + ".length_m");
   leg.duration_s = in.number(in.member(value, "duration_s", field), field + ".duration_s");
   if (leg.length_m < 0.0) in.fail(field + ".length_m", "negative");
@@ -149,6 +153,7 @@ json planToJson(const Plan& plan) {
         {"routine", leg.routine ? json(std::string(bridge::toString(*leg.routine))) : json(nullptr)},
         {"entry", nodeToJson(leg.entry)},
         {"exit", nodeToJson(leg.exit)},
+        {"standoff_m", leg.standoff_m},
         {"waypoints", waypoints},
         {"length_m", leg.length_m},
         {"duration_s", leg.duration_s},

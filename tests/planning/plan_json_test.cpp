@@ -41,6 +41,7 @@ void expectSame(const Plan& a, const Plan& b) {
     EXPECT_EQ(x.exit.id, y.exit.id);
     EXPECT_EQ(x.exit.position, y.exit.position);
     EXPECT_EQ(x.waypoints, y.waypoints);
+    EXPECT_EQ(x.standoff_m, y.standoff_m);
     EXPECT_EQ(x.length_m, y.length_m);
     EXPECT_EQ(x.duration_s, y.duration_s);
   }
@@ -64,6 +65,8 @@ TEST(PlanJson, RoundTripIsLossless) {
 TEST(PlanJson, LegsCarryTheDocumentedFields) {
   const auto json = planToJson(paperPlan());
   const auto& leg = json.at("legs").at(0);
+  EXPECT_EQ(leg.at("standoff_m"), 0.0);  // the first leg is the hop from the launch point
+  EXPECT_EQ(json.at("legs").at(1).at("standoff_m"), 4.5);
   for (const char* key : {"kind", "inspect", "surface", "routine", "entry", "exit", "length_m",
                           "duration_s", "waypoints"}) {
     EXPECT_TRUE(leg.contains(key)) << key;
