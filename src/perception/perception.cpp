@@ -15,8 +15,8 @@ LineSearch genericSearch() {
   search.roi.max_range_m = 40.0;
   search.window_rad = geometry::kPi;
   search.theta_step_rad = geometry::degToRad(1.0);
-  search.rho_step_m = 0.05;
-  search.max_lines = kMaxLinesPerScan;
+  search.rho_step_m = 0.08;
+  search.max_lines = 10;
   search.min_support = 6;
   return search;
 }

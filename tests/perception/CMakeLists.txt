@@ -1,9 +1,14 @@
 bi_add_test(perception_tests
   SOURCES scan_points_test.cpp hough_test.cpp perception_test.cpp accuracy_test.cpp
-          robustness_test.cpp
+          robustness_test.cpp real_scans_test.cpp
   LIBS bi::perception)
 
 # Replaces the global operator new: its own binary.
 bi_add_test(perception_allocation_tests
   SOURCES allocation_test.cpp
   LIBS bi::perception)
+
+bi_add_test(perception_cli_tests
+  SOURCES lines_cli_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+add_dependencies(perception_cli_tests bridgeinspect)
