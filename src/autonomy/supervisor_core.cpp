@@ -65,6 +65,16 @@ void checkInputs(const planning::Plan& plan, const SupervisorConfig& config,
                   std::isfinite(leg.length_m);
     for (const Vec3& w : leg.waypoints) finite = finite && w.allFinite();
     if (!finite) throw InputError({}, "legs", where + "positions and length must be finite");
+    if (!std::isfinite(leg.standoff_m) || leg.standoff_m < 0.0) {
+      throw InputError({}, "legs", where + "standoff_m must be finite and not negative");
+    }
+    if (leg.kind != planning::LegKind::Hop && leg.standoff_m > 0.0 &&
+        leg.standoff_m <= config.min_clearance_m + config.clearance_margin_m) {
+      throw InputError({}, "legs",
+                       where + "standoff_m " + std::to_string(leg.standoff_m) +
+                           " m is inside the clearance band (min_clearance_m + "
+                           "clearance_margin_m): the drone would back away from its own line");
+    }
   }
 }
 
@@ -208,7 +218,7 @@ void SupervisorCore::startCurrentLeg(std::string_view why, bool new_leg) {
     startHop();
     return;
   }
-  follower_.select(*routineOf(leg_));
+  selectLeg();
   enter(State::kAcquire, "acquire",
         std::string(why) + ": acquire " + label(leg_) + " (standoff " +
             num(follower_.standoffTarget()) + " m, no nominal motion until settled)");
@@ -412,8 +422,14 @@ msg::VelocityCommand SupervisorCore::decide(const msg::SensorFrame& frame,
   }
 }
 
-msg::VelocityCommand SupervisorCore::acquire(const perception::PerceptionResult&, double dt) {
+void SupervisorCore::selectLeg() {
   follower_.select(*routineOf(leg_));
+  const double standoff = plan_.legs[static_cast<std::size_t>(leg_)].standoff_m;
+  follower_.setStandoff(standoff > 0.0 ? standoff : config_.control.standoff_m);
+}
+
+msg::VelocityCommand SupervisorCore::acquire(const perception::PerceptionResult&, double dt) {
+  selectLeg();
   follow_out_ = follower_.step(fix_, dt, false);
   msg::VelocityCommand command = follow_out_.command;
   command.stamp_s = t_;
@@ -556,9 +572,10 @@ msg::VelocityCommand SupervisorCore::descend(const perception::PerceptionResult&
   // Hold the distance to the column face the vertical scan sees below the web.
   if (cues_.column_below.detected && std::isfinite(cues_.column_below.value)) {
     const control::PidGains& g = config_.control.standoff;
-    command.linear_body.x() = std::clamp(
-        g.kp * (cues_.column_below.value - follower_.standoffTarget()), -g.output_limit,
-        g.output_limit);
+    const double planned = plan_.legs[static_cast<std::size_t>(leg_)].standoff_m;
+    const double target = planned > 0.0 ? planned : config_.control.standoff_m;
+    command.linear_body.x() = std::clamp(g.kp * (cues_.column_below.value - target),
+                                         -g.output_limit, g.output_limit);
   }
   return command;
 }

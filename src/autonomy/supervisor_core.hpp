@@ -48,6 +48,8 @@ class SupervisorCore {
   // new_leg: reset the progress estimate (false when re-acquiring the same leg).
   void startCurrentLeg(std::string_view why, bool new_leg);
   void startHop();
+  // The current leg's routine and standoff (the plan's, else the configured default).
+  void selectLeg();
   State resumeState() const;
   void abort(const std::string& reason);
 

@@ -387,6 +387,22 @@ TEST(Supervisor, BottomSweepEndsOnStructureAheadOrByDistance) {
   EXPECT_NEAR(plant.state().position.y(), -1.0, 0.1);
 }
 
+TEST(Supervisor, HoldsTheStandoffThePlanGivesTheLeg) {
+  ScriptedWorld world({0.0, -5.0, 17.5});
+  planning::Plan plan;
+  plan.legs.push_back(test::surfaceLeg("B", Routine::GR, {0, -6, 17.5}, {30, -6, 17.5}));
+  plan.legs[0].standoff_m = 6.0;
+  Supervisor supervisor(plan, defaultSupervisorConfig(), perception::defaultPerceptionConfig());
+  fly(supervisor, world, 30.0);
+  EXPECT_EQ(supervisor.state(), State::kFollow);
+  EXPECT_NEAR(-world.position().y(), 6.0, 0.05);
+  EXPECT_DOUBLE_EQ(supervisor.status().standoff_target_m, 6.0);
+  // A standoff inside the clearance band would fight the back-away failsafe: refused.
+  plan.legs[0].standoff_m = 2.8;
+  EXPECT_THROW(Supervisor(plan, defaultSupervisorConfig(), perception::defaultPerceptionConfig()),
+               InputError);
+}
+
 TEST(Supervisor, RejectsBadConfigurationAndPlans) {
   SupervisorConfig bad = defaultSupervisorConfig();
   bad.min_clearance_m = std::nan("");
