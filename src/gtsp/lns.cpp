@@ -62,7 +62,7 @@ class Roulette {
 
 double defaultLnsTimeCap(int clusters) {
   const double m = static_cast<double>(std::max(1, clusters));
-  return std::clamp(2.4e-6 * m * m * m, 0.2, 120.0);
+  return std::clamp(2.3e-6 * m * m * m, 0.1, 120.0);
 }
 
 SolveResult solveLns(const Instance& instance, const SolveOptions& options) {
@@ -98,6 +98,7 @@ SolveResult solveLns(const Instance& instance, const SolveOptions& options) {
   const int max_removal = std::max(std::min(m - 1, 6), static_cast<int>(tuning.max_removal_fraction * m));
 
   const int polish_width = tuning.polish_width;
+  const int polish_after = std::max(10, stale_limit / 20);
   std::vector<int> best;
   double best_cost = 1e300;
   std::vector<int> tour, candidate;
@@ -173,7 +174,9 @@ SolveResult solveLns(const Instance& instance, const SolveOptions& options) {
       else if (c < current - eps) score = 1.0;
       else if (accept && c > current + eps) score = 0.3;  // a real move, not the same tour back
       if (c < trial_best - eps) {
-        if (polish_width > 0 && search.windowPolish(candidate, polish_width)) {
+        // The exact window polish costs about a hundred iterations' worth of work: spend it on
+        // improvements that came after a while, not on the easy early descent.
+        if (polish_width > 0 && stale >= polish_after && search.windowPolish(candidate, polish_width)) {
           search.localSearch(candidate);
           c = search.cost(candidate);
         }
@@ -192,6 +195,13 @@ SolveResult solveLns(const Instance& instance, const SolveOptions& options) {
       if (it % 50 == 49) {
         removals.update();
         insertions.update();
+      }
+    }
+    if (!out_of_time && polish_width > 0) {  // the trial's end point gets a last exact polish
+      candidate = tour;
+      if (search.windowPolish(candidate, polish_width)) {
+        search.localSearch(candidate);
+        consider(candidate, search.cost(candidate));
       }
     }
     stale_trials = best_cost < before - eps ? 0 : stale_trials + 1;

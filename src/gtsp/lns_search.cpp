@@ -229,10 +229,21 @@ void LnsSearch::insertClusters(std::vector<int>& tour, Insertion insertion, doub
     return;
   }
   if (insertion == Insertion::kNearest || insertion == Insertion::kFarthest) {
+    // Distance to the partial tour through the cluster's near neighbours that are in it (all
+    // tour nodes only when none is).
     for (int c : removed_) {
       double best = 1e300;
-      for (int y : p_.clusters[static_cast<std::size_t>(c)])
-        for (int t : tour) best = std::min(best, std::min(p_.c(y, t), p_.c(t, y)));
+      bool any = false;
+      for (int nc : p_.near[static_cast<std::size_t>(c)]) {
+        const int q = pos_[static_cast<std::size_t>(nc)];
+        if (q < 0) continue;
+        any = true;
+        const int t = tour[static_cast<std::size_t>(q)];
+        for (int y : p_.clusters[static_cast<std::size_t>(c)]) best = std::min(best, std::min(p_.c(y, t), p_.c(t, y)));
+      }
+      if (!any)
+        for (int y : p_.clusters[static_cast<std::size_t>(c)])
+          for (int t : tour) best = std::min(best, std::min(p_.c(y, t), p_.c(t, y)));
       key_[static_cast<std::size_t>(c)] = best;
     }
     const bool nearest = insertion == Insertion::kNearest;
@@ -372,6 +383,14 @@ bool LnsSearch::tryOrOpt(std::vector<int>& tour, int p, int s) {
   double best = gain - eps_;
   int best_u = -1, best_node = -1;
   bool best_rev = false;
+  // Reversing a segment changes its inner cost unless the instance is symmetric.
+  double reversal_extra = 0.0;
+  if (!p_.symmetric && s >= 2) {
+    for (int r = 0; r + 1 < s; ++r) {
+      const int x = at(p + r), y = at(p + r + 1);
+      reversal_extra += p_.c(y, x) - p_.c(x, y);
+    }
+  }
   if (s == 1) {
     for (int y : p_.clusters[static_cast<std::size_t>(cl(f))]) {  // same place, other node
       const double d = p_.c(a, y) + p_.c(y, b) - p_.c(a, b);
@@ -407,8 +426,8 @@ bool LnsSearch::tryOrOpt(std::vector<int>& tour, int p, int s) {
             best_u = u;
             best_rev = false;
           }
-          if (p_.symmetric) {
-            const double rev = p_.c(u, l) + p_.c(f, w) - base;
+          {
+            const double rev = p_.c(u, l) + p_.c(f, w) - base + reversal_extra;
             if (rev < best) {
               best = rev;
               best_u = u;
