@@ -405,6 +405,14 @@ msg::VelocityCommand SupervisorCore::decide(const msg::SensorFrame& frame,
               " m): back away before anything else");
   }
   if (state_ == State::kBackAway) {
+    // Backing away during a hop moves the drone too: count it towards the hop's segment.
+    if (resume_ == State::kHop && hop_segment_ + 1 < hop_points_.size()) {
+      const Vec3 d = hop_points_[hop_segment_ + 1] - hop_points_[hop_segment_];
+      if (d.norm() > 1e-6) {
+        const Vec3 world_velocity = yawRotate(deadReckonedVelocity(), yaw_estimate_);
+        hop_travelled_m_ += std::max(0.0, world_velocity.dot(d.normalized())) * dt;
+      }
+    }
     if (clear.coherence >= config_.back_away_coherence) {
       hold.linear_body = clear.away_body * config_.back_away_speed_mps;
     }  // returns all around (noise, a cage of clutter): moving anywhere is a guess, hover
