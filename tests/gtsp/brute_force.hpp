@@ -17,7 +17,11 @@ inline double bruteForce(const Instance& instance, const SolveOptions& options) 
   std::vector<char> used(static_cast<std::size_t>(m), 0);
   auto recurse = [&](auto&& self) -> void {
     if (static_cast<int>(tour.size()) == m) {
-      if (!checkTour(instance, tour, options).empty()) return;
+      // Every cluster is used once by construction; only the path's ends need checking.
+      if (options.shape == TourShape::kPath) {
+        if (options.start_cluster && instance.clusterOf(tour.front()) != *options.start_cluster) return;
+        if (options.end_cluster && instance.clusterOf(tour.back()) != *options.end_cluster) return;
+      }
       const double c = tourCost(instance, tour, options.shape);
       if (c < best) best = c;
       return;

@@ -196,6 +196,7 @@ TEST(GtsplibSharedData, ExactSolverAndLnsFindTheOptimaTheyCanReach) {
     ASSERT_EQ(exact.status, SolveStatus::kOptimal) << name << ": " << exact.stop_reason;
     EXPECT_EQ(exact.cost, optimum.value) << name;
     options.solver = Solver::kLns;
+    options.time_limit_s = 60.0;  // ends by the restart rule: independent of machine speed
     const SolveResult lns = solve(instance, options);
     EXPECT_EQ(lns.cost, exact.cost) << name;
   }

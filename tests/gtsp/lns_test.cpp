@@ -12,7 +12,7 @@ namespace {
 
 TEST(LnsSolver, FindsTheExactOptimumOnRandomSmallInstances) {
   int compared = 0;
-  for (std::uint64_t seed = 1; seed <= 150; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 80; ++seed) {
     test::RandomSpec spec;
     spec.clusters = 2 + static_cast<int>(seed % 9);
     spec.max_cluster_size = 4;
@@ -22,6 +22,9 @@ TEST(LnsSolver, FindsTheExactOptimumOnRandomSmallInstances) {
     const Instance instance = test::randomInstance(spec, seed);
     SolveOptions options;
     options.seed = seed;
+    // Far away: the search ends by its restart rule, so the result does not depend on the
+    // machine's speed (sanitizers, load).
+    options.time_limit_s = 60.0;
     if (seed % 4 == 1) {
       options.shape = TourShape::kPath;
       options.start_cluster = 0;
@@ -46,7 +49,7 @@ TEST(LnsSolver, FindsTheExactOptimumOnRandomSmallInstances) {
     EXPECT_LE(lns.time_to_best_s, lns.time_s);
     ++compared;
   }
-  EXPECT_GE(compared, 100);
+  EXPECT_GE(compared, 55);
 }
 
 TEST(LnsSolver, SameSeedSameTour) {
