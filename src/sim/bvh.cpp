@@ -18,6 +18,10 @@ constexpr int kStackSize = 128;
 constexpr int kMaxSahDepth = 40;
 // Float boxes are widened so that rounding never makes them miss a ray the triangle meets.
 constexpr double kBoxPad = 1e-3;
+// Rays per common volume, and the most candidate triangles one volume may collect before the
+// batch falls back to one traversal per ray.
+constexpr std::size_t kBatchChunk = 32;
+constexpr std::size_t kBatchCandidates = 512;
 
 struct BuildItem {
   Aabb box;
@@ -70,6 +74,27 @@ double squaredDistanceToTriangle(const Vec3& p, const Vec3& a, const Vec3& b, co
 }
 
 }  // namespace
+
+// Möller–Trumbore; keeps the hit when it is nearer than (or as near as) `best`. One definition
+// for the single-ray and the batched paths, so both compute every distance bit for bit alike.
+inline void Bvh::testTriangle(const geometry::Ray& ray, const Tri& tri, std::uint32_t index,
+                              double& best, std::uint32_t& best_index) {
+  const Vec3 p = ray.direction.cross(tri.edge2);
+  const double det = tri.edge1.dot(p);
+  if (std::abs(det) < 1e-14) return;
+  const double inverse_det = 1.0 / det;
+  const Vec3 s = ray.origin - tri.a;
+  const double u = s.dot(p) * inverse_det;
+  if (u < 0.0 || u > 1.0) return;
+  const Vec3 q = s.cross(tri.edge1);
+  const double v = ray.direction.dot(q) * inverse_det;
+  if (v < 0.0 || u + v > 1.0) return;
+  const double t = tri.edge2.dot(q) * inverse_det;
+  if (t > 1e-9 && t <= best) {
+    best = t;
+    best_index = index;
+  }
+}
 
 Bvh::Bvh(const geometry::TriangleMesh& mesh) {
   std::vector<std::uint32_t> ids(mesh.triangles.size());
@@ -263,22 +288,7 @@ std::optional<BvhHit> Bvh::intersect(const geometry::Ray& ray, double max_distan
     const Node& node = nodes_[current];
     if (node.count > 0) {
       for (std::uint32_t i = node.index; i < node.index + node.count; ++i) {
-        const Tri& tri = triangles_[i];
-        const Vec3 p = ray.direction.cross(tri.edge2);
-        const double det = tri.edge1.dot(p);
-        if (std::abs(det) < 1e-14) continue;
-        const double inverse_det = 1.0 / det;
-        const Vec3 s = ray.origin - tri.a;
-        const double u = s.dot(p) * inverse_det;
-        if (u < 0.0 || u > 1.0) continue;
-        const Vec3 q = s.cross(tri.edge1);
-        const double v = ray.direction.dot(q) * inverse_det;
-        if (v < 0.0 || u + v > 1.0) continue;
-        const double t = tri.edge2.dot(q) * inverse_det;
-        if (t > 1e-9 && t <= best) {
-          best = t;
-          best_index = i;
-        }
+        testTriangle(ray, triangles_[i], i, best, best_index);
       }
     } else {
       const float limit = static_cast<float>(best) + 1e-3f;
@@ -316,6 +326,133 @@ std::optional<BvhHit> Bvh::intersect(const geometry::Ray& ray, double max_distan
   }
   if (best_index == std::numeric_limits<std::uint32_t>::max()) return std::nullopt;
   return BvhHit{best, ids_[best_index]};
+}
+
+void Bvh::intersectBatch(const geometry::Ray* rays, std::size_t count, double max_distance,
+                         std::optional<BvhHit>* hits) const {
+  for (std::size_t begin = 0; begin < count; begin += kBatchChunk) {
+    intersectChunk(rays + begin, std::min(kBatchChunk, count - begin), max_distance, hits + begin);
+  }
+}
+
+void Bvh::intersectChunk(const geometry::Ray* rays, std::size_t count, double max_distance,
+                         std::optional<BvhHit>* hits) const {
+  // The single-ray path wherever a common volume would not help or would not be finite.
+  const auto one_by_one = [&] {
+    for (std::size_t i = 0; i < count; ++i) hits[i] = intersect(rays[i], max_distance);
+  };
+  for (std::size_t i = 0; i < count; ++i) hits[i] = std::nullopt;
+  if (nodes_.empty() || !(max_distance > 0.0)) return;
+  if (count < 2 || !std::isfinite(max_distance)) return one_by_one();
+  std::array<bool, kBatchChunk> usable{};
+  std::size_t first = count;
+  std::size_t last = count;
+  for (std::size_t i = 0; i < count; ++i) {
+    const auto& ray = rays[i];
+    // The same rays intersect() refuses.
+    usable[i] = ray.origin.allFinite() && ray.direction.allFinite() &&
+                !(ray.direction.squaredNorm() < 1e-24);
+    if (!usable[i]) continue;
+    if (first == count) first = i;
+    last = i;
+  }
+  if (first == count) return;
+  if (first == last) return one_by_one();
+
+  // The volume: the intersection of an axis-aligned box, a slab about the rays' common plane and
+  // two half-spaces bounding the fan. Each bound is taken over both ends of every ray's segment
+  // [origin, origin + max_distance * direction]; the segments are the convex hulls of their ends,
+  // so whatever the planes' orientation the volume holds every point any ray can hit. Only the
+  // tightness depends on the orientation: the plane through the first and last directions.
+  Vec3 normal = rays[first].direction.cross(rays[last].direction);
+  const bool fan = normal.squaredNorm() > 1e-12 * rays[first].direction.squaredNorm() *
+                                              rays[last].direction.squaredNorm();
+  if (fan) normal.normalize();
+  const Vec3 side_first = normal.cross(rays[first].direction);
+  const Vec3 side_last = rays[last].direction.cross(normal);
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  Vec3 hi = -lo;
+  double slab_lo = std::numeric_limits<double>::infinity();
+  double slab_hi = -slab_lo;
+  double first_min = slab_lo;
+  double last_min = slab_lo;
+  double scale = 1.0;
+  for (std::size_t i = first; i <= last; ++i) {
+    if (!usable[i]) continue;
+    for (const Vec3& end : {rays[i].origin, Vec3(rays[i].origin + max_distance * rays[i].direction)}) {
+      lo = lo.cwiseMin(end);
+      hi = hi.cwiseMax(end);
+      const double s = normal.dot(end);
+      slab_lo = std::min(slab_lo, s);
+      slab_hi = std::max(slab_hi, s);
+      first_min = std::min(first_min, side_first.dot(end));
+      last_min = std::min(last_min, side_last.dot(end));
+      scale = std::max(scale, end.cwiseAbs().maxCoeff());
+    }
+  }
+  // Rounding in the bounds above is ~1e-16 of the coordinates; the node boxes are padded by
+  // kBoxPad besides, so this margin only has to beat the former.
+  const double margin = 1e-9 * scale;
+  lo.array() -= margin;
+  hi.array() += margin;
+  slab_lo -= margin;
+  slab_hi += margin;
+  first_min -= margin;
+  last_min -= margin;
+  const Vec3 abs_normal = normal.cwiseAbs();
+  const Vec3 abs_first = side_first.cwiseAbs();
+  const Vec3 abs_last = side_last.cwiseAbs();
+  const auto overlaps = [&](const Node& node) {
+    for (int axis = 0; axis < 3; ++axis) {
+      if (static_cast<double>(node.min[axis]) > hi[axis] ||
+          static_cast<double>(node.max[axis]) < lo[axis]) {
+        return false;
+      }
+    }
+    if (!fan) return true;
+    const Vec3 box_lo(node.min[0], node.min[1], node.min[2]);
+    const Vec3 box_hi(node.max[0], node.max[1], node.max[2]);
+    const Vec3 centre = 0.5 * (box_lo + box_hi);
+    const Vec3 half = 0.5 * (box_hi - box_lo);
+    const double s = normal.dot(centre);
+    const double s_half = abs_normal.dot(half);
+    if (s - s_half > slab_hi || s + s_half < slab_lo) return false;
+    if (side_first.dot(centre) + abs_first.dot(half) < first_min) return false;
+    return side_last.dot(centre) + abs_last.dot(half) >= last_min;
+  };
+
+  std::array<std::uint32_t, kBatchCandidates> candidates;
+  std::size_t candidate_count = 0;
+  std::uint32_t stack[kStackSize];
+  int top = 0;
+  if (!overlaps(nodes_[0])) return;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes_[stack[--top]];
+    if (node.count > 0) {
+      if (candidate_count + node.count > candidates.size()) return one_by_one();
+      for (std::uint32_t i = node.index; i < node.index + node.count; ++i) {
+        candidates[candidate_count++] = i;
+      }
+      continue;
+    }
+    for (const std::uint32_t child : {node.index, node.index + 1}) {
+      if (!overlaps(nodes_[child])) continue;
+      if (top == kStackSize) return one_by_one();
+      stack[top++] = child;
+    }
+  }
+  for (std::size_t i = first; i <= last; ++i) {
+    if (!usable[i]) continue;
+    double best = max_distance;
+    std::uint32_t best_index = std::numeric_limits<std::uint32_t>::max();
+    for (std::size_t c = 0; c < candidate_count; ++c) {
+      testTriangle(rays[i], triangles_[candidates[c]], candidates[c], best, best_index);
+    }
+    if (best_index != std::numeric_limits<std::uint32_t>::max()) {
+      hits[i] = BvhHit{best, ids_[best_index]};
+    }
+  }
 }
 
 std::optional<double> Bvh::nearestDistance(const geometry::Vec3& point,

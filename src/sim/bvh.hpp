@@ -26,6 +26,13 @@ class Bvh {
   // Nearest hit with distance in (0, max_distance]; a ray with a non-finite or zero direction
   // has no hit.
   std::optional<BvhHit> intersect(const geometry::Ray& ray, double max_distance) const;
+  // The nearest hits of `count` rays: hits[i] is what intersect(rays[i], max_distance) gives,
+  // the same distance bit for bit (of two triangles at exactly the same distance either may be
+  // named). Faster for coherent rays such as consecutive samples of a spinning LiDAR: the tree
+  // is searched once per few rays for everything their common bounding volume overlaps, and each
+  // ray is then tested exactly against that short list.
+  void intersectBatch(const geometry::Ray* rays, std::size_t count, double max_distance,
+                      std::optional<BvhHit>* hits) const;
   // Distance from a point to the nearest triangle, when closer than max_distance.
   std::optional<double> nearestDistance(const geometry::Vec3& point, double max_distance) const;
 
@@ -50,6 +57,10 @@ class Bvh {
   };
 
   void build(const geometry::TriangleMesh& mesh, std::vector<std::uint32_t> ids);
+  void intersectChunk(const geometry::Ray* rays, std::size_t count, double max_distance,
+                      std::optional<BvhHit>* hits) const;
+  static void testTriangle(const geometry::Ray& ray, const Tri& tri, std::uint32_t index,
+                           double& best, std::uint32_t& best_index);
 
   std::vector<Node> nodes_;
   std::vector<Tri> triangles_;       // in leaf order

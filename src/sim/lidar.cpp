@@ -6,6 +6,11 @@
 #include <utility>
 
 namespace bi::sim {
+namespace {
+
+constexpr double kBatchAngle = 8.0 * geometry::kPi / 180.0;  // rad
+
+}  // namespace
 
 Lidar::Lidar(const LidarConfig& config, std::uint64_t seed) : config_(config), rng_(seed) {
   validate(config_);
@@ -26,6 +31,9 @@ Lidar::Lidar(const LidarConfig& config, std::uint64_t seed) : config_(config), r
     const double angle = angle_min_ + i * angle_increment_;
     directions_.push_back(mount_.linear() * geometry::Vec3(std::cos(angle), std::sin(angle), 0.0));
   }
+  // A batch spans a few degrees: wide enough to share one tree search, narrow enough that its
+  // bounding volume stays a thin wedge.
+  setBatchSize(static_cast<int>(kBatchAngle / angle_increment_));
   start(0.0);
 }
 
@@ -70,7 +78,44 @@ float Lidar::measure(const World& world, const geometry::Isometry3& body_pose, i
   if (dropout_draw < config_.dropout_probability) {
     return std::numeric_limits<float>::quiet_NaN();
   }
-  const auto hit = world.castRay(ray, config_.range_max_m);
+  return rangeFrom(world.castRay(ray, config_.range_max_m), gaussian);
+}
+
+void Lidar::prepareSample(const geometry::Isometry3& body_pose, int index, int slot) {
+  // The same draws, in the same order, and the same ray as measure().
+  ++samples_taken_;
+  const auto s = static_cast<std::size_t>(slot);
+  if (slot == 0) batch_cast_ = 0;
+  batch_gaussian_[s] = noise_(rng_);
+  const double dropout_draw = uniform_(rng_);
+  if (dropout_draw < config_.dropout_probability) {
+    batch_ray_of_[s] = -1;
+    return;
+  }
+  geometry::Ray& ray = batch_rays_[static_cast<std::size_t>(batch_cast_)];
+  ray.origin = body_pose.linear() * mount_.translation() + body_pose.translation();
+  ray.direction = body_pose.linear() * directions_[static_cast<std::size_t>(index)];
+  batch_ray_of_[s] = batch_cast_++;
+}
+
+void Lidar::castBatch(const World& world, int count) {
+  const auto cast = static_cast<std::size_t>(batch_cast_);
+  if (cast == 1) {
+    batch_hits_[0] = world.castRay(batch_rays_[0], config_.range_max_m);
+  } else if (cast > 1) {
+    world.castRays(batch_rays_.data(), cast, config_.range_max_m, batch_hits_.data());
+  }
+  for (int slot = 0; slot < count; ++slot) {
+    const auto s = static_cast<std::size_t>(slot);
+    const int ray = batch_ray_of_[s];
+    building_.ranges[static_cast<std::size_t>(next_sample_ + slot)] =
+        ray < 0 ? std::numeric_limits<float>::quiet_NaN()
+                : rangeFrom(batch_hits_[static_cast<std::size_t>(ray)], batch_gaussian_[s]);
+  }
+  batch_cast_ = 0;
+}
+
+float Lidar::rangeFrom(const std::optional<WorldHit>& hit, double gaussian) const {
   if (!hit) return std::numeric_limits<float>::infinity();
   if (hit->distance < config_.range_min_m) return -std::numeric_limits<float>::infinity();
   double range = hit->distance + config_.noise_sigma_m * gaussian;

@@ -4,7 +4,10 @@
 // skewed exactly as a real one is. Ranges are quantised, noisy (Gaussian, clamped to the limits
 // as Gazebo does) and occasionally dropped.
 
+#include <algorithm>
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -36,11 +39,20 @@ class Lidar {
   int advanceTo(const World& world, double t_end, const PoseAt& body_pose_at) {
     int completed = 0;
     while (true) {
-      const double t = scan_start_ + next_sample_ * time_increment_;
-      if (!(t < t_end)) break;
-      building_.ranges[static_cast<std::size_t>(next_sample_)] =
-          measure(world, body_pose_at(t), next_sample_);
-      if (++next_sample_ == samples_per_scan_) {
+      // Up to batch_size_ consecutive samples of this rotation, cast together; each still from
+      // the pose at its own time, with its own draws in sample order.
+      int n = 0;
+      while (n < batch_size_ && next_sample_ + n < samples_per_scan_) {
+        const int index = next_sample_ + n;
+        const double t = scan_start_ + index * time_increment_;
+        if (!(t < t_end)) break;
+        prepareSample(body_pose_at(t), index, n);
+        ++n;
+      }
+      if (n == 0) break;
+      castBatch(world, n);
+      next_sample_ += n;
+      if (next_sample_ == samples_per_scan_) {
         finishScan();
         ++completed;
       }
@@ -65,7 +77,18 @@ class Lidar {
   // within range_max, -inf = closer than range_min.
   float measure(const World& world, const geometry::Isometry3& body_pose, int index);
 
+  // How many consecutive samples advanceTo() casts together (1: one at a time, as measure()
+  // does). The results do not depend on it, only the speed; the default suits the angular step.
+  int batchSize() const { return batch_size_; }
+  void setBatchSize(int samples) { batch_size_ = std::clamp(samples, 1, kMaxBatch); }
+  static constexpr int kMaxBatch = 32;
+
  private:
+  // The random draws and the ray of sample `index`, into batch slot `slot`.
+  void prepareSample(const geometry::Isometry3& body_pose, int index, int slot);
+  // Casts the first `count` prepared samples and stores their ranges from next_sample_ on.
+  void castBatch(const World& world, int count);
+  float rangeFrom(const std::optional<WorldHit>& hit, double gaussian) const;
   void finishScan();
   void resetMessage(msg::LaserScan& scan, double stamp) const;
 
@@ -87,6 +110,12 @@ class Lidar {
   int next_sample_ = 0;
   std::uint64_t scan_count_ = 0;
   std::uint64_t samples_taken_ = 0;
+  int batch_size_ = 1;
+  std::array<geometry::Ray, kMaxBatch> batch_rays_{};     // the batch's rays that are cast
+  std::array<int, kMaxBatch> batch_ray_of_{};             // slot -> index into batch_rays_, -1: dropout
+  std::array<double, kMaxBatch> batch_gaussian_{};
+  std::array<std::optional<WorldHit>, kMaxBatch> batch_hits_{};
+  int batch_cast_ = 0;
   msg::LaserScan building_;
   msg::LaserScan latest_;
 };

@@ -1,5 +1,7 @@
 #include "sim/world.hpp"
 
+#include <algorithm>
+#include <array>
 #include <utility>
 #include <vector>
 
@@ -25,12 +27,29 @@ World::World(bridge::Solids solids)
       all_(solids_.mesh),
       structure_(solids_.mesh, nonTerrainTriangles(solids_)) {}
 
+WorldHit World::tagged(const BvhHit& hit) const {
+  const std::uint32_t tag =
+      hit.triangle < solids_.mesh.tags.size() ? solids_.mesh.tags[hit.triangle] : 0;
+  return WorldHit{hit.distance, hit.triangle, tag};
+}
+
 std::optional<WorldHit> World::castRay(const geometry::Ray& ray, double max_distance) const {
   const auto hit = all_.intersect(ray, max_distance);
   if (!hit) return std::nullopt;
-  const std::uint32_t tag =
-      hit->triangle < solids_.mesh.tags.size() ? solids_.mesh.tags[hit->triangle] : 0;
-  return WorldHit{hit->distance, hit->triangle, tag};
+  return tagged(*hit);
+}
+
+void World::castRays(const geometry::Ray* rays, std::size_t count, double max_distance,
+                     std::optional<WorldHit>* hits) const {
+  constexpr std::size_t kChunk = 64;
+  std::array<std::optional<BvhHit>, kChunk> found;
+  for (std::size_t begin = 0; begin < count; begin += kChunk) {
+    const std::size_t n = std::min(kChunk, count - begin);
+    all_.intersectBatch(rays + begin, n, max_distance, found.data());
+    for (std::size_t i = 0; i < n; ++i) {
+      hits[begin + i] = found[i] ? std::optional<WorldHit>(tagged(*found[i])) : std::nullopt;
+    }
+  }
 }
 
 std::optional<double> World::structureDistance(const geometry::Vec3& point,

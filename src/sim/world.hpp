@@ -2,6 +2,7 @@
 // The world the simulated drone flies in: the bridge's solids plus clutter, with fast ray casts
 // (nearest hit and what it hit) and the distance to the nearest structure.
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 
@@ -25,12 +26,18 @@ class World {
   const bridge::Solids& solids() const { return solids_; }
 
   std::optional<WorldHit> castRay(const geometry::Ray& ray, double max_distance) const;
+  // castRay() for each of `count` rays (hits[i] for rays[i], the same distances bit for bit),
+  // faster when the rays are coherent: consecutive samples of a spinning LiDAR.
+  void castRays(const geometry::Ray* rays, std::size_t count, double max_distance,
+                std::optional<WorldHit>* hits) const;
   // Distance from a point to the nearest triangle that is not terrain, if within max_distance.
   std::optional<double> structureDistance(const geometry::Vec3& point, double max_distance) const;
   // The kind of a part, Clutter for unknown tags.
   bridge::SolidKind kindOf(std::uint32_t part) const;
 
  private:
+  WorldHit tagged(const BvhHit& hit) const;
+
   bridge::Solids solids_;
   Bvh all_;
   Bvh structure_;
