@@ -277,6 +277,8 @@ LineExtractor::LineExtractor(const LineSearch& search) : search_(search) {
     sin_[static_cast<std::size_t>(k)] = static_cast<float>(std::sin(theta));
   }
   acc_.assign(static_cast<std::size_t>(n_theta_) * static_cast<std::size_t>(n_rho_), 0);
+  candidates_.reserve(acc_.size());
+  pair_sums_.assign(acc_.size(), 0);
 }
 
 void LineExtractor::vote(const geometry::Vec2& p, int delta) {
@@ -385,24 +387,73 @@ void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
   }
   std::fill(used_.begin(), used_.begin() + n, std::uint8_t{0});
   std::fill(acc_.begin(), acc_.end(), std::int16_t{0});
-  // Votes are 16-bit and peaks sum two cells; a larger scan votes a subsample.
-  const int stride = n > 16000 ? (n + 15999) / 16000 : 1;
+  // Dense scans vote with a subsample (the refit uses every return, so accuracy holds), which
+  // also keeps the 16-bit cells far from overflow.
+  constexpr int kMaxVoters = 240;
+  const int stride = std::max(1, (n + kMaxVoters - 1) / kMaxVoters);
   for (int i = 0; i < n; i += stride) vote(points.plane[static_cast<std::size_t>(i)], 1);
+  const int min_votes = std::max(3, search_.min_support / stride);
 
-  const int min_votes = std::max(2, search_.min_support / stride);
-  const int attempts = 3 * search_.max_lines + 2;
-  for (int attempt = 0; attempt < attempts && out.count < search_.max_lines; ++attempt) {
-    // Peaks are scored over two neighbouring ρ bins: a surface whose ρ falls on a bin
-    // boundary splits its votes, and would otherwise lose to a worse line through clutter.
-    const std::size_t cells = acc_.size() - 1;
-    const std::int16_t* a = acc_.data();
-    std::int16_t best = 0;
-    for (std::size_t i = 0; i < cells; ++i) {
-      best = std::max(best, static_cast<std::int16_t>(a[i] + a[i + 1]));
+  // Peaks are scored over two neighbouring ρ bins: a surface whose ρ falls on a bin boundary
+  // splits its votes, and would otherwise lose to a worse line through clutter. Candidates go
+  // into a heap once; a popped candidate whose score fell (its returns were explained by a
+  // line) is pushed back with its current score.
+  const std::size_t cells = acc_.size() - 1;
+  std::int16_t* a = acc_.data();
+  candidates_.clear();
+  // Only local maxima: a cell beside a higher one would only ever yield a near-duplicate.
+  const std::size_t row = static_cast<std::size_t>(n_rho_);
+  auto pair = [&](std::size_t i) { return i + 1 < acc_.size() ? a[i] + a[i + 1] : a[i]; };
+  // Most cells are empty: sums of neighbouring pairs first (vectorised), then blocks whose
+  // maximum is below the threshold are skipped whole.
+  std::int16_t* sums = pair_sums_.data();
+  for (std::size_t i = 0; i < cells; ++i) sums[i] = static_cast<std::int16_t>(a[i] + a[i + 1]);
+  constexpr std::size_t kBlock = 16;
+  for (std::size_t i = 0; i < cells; ++i) {
+    if (i % kBlock == 0 && i + kBlock <= cells) {
+      std::int16_t block_max = 0;
+      for (std::size_t b = 0; b < kBlock; ++b) block_max = std::max(block_max, sums[i + b]);
+      if (block_max < min_votes) {
+        i += kBlock - 1;
+        continue;
+      }
     }
-    if (best < min_votes) break;
-    std::size_t peak = 0;
-    while (peak < cells && a[peak] + a[peak + 1] != best) ++peak;
+    const int score = sums[i];
+    if (score < min_votes) continue;
+    const std::size_t j = i % row;
+    if (j > 0 && pair(i - 1) > score) continue;
+    if (j + 1 < row && pair(i + 1) > score) continue;
+    if (i >= row && pair(i - row) > score) continue;
+    if (i + row < cells && pair(i + row) > score) continue;
+    candidates_.push_back({static_cast<std::int16_t>(score), static_cast<std::uint32_t>(i)});
+  }
+  const auto less = [](const Candidate& x, const Candidate& y) { return x.score < y.score; };
+  std::make_heap(candidates_.begin(), candidates_.end(), less);
+  auto suppress = [&](std::size_t peak) {
+    const int k0 = static_cast<int>(peak / static_cast<std::size_t>(n_rho_));
+    const int j0 = static_cast<int>(peak % static_cast<std::size_t>(n_rho_));
+    for (int k = std::max(0, k0 - 1); k <= std::min(n_theta_ - 1, k0 + 1); ++k) {
+      for (int j = std::max(0, j0 - 1); j <= std::min(n_rho_ - 1, j0 + 2); ++j) {
+        a[static_cast<std::size_t>(k) * static_cast<std::size_t>(n_rho_) + static_cast<std::size_t>(j)] = 0;
+      }
+    }
+  };
+
+  const int attempts = 3 * search_.max_lines + 2;
+  int attempt = 0;
+  while (!candidates_.empty() && attempt < attempts && out.count < search_.max_lines) {
+    std::pop_heap(candidates_.begin(), candidates_.end(), less);
+    const Candidate top = candidates_.back();
+    candidates_.pop_back();
+    const std::size_t peak = top.index;
+    const int current = a[peak] + a[peak + 1];
+    if (current < min_votes) continue;
+    if (current < top.score) {
+      candidates_.push_back({static_cast<std::int16_t>(current), top.index});
+      std::push_heap(candidates_.begin(), candidates_.end(), less);
+      continue;
+    }
+    ++attempt;
     const int k = static_cast<int>(peak / static_cast<std::size_t>(n_rho_));
     const int j = static_cast<int>(peak % static_cast<std::size_t>(n_rho_));
     const double theta = theta_lo_ + k * search_.theta_step_rad;
@@ -422,17 +473,12 @@ void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
       ok = collect(points, line, std::max(band, search_.inlier_band_m)) >= search_.min_support;
     }
     if (ok) ok = collect(points, line, search_.inlier_band_m) >= search_.min_support;
-    if (!ok) {
-      acc_[peak] = 0;  // this peak explains too few returns: do not try it again
-      acc_[peak + 1] = 0;
-      continue;
-    }
     const int before = out.count;
-    addSegments(points, line, out);
+    if (ok) addSegments(points, line, out);
     if (out.count == before) {
-      // No piece of it is long enough: leave its returns to other lines.
-      acc_[peak] = 0;
-      acc_[peak + 1] = 0;
+      // Too few returns, or no piece long enough: this peak and its neighbours are clutter;
+      // leave their returns to other lines.
+      suppress(peak);
       continue;
     }
     // Remove everything near the line from the accumulator, so no near-duplicate follows.
@@ -441,10 +487,7 @@ void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
       used_[static_cast<std::size_t>(member)] = 1;
       if (member % stride == 0) vote(points.plane[static_cast<std::size_t>(member)], -1);
     }
-    if (acc_[peak] + acc_[peak + 1] >= best) {  // guarantees progress whatever the band
-      acc_[peak] = 0;
-      acc_[peak + 1] = 0;
-    }
+    if (a[peak] + a[peak + 1] >= current) suppress(peak);  // progress whatever the band
   }
 }
 

@@ -48,6 +48,12 @@ class LineExtractor {
   };
   std::vector<Ordered> order_;
   std::vector<int> piece_;
+  struct Candidate {
+    std::int16_t score;
+    std::uint32_t index;
+  };
+  std::vector<Candidate> candidates_;
+  std::vector<std::int16_t> pair_sums_;
 };
 
 // Fills a segment's extents and edges from its inliers (exposed for the benchmark peers, which

@@ -5,12 +5,20 @@
 namespace bi::perception {
 namespace {
 
-bool insideWindow(double bearing, const RegionOfInterest& roi) {
-  if (roi.max_bearing_rad - roi.min_bearing_rad >= 2.0 * geometry::kPi) return true;
-  const double lo = geometry::wrapAngle(roi.min_bearing_rad);
-  const double hi = geometry::wrapAngle(roi.max_bearing_rad);
-  return lo <= hi ? (bearing >= lo && bearing <= hi) : (bearing >= lo || bearing <= hi);
-}
+// A bearing window, wrapped once per scan (not per ray).
+struct Window {
+  bool all = true;
+  double lo = 0.0;
+  double hi = 0.0;
+  explicit Window(const RegionOfInterest& roi)
+      : all(roi.max_bearing_rad - roi.min_bearing_rad >= 2.0 * geometry::kPi),
+        lo(geometry::wrapAngle(roi.min_bearing_rad)),
+        hi(geometry::wrapAngle(roi.max_bearing_rad)) {}
+  bool contains(double bearing) const {
+    if (all) return true;
+    return lo <= hi ? (bearing >= lo && bearing <= hi) : (bearing >= lo || bearing <= hi);
+  }
+};
 
 // Values this small are the "no return" zero of cheap scanners written as a denormal.
 constexpr float kZeroRange = 1e-6F;
@@ -102,6 +110,7 @@ void ScanConverter::convert(const msg::LaserScan& scan, const RegionOfInterest& 
   }
 
   const double near = std::max(roi.min_range_m, scan.range_min);
+  const Window window(roi);
   for (std::size_t i = 0; i < rays; ++i) {
     const float r = scan.ranges[i];
     RayState state = RayState::kReturn;
@@ -115,7 +124,7 @@ void ScanConverter::convert(const msg::LaserScan& scan, const RegionOfInterest& 
       state = RayState::kTooNear;
     } else if (static_cast<double>(r) > roi.max_range_m) {
       state = RayState::kBeyondRegion;
-    } else if (!insideWindow(out.bearing[i], roi)) {
+    } else if (!window.contains(out.bearing[i])) {
       state = RayState::kOutsideWindow;
     }
     out.state[i] = state;

@@ -1,0 +1,99 @@
+// Perception speed and accuracy, ours and the peers side by side on the same seeded scans in
+// the same run (docs/benchmarks.md, "Perception"):
+//   BM_PerceptionStep/N       the full step: both scans filtered, lines, classified, cues
+//   BM_Lines/<method>/N       filter → lines → classify, both scans, for each line method
+// Counters: the accuracy of the fix over the same frames (standoff, heading, top edge RMS;
+// valid and wrong fixes in percent).
+
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+
+#include "bench_common.hpp"
+#include "perception/perception.hpp"
+#include "split_merge.hpp"
+#ifdef BI_HAVE_PEERS
+#include "peers.hpp"
+#endif
+
+namespace {
+
+using bi::bench::Frame;
+
+constexpr int kFrames = 64;
+
+const std::vector<Frame>& frames(int rays) {
+  static const std::vector<Frame> f360 = bi::bench::girderFrames(360, kFrames, 360);
+  static const std::vector<Frame> f1000 = bi::bench::girderFrames(1000, kFrames, 1000);
+  return rays <= 360 ? f360 : f1000;
+}
+
+void setAccuracy(benchmark::State& state, const bi::bench::Accuracy& a) {
+  state.counters["standoff_rms_mm"] = 1e3 * a.standoff_rms_m;
+  state.counters["heading_rms_deg"] = bi::geometry::radToDeg(a.heading_rms_rad);
+  state.counters["top_rms_mm"] = 1e3 * a.top_rms_m;
+  state.counters["valid_pct"] = 100.0 * a.valid / a.frames;
+  state.counters["wrong_pct"] = 100.0 * a.wrong / a.frames;
+}
+
+void BM_PerceptionStep(benchmark::State& state) {
+  const auto& f = frames(static_cast<int>(state.range(0)));
+  bi::perception::Perception perception;
+  for (const Frame& frame : f) perception.process(frame.horizontal, frame.vertical, bi::perception::SurfaceKind::kGirder);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Frame& frame = f[i++ % f.size()];
+    benchmark::DoNotOptimize(
+        perception.process(frame.horizontal, frame.vertical, bi::perception::SurfaceKind::kGirder));
+  }
+  setAccuracy(state, bi::bench::score(f, [&](const Frame& frame) -> const bi::perception::SurfaceFix& {
+                return perception.process(frame.horizontal, frame.vertical,
+                                          bi::perception::SurfaceKind::kGirder).fix;
+              }));
+}
+
+class OursHough final : public bi::bench::LineMethod {
+ public:
+  explicit OursHough(const bi::perception::LineSearch& search) : extractor_(search) {}
+  void extract(const bi::perception::ScanPoints& points, bi::perception::LineSet& out) override {
+    extractor_.extract(points, out);
+  }
+
+ private:
+  bi::perception::LineExtractor extractor_;
+};
+
+std::unique_ptr<bi::bench::LineMethod> makeOurs(const bi::perception::LineSearch& search) {
+  return std::make_unique<OursHough>(search);
+}
+
+void runMethod(benchmark::State& state, bi::bench::MethodFactory factory) {
+  const auto& f = frames(static_cast<int>(state.range(0)));
+  bi::bench::Harness harness(factory);
+  for (const Frame& frame : f) harness.run(frame);
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(harness.run(f[i++ % f.size()]));
+  setAccuracy(state, bi::bench::score(f, [&](const Frame& frame) -> const bi::perception::SurfaceFix& {
+                return harness.run(frame);
+              }));
+}
+
+void BM_Lines_Ours(benchmark::State& state) { runMethod(state, &makeOurs); }
+void BM_Lines_SplitAndMerge(benchmark::State& state) { runMethod(state, &bi::bench::makeSplitAndMerge); }
+#ifdef BI_HAVE_PEERS
+void BM_Lines_OpenCvHoughPointSet(benchmark::State& state) { runMethod(state, &bi::bench::makeOpenCvHough); }
+void BM_Lines_PclRansac(benchmark::State& state) { runMethod(state, &bi::bench::makePclRansac); }
+#endif
+
+#define BI_SIZES Arg(360)->Arg(1000)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true)
+BENCHMARK(BM_PerceptionStep)->BI_SIZES;
+BENCHMARK(BM_Lines_Ours)->BI_SIZES;
+BENCHMARK(BM_Lines_SplitAndMerge)->BI_SIZES;
+#ifdef BI_HAVE_PEERS
+BENCHMARK(BM_Lines_OpenCvHoughPointSet)->BI_SIZES;
+BENCHMARK(BM_Lines_PclRansac)->BI_SIZES;
+#endif
+
+}  // namespace
+
+BENCHMARK_MAIN();
