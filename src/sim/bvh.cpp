@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace bi::sim {
@@ -95,6 +96,66 @@ inline void Bvh::testTriangle(const geometry::Ray& ray, const Tri& tri, std::uin
     best_index = index;
   }
 }
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Two doubles per SSE2 register (GCC vector extensions: portable, no intrinsics).
+using Lanes = double __attribute__((vector_size(16)));
+using Mask = std::int64_t __attribute__((vector_size(16)));
+constexpr std::size_t kLanes = 2;
+
+struct Candidates {
+  // [axis][candidate]
+  double a[3][kBatchCandidates + kLanes];
+  double edge1[3][kBatchCandidates + kLanes];
+  double edge2[3][kBatchCandidates + kLanes];
+};
+
+// testTriangle() on every candidate at once, two per vector: the same operations in the same
+// order (Eigen's cross products, and its dot products summed as (x + y) + z), so the same bits;
+// a rejected candidate's distance is +inf. `count` is a multiple of kLanes (padding candidates
+// are degenerate and always rejected). Returns the smallest distance.
+double nearestCandidate(const geometry::Ray& ray, const Candidates& k, std::size_t count,
+                        double* distance) {
+  const auto splat = [](double x) { return Lanes{x, x}; };
+  const auto load = [](const double* p) {
+    Lanes v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  };
+  const Lanes ox = splat(ray.origin.x()), oy = splat(ray.origin.y()), oz = splat(ray.origin.z());
+  const Lanes dx = splat(ray.direction.x()), dy = splat(ray.direction.y()),
+              dz = splat(ray.direction.z());
+  const Lanes zero = splat(0.0), one = splat(1.0), inf = splat(kInf);
+  const Lanes tiny_det = splat(1e-14), min_t = splat(1e-9);
+  Lanes best = inf;
+  for (std::size_t c = 0; c < count; c += kLanes) {
+    const Lanes e1x = load(&k.edge1[0][c]), e1y = load(&k.edge1[1][c]), e1z = load(&k.edge1[2][c]);
+    const Lanes e2x = load(&k.edge2[0][c]), e2y = load(&k.edge2[1][c]), e2z = load(&k.edge2[2][c]);
+    const Lanes px = dy * e2z - dz * e2y;
+    const Lanes py = dz * e2x - dx * e2z;
+    const Lanes pz = dx * e2y - dy * e2x;
+    const Lanes det = (e1x * px + e1y * py) + e1z * pz;
+    // !(|det| < 1e-14), NaN included, as testTriangle() has it.
+    const Mask det_ok = ~((det < tiny_det) & (det > -tiny_det));
+    const Lanes inverse_det = one / (det_ok ? det : one);
+    const Lanes sx = ox - load(&k.a[0][c]), sy = oy - load(&k.a[1][c]), sz = oz - load(&k.a[2][c]);
+    const Lanes u = ((sx * px + sy * py) + sz * pz) * inverse_det;
+    const Lanes qx = sy * e1z - sz * e1y;
+    const Lanes qy = sz * e1x - sx * e1z;
+    const Lanes qz = sx * e1y - sy * e1x;
+    const Lanes v = ((dx * qx + dy * qy) + dz * qz) * inverse_det;
+    const Lanes t = ((e2x * qx + e2y * qy) + e2z * qz) * inverse_det;
+    const Mask ok = det_ok & ~(u < zero) & ~(u > one) & ~(v < zero) & ~(u + v > one) & (t > min_t);
+    const Lanes found = ok ? t : inf;
+    std::memcpy(distance + c, &found, sizeof found);
+    best = found < best ? found : best;
+  }
+  return std::min(best[0], best[1]);
+}
+
+}  // namespace
 
 Bvh::Bvh(const geometry::TriangleMesh& mesh) {
   std::vector<std::uint32_t> ids(mesh.triangles.size());
@@ -442,16 +503,35 @@ void Bvh::intersectChunk(const geometry::Ray* rays, std::size_t count, double ma
       stack[top++] = child;
     }
   }
+  if (candidate_count == 0) return;
+  // The candidates as columns, so each ray's tests run branch-free over them (vectorised).
+  Candidates columns;
+  for (std::size_t c = 0; c < candidate_count; ++c) {
+    const Tri& tri = triangles_[candidates[c]];
+    for (int axis = 0; axis < 3; ++axis) {
+      columns.a[axis][c] = tri.a[axis];
+      columns.edge1[axis][c] = tri.edge1[axis];
+      columns.edge2[axis][c] = tri.edge2[axis];
+    }
+  }
+  // Pad to whole vectors with a degenerate triangle (zero edges: always rejected).
+  std::size_t padded = candidate_count;
+  for (; padded % kLanes != 0; ++padded) {
+    for (int axis = 0; axis < 3; ++axis) {
+      columns.a[axis][padded] = 0.0;
+      columns.edge1[axis][padded] = 0.0;
+      columns.edge2[axis][padded] = 0.0;
+    }
+  }
+  std::array<double, kBatchCandidates + kLanes> distance;
   for (std::size_t i = first; i <= last; ++i) {
     if (!usable[i]) continue;
-    double best = max_distance;
-    std::uint32_t best_index = std::numeric_limits<std::uint32_t>::max();
-    for (std::size_t c = 0; c < candidate_count; ++c) {
-      testTriangle(rays[i], triangles_[candidates[c]], candidates[c], best, best_index);
-    }
-    if (best_index != std::numeric_limits<std::uint32_t>::max()) {
-      hits[i] = BvhHit{best, ids_[best_index]};
-    }
+    const double best = nearestCandidate(rays[i], columns, padded, distance.data());
+    if (!(best <= max_distance)) continue;
+    // The first candidate at that distance (only exact ties could name another).
+    std::size_t c = 0;
+    while (distance[c] != best) ++c;
+    hits[i] = BvhHit{best, ids_[candidates[c]]};
   }
 }
 
