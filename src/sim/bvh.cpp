@@ -463,16 +463,11 @@ void Bvh::intersectChunk(const geometry::Ray* rays, std::size_t count, double ma
   const Vec3 abs_normal = normal.cwiseAbs();
   const Vec3 abs_first = side_first.cwiseAbs();
   const Vec3 abs_last = side_last.cwiseAbs();
-  const auto overlaps = [&](const Node& node) {
+  const auto box_overlaps = [&](const Vec3& box_lo, const Vec3& box_hi) {
     for (int axis = 0; axis < 3; ++axis) {
-      if (static_cast<double>(node.min[axis]) > hi[axis] ||
-          static_cast<double>(node.max[axis]) < lo[axis]) {
-        return false;
-      }
+      if (box_lo[axis] > hi[axis] || box_hi[axis] < lo[axis]) return false;
     }
     if (!fan) return true;
-    const Vec3 box_lo(node.min[0], node.min[1], node.min[2]);
-    const Vec3 box_hi(node.max[0], node.max[1], node.max[2]);
     const Vec3 centre = 0.5 * (box_lo + box_hi);
     const Vec3 half = 0.5 * (box_hi - box_lo);
     const double s = normal.dot(centre);
@@ -480,6 +475,10 @@ void Bvh::intersectChunk(const geometry::Ray* rays, std::size_t count, double ma
     if (s - s_half > slab_hi || s + s_half < slab_lo) return false;
     if (side_first.dot(centre) + abs_first.dot(half) < first_min) return false;
     return side_last.dot(centre) + abs_last.dot(half) >= last_min;
+  };
+  const auto overlaps = [&](const Node& node) {
+    return box_overlaps(Vec3(node.min[0], node.min[1], node.min[2]),
+                        Vec3(node.max[0], node.max[1], node.max[2]));
   };
 
   std::array<std::uint32_t, kBatchCandidates> candidates;
@@ -493,6 +492,15 @@ void Bvh::intersectChunk(const geometry::Ray* rays, std::size_t count, double ma
     if (node.count > 0) {
       if (candidate_count + node.count > candidates.size()) return one_by_one();
       for (std::uint32_t i = node.index; i < node.index + node.count; ++i) {
+        // A leaf's box holds all its triangles; each triangle's own box (padded like the
+        // nodes', for the rounding of a + edge) often clears the volume when the leaf's does not.
+        const Tri& tri = triangles_[i];
+        const Vec3 b = tri.a + tri.edge1;
+        const Vec3 c = tri.a + tri.edge2;
+        const Vec3 pad = Vec3::Constant(kBoxPad);
+        if (!box_overlaps(tri.a.cwiseMin(b).cwiseMin(c) - pad, tri.a.cwiseMax(b).cwiseMax(c) + pad)) {
+          continue;
+        }
         candidates[candidate_count++] = i;
       }
       continue;
