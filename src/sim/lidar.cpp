@@ -12,7 +12,7 @@ constexpr double kBatchAngle = 8.0 * geometry::kPi / 180.0;  // rad
 
 }  // namespace
 
-Lidar::Lidar(const LidarConfig& config, std::uint64_t seed) : config_(config), rng_(seed) {
+Lidar::Lidar(const LidarConfig& config, std::uint64_t seed) : config_(config), noise_(seed) {
   validate(config_);
   mount_ = geometry::poseFromYawPitchRoll(config_.mount_position_m,
                                           geometry::degToRad(config_.mount_yaw_deg),
@@ -70,8 +70,8 @@ void Lidar::finishScan() {
 float Lidar::measure(const World& world, const geometry::Isometry3& body_pose, int index) {
   // Both draws happen for every sample so the random stream does not depend on the geometry.
   ++samples_taken_;
-  const double gaussian = noise_(rng_);
-  const double dropout_draw = uniform_(rng_);
+  const double gaussian = noise_.gaussian();
+  const double dropout_draw = noise_.uniform();
   geometry::Ray ray;
   ray.origin = body_pose.linear() * mount_.translation() + body_pose.translation();
   ray.direction = body_pose.linear() * directions_[static_cast<std::size_t>(index)];
@@ -86,8 +86,8 @@ void Lidar::prepareSample(const geometry::Isometry3& body_pose, int index, int s
   ++samples_taken_;
   const auto s = static_cast<std::size_t>(slot);
   if (slot == 0) batch_cast_ = 0;
-  batch_gaussian_[s] = noise_(rng_);
-  const double dropout_draw = uniform_(rng_);
+  batch_gaussian_[s] = noise_.gaussian();
+  const double dropout_draw = noise_.uniform();
   if (dropout_draw < config_.dropout_probability) {
     batch_ray_of_[s] = -1;
     return;

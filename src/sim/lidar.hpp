@@ -2,18 +2,19 @@
 // A spinning 2D LiDAR (Scanse Sweep-like) ray-cast against the world. Every sample is taken at
 // its own time, from the pose the vehicle has at that time, so a scan taken while flying is
 // skewed exactly as a real one is. Ranges are quantised, noisy (Gaussian, clamped to the limits
-// as Gazebo does) and occasionally dropped.
+// as Gazebo does) and occasionally dropped. Consecutive samples are cast in small batches
+// (World::castRays), which changes only the speed: the ranges are those of one cast per sample.
 
 #include <algorithm>
 #include <array>
 #include <cstdint>
 #include <optional>
-#include <random>
 #include <vector>
 
 #include "core/messages.hpp"
 #include "geometry/types.hpp"
 #include "sim/config.hpp"
+#include "sim/sample_noise.hpp"
 #include "sim/world.hpp"
 
 namespace bi::sim {
@@ -100,9 +101,7 @@ class Lidar {
   double angle_min_ = 0.0;
   double angle_increment_ = 0.0;
   std::vector<geometry::Vec3> directions_;  // per sample, body frame
-  std::mt19937_64 rng_;
-  std::normal_distribution<double> noise_{0.0, 1.0};
-  std::uniform_real_distribution<double> uniform_{0.0, 1.0};
+  SampleNoise noise_;
 
   double scan_origin_ = 0.0;  // start of the first rotation
   std::uint64_t rotation_ = 0;  // rotations since scan_origin_

@@ -1,5 +1,6 @@
 bi_add_test(sim_tests
-  SOURCES bvh_test.cpp bvh_batch_test.cpp lidar_test.cpp vehicle_test.cpp wind_test.cpp camera_test.cpp
+  SOURCES bvh_test.cpp bvh_batch_test.cpp lidar_test.cpp sample_noise_test.cpp vehicle_test.cpp
+          wind_test.cpp camera_test.cpp
           simulator_test.cpp
   LIBS bi::sim)
 
