@@ -104,6 +104,52 @@ void BM_RayCastLidarLike(benchmark::State& state) {
 }
 BENCHMARK(BM_RayCastLidarLike)->MeasureProcessCPUTime();
 
+// One LiDAR at 10 Hz with 1,000 samples per rotation flying along the girder at 0.5 m/s and
+// turning slowly, advanced in 4 ms steps as the simulator does: samples cast one at a time
+// (Arg 1, the single-ray tree search) against the batched casts (Arg 0: the default batch).
+// Both give the same ranges bit for bit (tests/sim/bvh_batch_test.cpp).
+void BM_LidarSamples(benchmark::State& state) {
+  const Scene& scene = vtti();
+  if (!scene.world) {
+    state.SkipWithError(scene.error.c_str());
+    return;
+  }
+  const auto* face = girderFace(scene);
+  if (face == nullptr) {
+    state.SkipWithError("no right girder face");
+    return;
+  }
+  const bool vertical = state.range(1) != 0;
+  bi::sim::LidarConfig config =
+      vertical ? bi::sim::verticalLidarDefaults() : bi::sim::horizontalLidarDefaults();
+  config.rotation_rate_hz = 10.0;
+  config.sample_rate_hz = 10000.0;
+  bi::sim::Lidar lidar(config, 1);
+  if (state.range(0) > 0) lidar.setBatchSize(static_cast<int>(state.range(0)));
+  const Vec3 n = face->outward_normal;
+  const double yaw = std::atan2(-n.y(), -n.x());
+  const Vec3 along = (face->nodes[1].position - face->nodes[0].position).normalized();
+  const Vec3 start = face->nodes[0].position;
+  const auto pose_at = [&](double t) {
+    return bi::geometry::poseFromYawPitchRoll(start + 0.5 * t * along, yaw + 0.02 * t, 0.01, 0.0);
+  };
+  double t = 0.0;
+  for (auto _ : state) {
+    t += 0.004;
+    benchmark::DoNotOptimize(lidar.advanceTo(*scene.world, t, pose_at));
+  }
+  state.counters["samples_per_s"] = benchmark::Counter(
+      static_cast<double>(lidar.samplesTaken()), benchmark::Counter::kIsRate);
+  state.counters["batch"] = lidar.batchSize();
+}
+BENCHMARK(BM_LidarSamples)
+    ->ArgNames({"batch", "vertical"})
+    ->Args({1, 0})
+    ->Args({0, 0})
+    ->Args({1, 1})
+    ->Args({0, 1})
+    ->MeasureProcessCPUTime();
+
 // The whole simulator flying GR along the first right girder span at 0.5 m/s, 4.5 m off,
 // setpoints at 10 Hz. Args: LiDAR samples per scan at 10 Hz, physics rate in Hz.
 void BM_SimulatorRealTimeFactor(benchmark::State& state) {
