@@ -47,7 +47,7 @@ struct LnsOptions {
   // A trial anneals over this many iterations per cluster, then ends once a quarter of that
   // passes without improving its best.
   double iterations_per_cluster = 20.0;
-  int neighbours = 10;           // neighbour-list length for local moves
+  int neighbours = 6;            // neighbour-list length for local moves
   double max_removal_fraction = 0.3;  // a destroy step removes 1 .. this share of the clusters
   // Simulated-annealing start temperature as a fraction of the tour's average edge; it cools
   // as a trial stalls.
