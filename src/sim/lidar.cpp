@@ -9,6 +9,7 @@ namespace bi::sim {
 namespace {
 
 constexpr double kBatchAngle = 8.0 * geometry::kPi / 180.0;  // rad
+constexpr int kMinBatch = 4;
 
 }  // namespace
 
@@ -33,7 +34,9 @@ Lidar::Lidar(const LidarConfig& config, std::uint64_t seed) : config_(config), n
   }
   // A batch spans a few degrees: wide enough to share one tree search, narrow enough that its
   // bounding volume stays a thin wedge.
-  setBatchSize(static_cast<int>(kBatchAngle / angle_increment_));
+  // Below a few rays per batch the shared search costs more than it saves.
+  const int batch = static_cast<int>(kBatchAngle / angle_increment_);
+  setBatchSize(batch >= kMinBatch ? batch : 1);
   start(0.0);
 }
 
