@@ -14,7 +14,7 @@ LineSearch frontSearch(double normal_deg, double max_range_m) {
   // Only the half-plane facing the surface: the rest is airframe, sky or ground.
   search.roi.min_bearing_rad = degToRad(normal_deg - 75.0);
   search.roi.max_bearing_rad = degToRad(normal_deg + 75.0);
-  search.window_rad = degToRad(25.0);
+  search.window_rad = degToRad(18.0);  // the classification tolerance (15°) plus a bin
   search.theta_step_rad = degToRad(2.0);
   search.min_support = 5;
   search.max_lines = 5;

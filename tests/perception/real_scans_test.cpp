@@ -94,7 +94,7 @@ void expectConsistent(const char* name, const Consistency& c) {
               name, c.matched, c.pairs, 100.0 * c.matched / std::max(c.pairs, 1),
               1e3 * median(c.rho_errors), bi::geometry::radToDeg(median(c.theta_errors)));
   EXPECT_GT(c.pairs, 100);
-  EXPECT_GE(c.matched, 0.55 * c.pairs);  // measured 62.5% (Intel), 61.0% (ACES)
+  EXPECT_GE(c.matched, 0.55 * c.pairs);  // measured 62.6% (Intel), 58.4% (ACES)
   EXPECT_LT(median(c.rho_errors), 0.05);
   EXPECT_LT(median(c.theta_errors), degToRad(0.5));
 }
