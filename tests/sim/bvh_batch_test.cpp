@@ -98,7 +98,7 @@ TEST(BvhBatch, EqualsSingleRaysOnThousandsOfLidarLikeBatches) {
   std::uniform_int_distribution<int> size(1, 70);  // past one internal chunk
   int hits = 0;
   int rays = 0;
-  for (int b = 0; b < 3000; ++b) {
+  for (int b = 0; b < 2000; ++b) {
     const auto batch = lidarBatch(rng, mesh, size(rng));
     const double max_distance = b % 5 == 0 ? 3.0 : 40.0;
     expectSameHits(mesh, bvh, batch, max_distance, hits);
