@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
-# Sets everything up and runs the main job on the paper's five-span bridge, writing the results
-# to out/paper-five-span/. Pass a different bridge file as the first argument to run your own.
+# Sets everything up and runs the main job: a full simulated inspection mission of the paper's
+# five-span bridge — plan, fly in closed loop in the simulator, write the report.
+#   scripts/mission.sh [BRIDGE.yaml [extra `bridgeinspect simulate` options...]]
+# Outputs go to out/<bridge name>/: report.html (open it in a browser), mission.json,
+# trajectory.csv, events.csv, plan.json and plan.svg.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -8,11 +11,16 @@ bash scripts/setup.sh
 bash scripts/build.sh build -DCMAKE_BUILD_TYPE=Release -DBI_BUILD_TESTS=OFF -DBI_BUILD_BENCH=OFF
 
 bridge="${1:-examples/paper-five-span.yaml}"
+shift || true
 name=$(basename "$bridge" .yaml)
 out="out/$name"
 mkdir -p "$out"
 
-build/bin/bridgeinspect validate "$bridge"
-build/bin/bridgeinspect surfaces "$bridge"
-build/bin/bridgeinspect surfaces "$bridge" --json >"$out/surfaces.json"
-echo "mission: surfaces written to $out/surfaces.json"
+cli=build/bin/bridgeinspect
+$cli validate "$bridge"
+$cli plan "$bridge" --json >"$out/plan.json"
+$cli plan "$bridge" --svg "$out/plan.svg"
+status=0
+$cli simulate "$bridge" --out "$out" --seed 1 "$@" || status=$?
+echo "mission: report at $out/report.html (summary: $out/mission.json)"
+exit "$status"
