@@ -8,7 +8,11 @@ build_dir="${1:-build}"
 shift || true
 
 launcher=()
-if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+if command -v ccache >/dev/null; then
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  # Paths relative to the checkout, so a second clone (CI's) reuses the cache.
+  export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
+fi
 
 cmake -S . -B "$build_dir" -G Ninja "${launcher[@]}" "$@" >/dev/null
 jobs=$(nproc 2>/dev/null || echo 2)

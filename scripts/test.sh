@@ -14,7 +14,8 @@ echo "== tests (Release) =="
 ctest --test-dir build --output-on-failure --parallel "$jobs" --timeout 600
 
 echo "== build (ASan + UBSan) =="
-bash scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBI_SANITIZE=ON \
+# -O1 with line tables only, as the sanitizers recommend: lighter to build than -O2 -g.
+bash scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=Sanitize "-DCMAKE_CXX_FLAGS_SANITIZE=-O1 -g1 -DNDEBUG" -DBI_SANITIZE=ON \
   -DBI_BUILD_BENCH=OFF
 echo "== tests (ASan + UBSan) =="
 # Long-running suites label themselves `slow` and run only in the optimised build.
