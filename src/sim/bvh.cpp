@@ -100,10 +100,12 @@ inline void Bvh::testTriangle(const geometry::Ray& ray, const Tri& tri, std::uin
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Two doubles per SSE2 register (GCC vector extensions: portable, no intrinsics).
-using Lanes = double __attribute__((vector_size(16)));
-using Mask = std::int64_t __attribute__((vector_size(16)));
-constexpr std::size_t kLanes = 2;
+// Candidates are tested several per vector register (GCC vector extensions: portable, no
+// intrinsics): two doubles with SSE2, four where the CPU has AVX2. Lists are padded to whole
+// vectors of the widest kind.
+using Lanes2 = double __attribute__((vector_size(16)));
+using Lanes4 = double __attribute__((vector_size(32)));
+constexpr std::size_t kLanes = 4;
 
 struct Candidates {
   // [axis][candidate]
@@ -112,47 +114,76 @@ struct Candidates {
   double edge2[3][kBatchCandidates + kLanes];
 };
 
-// testTriangle() on every candidate at once, two per vector: the same operations in the same
-// order (Eigen's cross products, and its dot products summed as (x + y) + z), so the same bits;
-// a rejected candidate's distance is +inf. `count` is a multiple of kLanes (padding candidates
-// are degenerate and always rejected). Returns the smallest distance.
-double nearestCandidate(const geometry::Ray& ray, const Candidates& k, std::size_t count,
-                        double* distance) {
-  const auto splat = [](double x) { return Lanes{x, x}; };
-  const auto load = [](const double* p) {
-    Lanes v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
-  };
-  const Lanes ox = splat(ray.origin.x()), oy = splat(ray.origin.y()), oz = splat(ray.origin.z());
-  const Lanes dx = splat(ray.direction.x()), dy = splat(ray.direction.y()),
-              dz = splat(ray.direction.z());
-  const Lanes zero = splat(0.0), one = splat(1.0), inf = splat(kInf);
-  const Lanes tiny_det = splat(1e-14), min_t = splat(1e-9);
+// testTriangle() on every candidate at once, a vector of them at a time: the same operations
+// in the same order (Eigen's cross products, and its dot products summed as (x + y) + z), with
+// no fused multiply-adds (AVX2 here does not bring FMA), so the same bits; a rejected
+// candidate's distance is +inf. `count` is a multiple of kLanes (padding candidates are
+// degenerate and always rejected). Returns the smallest distance. Written without vector
+// arguments or results so that no function boundary depends on the vector ABI.
+template <class Lanes>
+__attribute__((always_inline)) inline double nearestCandidateIn(const geometry::Ray& ray,
+                                                                const Candidates& k,
+                                                                std::size_t count,
+                                                                double* distance) {
+  constexpr std::size_t n = sizeof(Lanes) / sizeof(double);
+  const Lanes zero = Lanes{} + 0.0;
+  const Lanes ox = zero + ray.origin.x(), oy = zero + ray.origin.y(), oz = zero + ray.origin.z();
+  const Lanes dx = zero + ray.direction.x(), dy = zero + ray.direction.y(),
+              dz = zero + ray.direction.z();
+  const Lanes one = zero + 1.0, inf = zero + kInf;
+  const Lanes tiny_det = zero + 1e-14, min_t = zero + 1e-9;
   Lanes best = inf;
-  for (std::size_t c = 0; c < count; c += kLanes) {
-    const Lanes e1x = load(&k.edge1[0][c]), e1y = load(&k.edge1[1][c]), e1z = load(&k.edge1[2][c]);
-    const Lanes e2x = load(&k.edge2[0][c]), e2y = load(&k.edge2[1][c]), e2z = load(&k.edge2[2][c]);
+  for (std::size_t c = 0; c < count; c += n) {
+    Lanes e1x, e1y, e1z, e2x, e2y, e2z, ax, ay, az;
+    std::memcpy(&e1x, &k.edge1[0][c], sizeof(Lanes));
+    std::memcpy(&e1y, &k.edge1[1][c], sizeof(Lanes));
+    std::memcpy(&e1z, &k.edge1[2][c], sizeof(Lanes));
+    std::memcpy(&e2x, &k.edge2[0][c], sizeof(Lanes));
+    std::memcpy(&e2y, &k.edge2[1][c], sizeof(Lanes));
+    std::memcpy(&e2z, &k.edge2[2][c], sizeof(Lanes));
+    std::memcpy(&ax, &k.a[0][c], sizeof(Lanes));
+    std::memcpy(&ay, &k.a[1][c], sizeof(Lanes));
+    std::memcpy(&az, &k.a[2][c], sizeof(Lanes));
     const Lanes px = dy * e2z - dz * e2y;
     const Lanes py = dz * e2x - dx * e2z;
     const Lanes pz = dx * e2y - dy * e2x;
     const Lanes det = (e1x * px + e1y * py) + e1z * pz;
     // !(|det| < 1e-14), NaN included, as testTriangle() has it.
-    const Mask det_ok = ~((det < tiny_det) & (det > -tiny_det));
+    const auto det_ok = ~((det < tiny_det) & (det > -tiny_det));
     const Lanes inverse_det = one / (det_ok ? det : one);
-    const Lanes sx = ox - load(&k.a[0][c]), sy = oy - load(&k.a[1][c]), sz = oz - load(&k.a[2][c]);
+    const Lanes sx = ox - ax, sy = oy - ay, sz = oz - az;
     const Lanes u = ((sx * px + sy * py) + sz * pz) * inverse_det;
     const Lanes qx = sy * e1z - sz * e1y;
     const Lanes qy = sz * e1x - sx * e1z;
     const Lanes qz = sx * e1y - sy * e1x;
     const Lanes v = ((dx * qx + dy * qy) + dz * qz) * inverse_det;
     const Lanes t = ((e2x * qx + e2y * qy) + e2z * qz) * inverse_det;
-    const Mask ok = det_ok & ~(u < zero) & ~(u > one) & ~(v < zero) & ~(u + v > one) & (t > min_t);
+    const auto ok = det_ok & ~(u < zero) & ~(u > one) & ~(v < zero) & ~(u + v > one) & (t > min_t);
     const Lanes found = ok ? t : inf;
     std::memcpy(distance + c, &found, sizeof found);
     best = found < best ? found : best;
   }
-  return std::min(best[0], best[1]);
+  double nearest = best[0];
+  for (std::size_t lane = 1; lane < n; ++lane) nearest = std::min(nearest, best[lane]);
+  return nearest;
+}
+
+double nearestCandidateSse2(const geometry::Ray& ray, const Candidates& k, std::size_t count,
+                            double* distance) {
+  return nearestCandidateIn<Lanes2>(ray, k, count, distance);
+}
+
+__attribute__((target("avx2"))) double nearestCandidateAvx2(const geometry::Ray& ray,
+                                                            const Candidates& k,
+                                                            std::size_t count, double* distance) {
+  return nearestCandidateIn<Lanes4>(ray, k, count, distance);
+}
+
+double nearestCandidate(const geometry::Ray& ray, const Candidates& k, std::size_t count,
+                        double* distance) {
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  return avx2 ? nearestCandidateAvx2(ray, k, count, distance)
+              : nearestCandidateSse2(ray, k, count, distance);
 }
 
 }  // namespace

@@ -28,9 +28,13 @@ Lidar::Lidar(const LidarConfig& config, std::uint64_t seed) : config_(config), n
   angle_min_ = geometry::degToRad(config_.angle_min_deg);
   angle_increment_ = 2.0 * geometry::kPi / samples_per_scan_;
   directions_.reserve(static_cast<std::size_t>(samples_per_scan_));
+  cos_.reserve(static_cast<std::size_t>(samples_per_scan_));
+  sin_.reserve(static_cast<std::size_t>(samples_per_scan_));
   for (int i = 0; i < samples_per_scan_; ++i) {
     const double angle = angle_min_ + i * angle_increment_;
-    directions_.push_back(mount_.linear() * geometry::Vec3(std::cos(angle), std::sin(angle), 0.0));
+    cos_.push_back(std::cos(angle));
+    sin_.push_back(std::sin(angle));
+    directions_.push_back(mount_.linear() * geometry::Vec3(cos_.back(), sin_.back(), 0.0));
   }
   // A batch spans a few degrees: wide enough to share one tree search, narrow enough that its
   // bounding volume stays a thin wedge.
@@ -84,8 +88,8 @@ float Lidar::measure(const World& world, const geometry::Isometry3& body_pose, i
   return rangeFrom(world.castRay(ray, config_.range_max_m), gaussian);
 }
 
-void Lidar::prepareSample(const geometry::Isometry3& body_pose, int index, int slot) {
-  // The same draws, in the same order, and the same ray as measure().
+geometry::Ray* Lidar::prepareSample(int slot) {
+  // The same draws, in the same order, as measure().
   ++samples_taken_;
   const auto s = static_cast<std::size_t>(slot);
   if (slot == 0) batch_cast_ = 0;
@@ -93,12 +97,35 @@ void Lidar::prepareSample(const geometry::Isometry3& body_pose, int index, int s
   const double dropout_draw = noise_.uniform();
   if (dropout_draw < config_.dropout_probability) {
     batch_ray_of_[s] = -1;
-    return;
+    return nullptr;
   }
-  geometry::Ray& ray = batch_rays_[static_cast<std::size_t>(batch_cast_)];
-  ray.origin = body_pose.linear() * mount_.translation() + body_pose.translation();
-  ray.direction = body_pose.linear() * directions_[static_cast<std::size_t>(index)];
-  batch_ray_of_[s] = batch_cast_++;
+  batch_ray_of_[s] = batch_cast_;
+  return &batch_rays_[static_cast<std::size_t>(batch_cast_++)];
+}
+
+int Lidar::advanceBetween(const World& world, double t_end, double t0,
+                          const geometry::Isometry3& pose0, double t1,
+                          const geometry::Isometry3& pose1) {
+  // The sensor's origin and its scan plane's x and y axes in the world at both ends; a sample
+  // at angle a points along cos(a)·x + sin(a)·y.
+  const Eigen::Matrix3d axes0 = pose0.linear() * mount_.linear();
+  const Eigen::Matrix3d axes1 = pose1.linear() * mount_.linear();
+  const geometry::Vec3 x0 = axes0.col(0);
+  const geometry::Vec3 y0 = axes0.col(1);
+  const geometry::Vec3 dx = axes1.col(0) - x0;
+  const geometry::Vec3 dy = axes1.col(1) - y0;
+  const geometry::Vec3 origin0 = pose0.linear() * mount_.translation() + pose0.translation();
+  const geometry::Vec3 d_origin =
+      pose1.linear() * mount_.translation() + pose1.translation() - origin0;
+  const double span = t1 - t0;
+  const double inverse_span = span > 0.0 ? 1.0 / span : 0.0;
+  return advanceWith(world, t_end, [&](double t, int index, geometry::Ray& ray) {
+    const double s = std::clamp((t - t0) * inverse_span, 0.0, 1.0);
+    const auto i = static_cast<std::size_t>(index);
+    const geometry::Vec3 direction = cos_[i] * (x0 + s * dx) + sin_[i] * (y0 + s * dy);
+    ray.origin = origin0 + s * d_origin;
+    ray.direction = direction / std::sqrt(direction.squaredNorm());
+  });
 }
 
 void Lidar::castBatch(const World& world, int count) {

@@ -38,28 +38,20 @@ class Lidar {
   // latest(). Allocates only for the first two scans.
   template <class PoseAt>
   int advanceTo(const World& world, double t_end, const PoseAt& body_pose_at) {
-    int completed = 0;
-    while (true) {
-      // Up to batch_size_ consecutive samples of this rotation, cast together; each still from
-      // the pose at its own time, with its own draws in sample order.
-      int n = 0;
-      while (n < batch_size_ && next_sample_ + n < samples_per_scan_) {
-        const int index = next_sample_ + n;
-        const double t = scan_start_ + index * time_increment_;
-        if (!(t < t_end)) break;
-        prepareSample(body_pose_at(t), index, n);
-        ++n;
-      }
-      if (n == 0) break;
-      castBatch(world, n);
-      next_sample_ += n;
-      if (next_sample_ == samples_per_scan_) {
-        finishScan();
-        ++completed;
-      }
-    }
-    return completed;
+    return advanceWith(world, t_end, [&](double t, int index, geometry::Ray& ray) {
+      const geometry::Isometry3 pose = body_pose_at(t);
+      ray.origin = pose.linear() * mount_.translation() + pose.translation();
+      ray.direction = pose.linear() * directions_[static_cast<std::size_t>(index)];
+    });
   }
+
+  // advanceTo() for a body that moves from `pose0` at t0 to `pose1` at t1 (one physics step):
+  // each sample's sensor origin and scan-plane axes are interpolated linearly between the
+  // step's ends and its direction normalised. Over a step the body turns by well under a
+  // degree, where this differs from slerp by ~1e-9 rad (1e-8 m at 40 m), at a fraction of the
+  // cost of a rotation per sample. Samples outside [t0, t1] take the nearer end's pose.
+  int advanceBetween(const World& world, double t_end, double t0, const geometry::Isometry3& pose0,
+                     double t1, const geometry::Isometry3& pose1);
 
   // One whole rotation starting at t0, independent of any scan in progress.
   template <class PoseAt>
@@ -85,8 +77,36 @@ class Lidar {
   static constexpr int kMaxBatch = 32;
 
  private:
-  // The random draws and the ray of sample `index`, into batch slot `slot`.
-  void prepareSample(const geometry::Isometry3& body_pose, int index, int slot);
+  // Takes the samples before t_end in batches; `ray_of(t, index, ray)` sets sample `index`'s
+  // ray (sensor origin, unit direction, world frame) at its time t.
+  template <class RayOf>
+  int advanceWith(const World& world, double t_end, const RayOf& ray_of) {
+    int completed = 0;
+    while (true) {
+      // Up to batch_size_ consecutive samples of this rotation, cast together; each still from
+      // the pose at its own time, with its own draws in sample order.
+      int n = 0;
+      while (n < batch_size_ && next_sample_ + n < samples_per_scan_) {
+        const int index = next_sample_ + n;
+        const double t = scan_start_ + index * time_increment_;
+        if (!(t < t_end)) break;
+        geometry::Ray* ray = prepareSample(n);
+        if (ray != nullptr) ray_of(t, index, *ray);
+        ++n;
+      }
+      if (n == 0) break;
+      castBatch(world, n);
+      next_sample_ += n;
+      if (next_sample_ == samples_per_scan_) {
+        finishScan();
+        ++completed;
+      }
+    }
+    return completed;
+  }
+  // The random draws of the next sample, into batch slot `slot`; the ray to fill in, or null
+  // for a dropout (nothing to cast).
+  geometry::Ray* prepareSample(int slot);
   // Casts the first `count` prepared samples and stores their ranges from next_sample_ on.
   void castBatch(const World& world, int count);
   float rangeFrom(const std::optional<WorldHit>& hit, double gaussian) const;
@@ -101,6 +121,7 @@ class Lidar {
   double angle_min_ = 0.0;
   double angle_increment_ = 0.0;
   std::vector<geometry::Vec3> directions_;  // per sample, body frame
+  std::vector<double> cos_, sin_;           // per sample, of its angle in the sensor frame
   SampleNoise noise_;
 
   double scan_origin_ = 0.0;  // start of the first rotation

@@ -43,6 +43,7 @@ Simulator::Simulator(std::shared_ptr<const World> world, const bridge::Surfaces&
     throw InputError({}, "start", "start pose must be finite");
   }
   vehicle_.reset(start.position, start.yaw, 0.0);
+  pose_ = vehicle_.pose();
   horizontal_.start(0.0);
   vertical_.start(0.0);
   frame_.horizontal.ranges.reserve(static_cast<std::size_t>(horizontal_.samplesPerScan()));
@@ -59,33 +60,21 @@ void Simulator::updateClearance() {
 
 void Simulator::step() {
   const double t0 = time();
-  const geometry::Isometry3 pose0 = vehicle_.pose();
   const VehicleTruth& truth = vehicle_.truth();
   const geometry::Vec3 wind = wind_.step(t0, dt_, truth.position, truth.velocity);
   vehicle_.step(dt_, wind);
   ++steps_;
   // Time from the step count, so long runs do not accumulate rounding.
   const double t1 = static_cast<double>(steps_) * dt_;
-  const geometry::Isometry3 pose1 = vehicle_.pose();
+  // The step's start pose is the previous step's end pose (the same bits, no trigonometry).
+  const geometry::Isometry3 pose0 = pose_;
+  pose_ = vehicle_.pose();
+  const geometry::Isometry3& pose1 = pose_;
 
   // The LiDARs sample at their own times within the step, from the pose interpolated between
-  // the step's ends: linear in position, normalised-linear in rotation (a step turns the body
-  // by well under a degree, where that equals slerp to ~1e-9 and costs no trigonometry).
-  const Eigen::Quaterniond q0(pose0.linear());
-  Eigen::Quaterniond q1(pose1.linear());
-  if (q0.dot(q1) < 0.0) q1.coeffs() = -q1.coeffs();
-  const geometry::Vec3 p0 = pose0.translation();
-  const geometry::Vec3 p1 = pose1.translation();
-  const auto pose_at = [&](double t) {
-    const double s = std::clamp((t - t0) / dt_, 0.0, 1.0);
-    geometry::Isometry3 pose = geometry::Isometry3::Identity();
-    pose.linear() =
-        Eigen::Quaterniond((1.0 - s) * q0.coeffs() + s * q1.coeffs()).normalized().toRotationMatrix();
-    pose.translation() = p0 + s * (p1 - p0);
-    return pose;
-  };
-  horizontal_.advanceTo(*world_, t1, pose_at);
-  vertical_.advanceTo(*world_, t1, pose_at);
+  // the step's ends.
+  horizontal_.advanceBetween(*world_, t1, t0, pose0, t1, pose1);
+  vertical_.advanceBetween(*world_, t1, t0, pose0, t1, pose1);
 
   // Camera frames at their own rate, from the pose at the end of the step.
   const double frame_period = 1.0 / config_.camera.frame_rate_hz;

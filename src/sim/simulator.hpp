@@ -49,7 +49,7 @@ class Simulator {
   const msg::SensorFrame& sensorFrame();
 
   const VehicleTruth& truth() const { return vehicle_.truth(); }
-  geometry::Isometry3 pose() const { return vehicle_.pose(); }
+  const geometry::Isometry3& pose() const { return pose_; }
   std::vector<SurfaceCoverage> coverage() const { return camera_.coverage(); }
   const CameraCoverage& camera() const { return camera_; }
   // Closest distance from the vehicle's centre to any structure (terrain excluded) over all
@@ -74,6 +74,7 @@ class Simulator {
   double dt_ = 0.0;
   std::uint64_t steps_ = 0;
   Vehicle vehicle_;
+  geometry::Isometry3 pose_ = geometry::Isometry3::Identity();  // vehicle_.pose(), kept
   Wind wind_;
   Lidar horizontal_;
   Lidar vertical_;

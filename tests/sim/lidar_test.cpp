@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "test_world.hpp"
@@ -232,6 +233,57 @@ TEST(Lidar, IncrementalAdvanceEqualsOneWholeScan) {
     const float a = expected.ranges[i];
     const float b = pieces.latest().ranges[i];
     EXPECT_TRUE((std::isnan(a) && std::isnan(b)) || a == b) << i;
+  }
+}
+
+TEST(Lidar, StepwiseInterpolationMatchesSlerpBetweenTheStepsEnds) {
+  // Flying, climbing, turning at 40 deg/s and rocking in roll and pitch, in 2 ms physics steps:
+  // advanceBetween() against the same step ends interpolated exactly (slerp, linear position)
+  // at each sample's own time.
+  const World world(test::wallSolids(5.0, -20, 20, -5, 25));
+  const auto path = [](double t) {
+    return geometry::poseFromYawPitchRoll({1.5 * t, 0.5 * t, 10 + 0.3 * t}, 0.7 * t - 0.2,
+                                          0.15 * std::sin(9.0 * t), 0.1 * std::cos(7.0 * t));
+  };
+  constexpr double kStep = 0.002;
+  for (const auto& defaults : {horizontalLidarDefaults(), verticalLidarDefaults()}) {
+    Lidar exact(exactLidar(defaults), 5);
+    Lidar stepped(exactLidar(defaults), 5);
+    exact.start(0.0);
+    stepped.start(0.0);
+    int completed = 0;
+    for (int k = 0; k < 250; ++k) {
+      const double t0 = k * kStep;
+      const double t1 = (k + 1) * kStep;
+      const geometry::Isometry3 pose0 = path(t0);
+      const geometry::Isometry3 pose1 = path(t1);
+      const Eigen::Quaterniond q0(pose0.linear());
+      const Eigen::Quaterniond q1(pose1.linear());
+      exact.advanceTo(world, t1, [&](double t) {
+        const double s = (t - t0) / kStep;
+        geometry::Isometry3 pose = geometry::Isometry3::Identity();
+        pose.linear() = q0.slerp(s, q1).toRotationMatrix();
+        pose.translation() = (1.0 - s) * pose0.translation() + s * pose1.translation();
+        return pose;
+      });
+      completed += stepped.advanceBetween(world, t1, t0, pose0, t1, pose1);
+    }
+    EXPECT_EQ(completed, 1);
+    ASSERT_EQ(stepped.latest().ranges.size(), exact.latest().ranges.size());
+    int returns = 0;
+    double worst = 0.0;
+    for (std::size_t i = 0; i < exact.latest().ranges.size(); ++i) {
+      const float a = exact.latest().ranges[i];
+      const float b = stepped.latest().ranges[i];
+      EXPECT_EQ(std::isfinite(a), std::isfinite(b)) << i;  // no ray here grazes an edge
+      if (!std::isfinite(a) || !std::isfinite(b)) continue;
+      ++returns;
+      worst = std::max(worst, std::abs(static_cast<double>(a) - static_cast<double>(b)));
+    }
+    EXPECT_GT(returns, 100);
+    // Measured ~1e-5 m, at 20-40 m ranges grazing the wall (where a 1e-8 rad difference in
+    // direction moves the hit by microns) plus float rounding; the LiDAR quantises to 1 cm.
+    EXPECT_LT(worst, 5e-5);
   }
 }
 
