@@ -236,6 +236,12 @@ nlohmann::json resultJson(const bi::perception::PerceptionResult& result, bool v
                                      ? nlohmann::json(fix.heading_error_rad)
                                      : nlohmann::json(nullptr);
   out_fix["edges"] = edges;
+  // A girder web with a column flush under it: the line runs on down the column.
+  if (fix.valid && fix.continuation_below.seen) {
+    out_fix["continuation_below"] = {{"length_m", fix.continuation_below.length_m},
+                                     {"support", fix.continuation_below.support},
+                                     {"rho_m", fix.continuation_below.rho_m}};
+  }
   return {{"lines", out_lines}, {"fix", out_fix}};
 }
 
@@ -273,6 +279,12 @@ void printSummary(const std::string& file, const bi::perception::PerceptionResul
     edge("right", fix.right);
     edge("centre", fix.centre);
   }
+  if (fix.continuation_below.seen) {
+    fmt::print("  the line runs on {:.2f} m below the surface ({} returns, rho {:.3f} m): a column "
+               "flush under it\n",
+               fix.continuation_below.length_m, fix.continuation_below.support,
+               fix.continuation_below.rho_m);
+  }
 }
 
 bi::cli::CommandRunner setupLines(CLI::App& parent) {
@@ -299,7 +311,9 @@ bi::cli::CommandRunner setupLines(CLI::App& parent) {
       "present only when seen: top_m/bottom_m for the vertical scan, left_m/right_m/centre_m "
       "for the horizontal. With --json: {\"lines\":[{\"rho_m\",\"theta_rad\",\"start\":[a,b],"
       "\"end\":[a,b],\"support\"}],\"fix\":{\"valid\",\"status\",\"standoff_m\","
-      "\"heading_error_rad\",\"edges\":{...}}}.\n"
+      "\"heading_error_rad\",\"edges\":{...},\"continuation_below\"?}}: continuation_below "
+      "{\"length_m\",\"support\",\"rho_m\"} is present when a girder web's line runs on down a "
+      "column flush under it (the web's bottom edge is then not reported).\n"
       "Exit codes: 0 success (also when no valid fix is found: see fix.valid), 2 bad input "
       "(the message says FILE:LINE:COL: what is wrong).");
   command->add_option("SCAN", options->file, "the scan (JSON, LaserScan fields)")->required();

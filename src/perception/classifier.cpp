@@ -1,6 +1,9 @@
 #include "perception/classifier.hpp"
 
 #include <cmath>
+#include <cstdint>
+
+#include "perception/line_fit.hpp"
 
 namespace bi::perception {
 namespace {
@@ -34,53 +37,164 @@ double surfaceExtentBound(const LineSegment& segment) {
   return hi - lo;
 }
 
-int choosePrimary(const LineSet& lines, const SurfaceExpectation& expectation, FixStatus& status) {
-  const double normal = expectation.primary_search.normal_rad;
-  int best = -1;
-  int second = -1;
-  for (int i = 0; i < lines.count; ++i) {
-    const LineSegment& s = lines.lines[static_cast<std::size_t>(i)];
-    if (s.support < expectation.min_support) continue;
-    if (angleOff(s.line.theta, normal) > expectation.angle_tolerance_rad) continue;
-    if (s.line.rho < expectation.min_standoff_m || s.line.rho > expectation.max_standoff_m) continue;
-    if (expectation.require_edges && !(s.start_edge_seen && s.end_edge_seen)) continue;
-    // The true extent lies between the extreme returns and the far ends of the edge brackets.
-    if (s.length() > expectation.max_extent_m) continue;
-    if (surfaceExtentBound(s) < expectation.min_extent_m) continue;
-    const double rho = s.line.rho;
-    if (best < 0 || rho < lines.lines[static_cast<std::size_t>(best)].line.rho) {
-      second = best;
-      best = i;
-    } else if (second < 0 || rho < lines.lines[static_cast<std::size_t>(second)].line.rho) {
-      second = i;
+namespace {
+
+enum class Match : std::uint8_t { kNone, kWhole, kContinued };
+
+// Where the line really starts when collinear pieces continue it beyond its unseen start (a
+// line broken by dropouts or by something in front of it): the start of the lowest piece.
+double chainedStart(const LineSet& lines, const LineSegment& s, const SurfaceExpectation& e) {
+  constexpr double kMaxChainGap = 1.5;
+  const double band = 2.0 * e.primary_search.inlier_band_m;
+  const double tilt = 2.0 * e.primary_search.theta_step_rad;
+  double start = s.start_offset_m;
+  bool open = !s.start_edge_seen;
+  for (int pass = 0; open && pass < 3; ++pass) {
+    open = false;
+    for (const LineSegment& o : lines) {
+      if (&o == &s || o.end_offset_m >= start + 0.1 || start - o.end_offset_m > kMaxChainGap) continue;
+      if (std::abs(o.line.rho - s.line.rho) > band || angleOff(o.line.theta, s.line.theta) > tilt) continue;
+      if (o.start_offset_m < start) {
+        start = o.start_offset_m;
+        open = !o.start_edge_seen;
+      }
     }
   }
-  if (best < 0) {
-    status = FixStatus::kNoSurface;
-    return -1;
+  return start;
+}
+
+// Whether a line can be the expected surface: whole (both ends seen, its extent), or resting
+// flush on another surface that continues it downwards (upper end seen, well past the extent).
+Match matchPrimary(const LineSet& lines, const LineSegment& s, const SurfaceExpectation& e) {
+  if (s.support < e.min_support) return Match::kNone;
+  if (angleOff(s.line.theta, e.primary_search.normal_rad) > e.angle_tolerance_rad) return Match::kNone;
+  if (s.line.rho < e.min_standoff_m || s.line.rho > e.max_standoff_m) return Match::kNone;
+  // The true extent lies between the extreme returns and the far ends of the edge brackets.
+  if ((!e.require_edges || (s.start_edge_seen && s.end_edge_seen)) &&
+      s.length() <= e.max_extent_m && surfaceExtentBound(s) >= e.min_extent_m) {
+    return Match::kWhole;
   }
-  if (second >= 0 && lines.lines[static_cast<std::size_t>(second)].line.rho -
-                             lines.lines[static_cast<std::size_t>(best)].line.rho <
-                         expectation.ambiguity_gap_m) {
-    status = FixStatus::kAmbiguous;
-    return -1;
+  // Continued: only beside the surface part (the upper end above the scanner by no more than
+  // the extent), so that a tall wall the scanner sees from its middle is not taken for it.
+  if (e.allow_continuation_below && s.end_edge_seen && s.end_edge_m >= 0.0 &&
+      s.end_edge_m <= e.max_extent_m &&
+      s.end_edge_m - chainedStart(lines, s, e) >= e.max_extent_m + e.continuation_min_m) {
+    return Match::kContinued;
   }
-  // A surface of the right orientation in front of the chosen one, too short or too long to
-  // be it, may be the real one broken up or partly hidden: then the chosen one could be
-  // something behind it (a column, a second girder).
-  const double chosen_rho = lines.lines[static_cast<std::size_t>(best)].line.rho;
+  return Match::kNone;
+}
+
+// Whether the offset ranges of two lines overlap (both near the expected orientation, so
+// their offsets run the same way).
+bool overlapAlong(const LineSegment& a, const LineSegment& b) {
+  return a.start_offset_m <= b.end_offset_m && b.start_offset_m <= a.end_offset_m;
+}
+
+}  // namespace
+
+PrimaryChoice choosePrimarySurface(const LineSet& lines, const SurfaceExpectation& expectation) {
+  const double normal = expectation.primary_search.normal_rad;
+  PrimaryChoice choice;
+  int second = -1;
+  bool second_continued = false;
+  for (int i = 0; i < lines.count; ++i) {
+    const LineSegment& s = lines.lines[static_cast<std::size_t>(i)];
+    const Match match = matchPrimary(lines, s, expectation);
+    if (match == Match::kNone) continue;
+    const bool continued = match == Match::kContinued;
+    const double rho = s.line.rho;
+    if (choice.index < 0 || rho < lines.lines[static_cast<std::size_t>(choice.index)].line.rho) {
+      second = choice.index;
+      second_continued = choice.continued;
+      choice.index = i;
+      choice.continued = continued;
+    } else if (second < 0 || rho < lines.lines[static_cast<std::size_t>(second)].line.rho) {
+      second = i;
+      second_continued = continued;
+    }
+  }
+  if (choice.index < 0) {
+    choice.status = FixStatus::kNoSurface;
+    return choice;
+  }
+  const LineSegment& chosen = lines.lines[static_cast<std::size_t>(choice.index)];
+  auto refuse = [&choice](FixStatus status) {
+    choice.index = -1;
+    choice.continued = false;
+    choice.status = status;
+    return choice;
+  };
+  if (second >= 0) {
+    const LineSegment& other = lines.lines[static_cast<std::size_t>(second)];
+    // A column just behind the web, below it, is not a rival web (it does not overlap it).
+    const bool beside = (choice.continued || second_continued) && !overlapAlong(chosen, other);
+    if (other.line.rho - chosen.line.rho < expectation.ambiguity_gap_m && !beside) {
+      return refuse(FixStatus::kAmbiguous);
+    }
+  }
   for (const LineSegment& s : lines) {
     if (s.support < expectation.min_support) continue;
     if (angleOff(s.line.theta, normal) > expectation.angle_tolerance_rad) continue;
     if (s.length() < 0.5 * expectation.min_extent_m) continue;
-    if (s.line.rho < chosen_rho - expectation.ambiguity_gap_m &&
+    // A surface of the right orientation in front of the chosen one, too short or too long to
+    // be it, may be the real one broken up or partly hidden: then the chosen one could be
+    // something behind it (a column, a second girder).
+    if (s.line.rho < chosen.line.rho - expectation.ambiguity_gap_m &&
         s.line.rho >= expectation.min_standoff_m) {
-      status = FixStatus::kAmbiguous;
-      return -1;
+      return refuse(FixStatus::kAmbiguous);
+    }
+    // A continued line's upper end must be the surface's upper end: with a surface of the
+    // right orientation above it (a column standing proud of the web, the web behind and
+    // above), the long line is the column, not the web.
+    if (choice.continued && &s != &chosen && s.start_offset_m > chosen.end_edge_m - 0.1) {
+      return refuse(FixStatus::kAmbiguous);
     }
   }
-  status = FixStatus::kValid;
-  return best;
+  choice.status = FixStatus::kValid;
+  return choice;
+}
+
+int choosePrimary(const LineSet& lines, const SurfaceExpectation& expectation, FixStatus& status) {
+  const PrimaryChoice choice = choosePrimarySurface(lines, expectation);
+  status = choice.status;
+  return choice.index;
+}
+
+SurfaceFix::Continuation splitContinued(const ScanPoints& points,
+                                        const SurfaceExpectation& expectation,
+                                        LineSegment& primary) {
+  SurfaceFix::Continuation below;
+  const geometry::Line2 line = primary.line;
+  const geometry::Vec2 normal = line.normal();
+  const geometry::Vec2 dir = primary.direction;
+  const double band = expectation.primary_search.inlier_band_m;
+  const double top = primary.end_edge_m;
+  const double surface_from = top - expectation.min_extent_m;  // surely the surface itself
+  const double below_from = top - expectation.max_extent_m;    // surely past it
+  LineMoments upper;
+  LineMoments lower;
+  upper.origin = line.foot() + (top - 0.5 * expectation.min_extent_m) * dir;
+  lower.origin = line.foot() + below_from * dir;
+  for (const geometry::Vec2& p : points.plane) {
+    if (std::abs(normal.dot(p) - line.rho) > band) continue;
+    const double t = dir.dot(p);
+    if (t >= surface_from && t <= top + band) upper.add(p);
+    if (t < below_from) lower.add(p);
+  }
+  if (const auto fit = fitLineTls(upper, line.theta); fit && upper.count >= expectation.min_support) {
+    // A flush column is rarely exactly flush: the web's own returns give its plane.
+    if (std::abs(fit->line.rho - line.rho) <= band &&
+        angleOff(fit->line.theta, line.theta) <= expectation.angle_tolerance_rad) {
+      primary.line = fit->line;
+      primary.rms_m = fit->rms_m;
+    }
+  }
+  below.seen = true;
+  below.length_m = below_from - primary.start_offset_m;
+  below.support = lower.count;
+  const auto fit = fitLineTls(lower, line.theta);
+  below.rho_m = fit ? fit->line.rho : line.rho;
+  return below;
 }
 
 int chooseSecondary(const LineSet& lines, const SurfaceExpectation& expectation,

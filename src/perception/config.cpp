@@ -86,9 +86,13 @@ PerceptionConfig defaultPerceptionConfig() {
   // The web meets the deck overhang's underside: a concave corner up to the overhang's width
   // in front of the web (1.5 m covers usual box girder decks).
   girder.primary_search.corner_distance_m = 1.5;
+  // Its lower edge is the soffit's convex corner (or a column flush under it): no surface
+  // meets the web in front of it there, so anything in front hides it.
+  girder.primary_search.start_corner_distance_m = 0.0;
   girder.secondary_search = frontSearch(0.0, 12.0);  // the web at the drone's height
   girder.min_extent_m = 3.0;
   girder.max_extent_m = 5.0;
+  girder.allow_continuation_below = true;  // a column flush with the web under it
   girder.secondary_min_extent_m = 2.0;
 
   SurfaceExpectation& column = config.expectation(SurfaceKind::kColumn);
@@ -139,6 +143,9 @@ std::string checkConfig(const PerceptionConfig& config) {
     if (!std::isfinite(e.min_standoff_m) || !std::isfinite(e.max_standoff_m) ||
         e.min_standoff_m < 0.0 || e.min_standoff_m > e.max_standoff_m) {
       return name + ": standoffs must satisfy 0 <= min_standoff_m <= max_standoff_m";
+    }
+    if (!std::isfinite(e.continuation_min_m) || e.continuation_min_m < 0.0) {
+      return name + ": continuation_min_m must be finite and >= 0";
     }
     if (!finitePositive(e.angle_tolerance_rad) || !std::isfinite(e.ambiguity_gap_m) ||
         !std::isfinite(e.consistency_tolerance_m) || e.min_support < 2) {

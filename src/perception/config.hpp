@@ -48,6 +48,10 @@ struct LineSearch {
   // A return this close to a line beyond its end is a concave corner (the web meeting the deck
   // overhang): the edge is seen. Farther in front it occludes the edge.
   double corner_distance_m = 0.3;
+  // The same for the start end (smaller offsets: −z, −y), where the surface's corner may be
+  // convex (the web's soffit corner: nothing meets it in front, so a return in front there is
+  // something hiding it). Negative: corner_distance_m.
+  double start_corner_distance_m = -1.0;
 };
 
 // What the followed surface looks like in its primary scan, and how the other scan confirms it.
@@ -60,8 +64,18 @@ struct SurfaceExpectation {
   // Both ends of the primary segment must be seen (not hidden, not cut by the scan or the
   // region): a surface with a hidden end could be anything longer.
   bool require_edges = true;
-  double min_extent_m = 3.0;        // primary segment length
+  // Primary segment length: the girder's web height (girder depth less the deck where the
+  // deck overhangs), a column's width across the horizontal scan, the soffit's or deck's width.
+  double min_extent_m = 3.0;
   double max_extent_m = 5.0;
+  // The surface may rest flush on another one that continues its line at the lower end (the
+  // start of the offsets: −z in the vertical scan): a girder web over a column whose face is
+  // flush with the web. A line whose upper edge is seen and that runs at least
+  // `continuation_min_m` past `max_extent_m` below it is then this surface plus the other; the
+  // fix comes from its upper `min_extent_m` and reports the continuation (the column below).
+  // Between max_extent_m and max_extent_m + continuation_min_m the line is neither: no fix.
+  bool allow_continuation_below = false;
+  double continuation_min_m = 1.0;
   double min_standoff_m = 1.0;
   double max_standoff_m = 12.0;
   int min_support = 5;

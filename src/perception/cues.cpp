@@ -89,6 +89,12 @@ void CueTracker::compute(const ScanPoints& horizontal, const LineSet& horizontal
     const bool web = fix.valid && kind == SurfaceKind::kGirder && fix.primary == ScanRole::kVertical;
     const double below = web ? fix.primary_line.start_offset_m : 0.0;
     Cue& cue = out.column_below;
+    // A column flush with the web continues the web's line downwards.
+    if (web && fix.continuation_below.seen) {
+      cue.detected = true;
+      cue.confidence = clamp01(fix.continuation_below.support / 20.0);
+      cue.value = fix.continuation_below.rho_m;
+    }
     for (const LineSegment& s : vertical_lines) {
       if (std::abs(geometry::wrapAngle(s.line.theta)) > geometry::degToRad(20.0)) continue;
       if (s.length() < config_.column_min_length_m) continue;

@@ -10,6 +10,8 @@ namespace bi::perception {
 namespace {
 
 constexpr int kMaxThetaBins = 1440;
+// Up to this many consecutive silent rays on a surface are dropouts, not a gap or an end.
+constexpr int kMaxDropoutRun = 8;
 constexpr int kMaxRhoBins = 8192;
 
 // Where ray `ray` meets the line, as an offset along `dir`; false when it never does.
@@ -84,6 +86,25 @@ void findEdge(const ScanPoints& points, const geometry::Line2& line, const geome
   auto between = [&](double a, double lo, double hi) {
     return std::clamp(a, std::min(lo, hi), std::max(lo, hi));
   };
+  // A corner must not be a small thing in front (a branch): if a ray just beyond it, meeting
+  // the line within `kOccluderWindow` of it, returns from the line or from behind it, the
+  // surface went on behind the thing and its edge is hidden. A real surface meeting this one
+  // (the deck overhang) blocks those rays: it is at least its thickness deep.
+  constexpr double kOccluderWindow = 0.25;
+  auto occluded = [&](int from, double corner_offset) {
+    int k = from;
+    for (int n = 0; n < 64; ++n) {
+      k = neighbourRay(points, k, chosen_step);
+      if (k < 0 || k == ray) return false;
+      double o = 0.0;
+      double r = 0.0;
+      if (!rayHit(points, k, line, dir, o, r)) return false;
+      if ((o - corner_offset) * outward > kOccluderWindow) return false;
+      if (!measured(k)) continue;
+      if (line.signedDistance(hitPoint(k)) > -band) return true;
+    }
+    return false;
+  };
   double last = t;  // offset of the last return on the surface
   int j = chosen;
   double offset = chosen_offset;
@@ -95,14 +116,23 @@ void findEdge(const ScanPoints& points, const geometry::Line2& line, const geome
     switch (points.state[j]) {
       case RayState::kNoReturn: {
         // Silence proves a miss only where the scanner would have measured the surface, and
-        // only if the surface does not come back a ray or two later (a dropout).
+        // only if the surface does not come back a few rays later (dropouts), nor does
+        // something in front of it end the silence (then the silence may be dropouts on a
+        // surface that goes on behind that thing).
         bool miss = !hits || range <= points.max_range;
         int k = j;
-        for (int n = 0; miss && n < 3; ++n) {
+        for (int n = 0; miss && n < kMaxDropoutRun; ++n) {
           k = neighbourRay(points, k, chosen_step);
           if (k < 0 || k == ray) break;
           if (points.state[k] == RayState::kNoReturn) continue;
-          if (measured(k) && std::abs(line.signedDistance(hitPoint(k))) <= band) miss = false;
+          if (!measured(k)) {
+            miss = false;
+            break;
+          }
+          const double behind = line.signedDistance(hitPoint(k));
+          // In front, close: a surface meeting this one (the overhang), unless it is small.
+          if (behind < -band) miss = -behind <= corner && !occluded(k, last);
+          if (std::abs(behind) <= band) miss = false;
           break;
         }
         if (!miss) return;
@@ -138,8 +168,22 @@ void findEdge(const ScanPoints& points, const geometry::Line2& line, const geome
     }
     // In front: a concave corner if the surface it hit, extended through the next return,
     // meets this line between the last return and this ray (the web under the deck overhang).
+    // Where no surface is expected to meet this one (corner 0: a convex end), the surface
+    // must be confirmed by a third return on it, so that a branch is not taken for it.
     const int next = neighbourRay(points, j, chosen_step);
-    if (next >= 0 && measured(next)) {
+    const int third = next >= 0 ? neighbourRay(points, next, chosen_step) : -1;
+    const bool confirmed = [&] {
+      if (corner > 0.0) return true;
+      if (third < 0 || !measured(third) || !measured(next)) return false;
+      const geometry::Vec2 a = hit;
+      const geometry::Vec2 b = hitPoint(third);
+      const geometry::Vec2 e = b - a;
+      const double length = e.norm();
+      if (length < 1e-9) return false;
+      const geometry::Vec2 n(-e.y() / length, e.x() / length);
+      return std::abs(n.dot(hitPoint(next) - a)) <= 0.5 * band;
+    }();
+    if (confirmed && next >= 0 && measured(next)) {
       const geometry::Vec2 other = hitPoint(next);
       const geometry::Vec2 along = other - hit;
       const double denom = line.normal().dot(along);
@@ -147,6 +191,7 @@ void findEdge(const ScanPoints& points, const geometry::Line2& line, const geome
         const double meet = dir.dot(hit + (-distance / denom) * along);
         const double slack = std::max(band, 0.25 * std::abs(offset - last));
         if ((meet - last) * outward >= -slack && (offset - meet) * outward >= -slack) {
+          if (occluded(j, between(meet, last, offset))) return;
           seen = true;
           edge = between(meet, last, offset);
           return;
@@ -160,7 +205,7 @@ void findEdge(const ScanPoints& points, const geometry::Line2& line, const geome
     const double heading_out = dir.dot(points.ray_dir[j]) * outward;
     const bool near = -distance <= std::min(corner, 0.3);
     if ((near || (-distance <= corner && heading_out > 0.09)) &&
-        (projected - last) * outward >= -band) {
+        (projected - last) * outward >= -band && !occluded(j, between(projected, last, offset))) {
       seen = true;
       edge = between(projected, last, offset);
     }
@@ -173,7 +218,6 @@ void findEdge(const ScanPoints& points, const geometry::Line2& line, const geome
 // Returns in front of the line are occlusion and a short silence is dropouts: the surface
 // goes on behind them.
 bool realGap(const ScanPoints& points, const geometry::Line2& line, double band, int a, int b) {
-  constexpr int kMaxDropoutRun = 8;
   const int rays = static_cast<int>(points.state.size());
   const int lo = std::min(a, b);
   const int hi = std::max(a, b);
@@ -221,6 +265,13 @@ geometry::Vec2 offsetDirection(const geometry::Line2& line) {
 void describeSegment(const ScanPoints& points, const geometry::Line2& line, const int* members,
                      int count, double inlier_band_m, double corner_distance_m,
                      LineSegment& out) {
+  describeSegment(points, line, members, count, inlier_band_m, corner_distance_m,
+                  corner_distance_m, out);
+}
+
+void describeSegment(const ScanPoints& points, const geometry::Line2& line, const int* members,
+                     int count, double inlier_band_m, double start_corner_distance_m,
+                     double end_corner_distance_m, LineSegment& out) {
   out.line = line;
   out.direction = offsetDirection(line);
   out.support = count;
@@ -247,9 +298,9 @@ void describeSegment(const ScanPoints& points, const geometry::Line2& line, cons
   out.start_ray = points.index[lo_member];
   out.end_ray = points.index[hi_member];
   findEdge(points, line, out.direction, out.start_ray, lo, -1.0, inlier_band_m,
-           corner_distance_m, out.start_edge_seen, out.start_edge_m);
-  findEdge(points, line, out.direction, out.end_ray, hi, 1.0, inlier_band_m, corner_distance_m,
-           out.end_edge_seen, out.end_edge_m);
+           start_corner_distance_m, out.start_edge_seen, out.start_edge_m);
+  findEdge(points, line, out.direction, out.end_ray, hi, 1.0, inlier_band_m,
+           end_corner_distance_m, out.end_edge_seen, out.end_edge_m);
 }
 
 LineExtractor::LineExtractor(const LineSearch& search) : search_(search) {
@@ -315,7 +366,10 @@ void LineExtractor::finishSegment(const ScanPoints& points, const int* members, 
   if (!fit) return;
   LineSegment& segment = out.lines[static_cast<std::size_t>(out.count)];
   segment = LineSegment{};
-  describeSegment(points, fit->line, members, count, search_.inlier_band_m,
+  const double start_corner = search_.start_corner_distance_m < 0.0
+                                  ? search_.corner_distance_m
+                                  : search_.start_corner_distance_m;
+  describeSegment(points, fit->line, members, count, search_.inlier_band_m, start_corner,
                   search_.corner_distance_m, segment);
   segment.rms_m = fit->rms_m;
   // A near-duplicate of a line already found (the leftovers of its band) is not a new line.

@@ -61,6 +61,10 @@ class LineExtractor {
 void describeSegment(const ScanPoints& points, const geometry::Line2& line, const int* members,
                      int count, double inlier_band_m, double corner_distance_m,
                      LineSegment& out);
+// The same with a different corner allowance at the start end (see LineSearch).
+void describeSegment(const ScanPoints& points, const geometry::Line2& line, const int* members,
+                     int count, double inlier_band_m, double start_corner_distance_m,
+                     double end_corner_distance_m, LineSegment& out);
 
 // The offset axis of a line (see LineSegment::direction).
 geometry::Vec2 offsetDirection(const geometry::Line2& line);

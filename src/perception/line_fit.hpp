@@ -19,6 +19,28 @@ struct LineFit {
 std::optional<LineFit> fitLineTls(const geometry::Vec2* points, const int* indices, int count,
                                   double hint_theta);
 
+// Running sums of points for a TLS fit without an index list (one pass, no allocation). Sums
+// are taken about `origin` (put it near the points) so the centred moments keep their digits.
+struct LineMoments {
+  geometry::Vec2 origin = geometry::Vec2::Zero();
+  int count = 0;
+  double sx = 0.0, sy = 0.0, sxx = 0.0, syy = 0.0, sxy = 0.0;
+
+  void add(const geometry::Vec2& p) {
+    const double x = p.x() - origin.x();
+    const double y = p.y() - origin.y();
+    ++count;
+    sx += x;
+    sy += y;
+    sxx += x * x;
+    syy += y * y;
+    sxy += x * y;
+  }
+};
+
+// The TLS line through the accumulated points (as fitLineTls); none when degenerate.
+std::optional<LineFit> fitLineTls(const LineMoments& moments, double hint_theta);
+
 // The line with rho ≥ 0: flips the normal when rho is negative; theta wrapped to (−π, π].
 geometry::Line2 normalised(double rho, double theta);
 

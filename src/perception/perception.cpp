@@ -71,17 +71,38 @@ void Perception::classify(SurfaceKind kind, bool use_secondary) {
   if (primary.counts.returns < e.min_support) {
     fix.status = FixStatus::kNoPoints;
   } else {
-    FixStatus status = FixStatus::kNoSurface;
-    const int chosen = choosePrimary(primary.lines, e, status);
-    fix.status = status;
-    if (chosen >= 0) {
-      const LineSegment& line = primary.lines.lines[static_cast<std::size_t>(chosen)];
+    const PrimaryChoice choice = choosePrimarySurface(primary.lines, e);
+    fix.status = choice.status;
+    if (choice.index >= 0) {
+      LineSegment line = primary.lines.lines[static_cast<std::size_t>(choice.index)];
+      SurfaceFix::Continuation below;
+      if (choice.continued) {
+        below = splitContinued(
+            e.primary == ScanRole::kHorizontal ? horizontal_points_ : vertical_points_, e, line);
+      }
       const LineSegment* other = nullptr;
       if (use_secondary && e.use_secondary) {
         const int second = chooseSecondary(secondary.lines, e, line);
         if (second >= 0) other = &secondary.lines.lines[static_cast<std::size_t>(second)];
       }
+      if (choice.continued && use_secondary && e.use_secondary && other == nullptr) {
+        // A line this long is the surface on top of another only if the other scan sees
+        // the surface where the scanner is; otherwise it could be any tall wall.
+        fix.status = FixStatus::kAmbiguous;
+        result_.fix = fix;
+        return;
+      }
       fix = makeFix(kind, e, line, other);
+      if (choice.continued) {
+        fix.continuation_below = below;
+        // The lower end is the other surface's (the column's foot, the region's end).
+        if (e.primary == ScanRole::kVertical) {
+          fix.bottom = {};
+        } else {
+          fix.right = {};
+          fix.centre = {};
+        }
+      }
     }
   }
   result_.fix = fix;

@@ -103,6 +103,17 @@ struct SurfaceFix {
   EdgeFeature right;   // horizontal scan, −y end
   EdgeFeature centre;  // midpoint of left and right when both are seen (column centre)
 
+  // The primary line runs on past the surface's expected extent at its lower end (see
+  // SurfaceExpectation::allow_continuation_below): a column flush with the girder web. The
+  // web's lower edge is then not seen (`bottom` invalid); `primary_line.line` is the fit of the
+  // web part alone.
+  struct Continuation {
+    bool seen = false;
+    double length_m = kNaN;  // surely below the surface: from top − max_extent_m down
+    int support = 0;         // returns on that part
+    double rho_m = kNaN;     // its own fit's distance in the primary scan plane
+  } continuation_below;
+
   int support = 0;  // inliers of the primary line
   LineSegment primary_line;    // meaningful when valid
   bool secondary_seen = false;

@@ -8,7 +8,7 @@
 #include <random>
 
 #include "perception/perception.hpp"
-#include "scenes.hpp"
+#include "referee.hpp"
 
 namespace {
 
@@ -16,42 +16,22 @@ using bi::geometry::degToRad;
 using bi::geometry::radToDeg;
 using bi::perception::SurfaceKind;
 
-struct Rms {
-  double sum = 0.0;
-  int n = 0;
-  void add(double e) {
-    sum += e * e;
-    ++n;
-  }
-  double value() const { return n > 0 ? std::sqrt(sum / n) : std::nan(""); }
-};
+using bi::test::Rms;
 
 constexpr int kRays[] = {360, 720, 1000};
 
 TEST(Accuracy, GivenSeededGirderScansWhenFixedThenWithinGoals) {
   std::mt19937_64 rng(20261212);
-  std::uniform_real_distribution<double> standoff(2.0, 9.0);
-  std::uniform_real_distribution<double> heading(degToRad(-10.0), degToRad(10.0));
-  std::uniform_real_distribution<double> top(0.8, 2.5);
-  std::uniform_real_distribution<double> depth(3.3, 4.7);
   bi::perception::Perception perception;
   Rms standoff_rms, heading_rms, top_rms, bottom_rms;
   int cases = 0;
   int valid = 0;
   for (int i = 0; i < 300; ++i) {
-    bi::test::GirderTruth truth;
-    truth.standoff_m = standoff(rng);
-    truth.heading_rad = heading(rng);
-    truth.top_m = top(rng);
-    truth.bottom_m = truth.top_m - depth(rng);
-    const auto scene = bi::test::makeGirderScene(truth, {}, rng);
+    const auto truth = bi::test::randomGirderTruth(rng, {2.0, 9.0, 10.0});
     bi::test::ScanSpec spec;
     spec.rays = kRays[i % 3];
-    const auto& fix = perception
-                          .process(bi::test::renderScan(scene.horizontal, spec, rng),
-                                   bi::test::renderScan(scene.vertical, spec, rng),
-                                   SurfaceKind::kGirder)
-                          .fix;
+    const auto scans = bi::test::renderGirderCase(truth, {}, spec, rng);
+    const auto& fix = perception.process(scans.horizontal, scans.vertical, SurfaceKind::kGirder).fix;
     ++cases;
     if (!fix.valid) continue;
     ++valid;
@@ -76,28 +56,16 @@ TEST(Accuracy, GivenSeededGirderScansWhenFixedThenWithinGoals) {
 
 TEST(Accuracy, GivenSeededColumnScansWhenFixedThenWithinGoals) {
   std::mt19937_64 rng(4242);
-  std::uniform_real_distribution<double> standoff(2.0, 8.5);
-  std::uniform_real_distribution<double> heading(degToRad(-10.0), degToRad(10.0));
-  std::uniform_real_distribution<double> centre(-1.0, 1.0);
-  std::uniform_real_distribution<double> width(1.7, 2.3);
   bi::perception::Perception perception;
   Rms standoff_rms, heading_rms, edge_rms, centre_rms;
   int cases = 0;
   int valid = 0;
   for (int i = 0; i < 300; ++i) {
-    bi::test::ColumnTruth truth;
-    truth.standoff_m = standoff(rng);
-    truth.heading_rad = heading(rng);
-    truth.centre_m = centre(rng);
-    truth.width_m = width(rng);
-    const auto scene = bi::test::makeColumnScene(truth, {}, rng);
+    const auto truth = bi::test::randomColumnTruth(rng, {2.0, 8.5, 10.0}, 1.0);
     bi::test::ScanSpec spec;
     spec.rays = kRays[i % 3];
-    const auto& fix = perception
-                          .process(bi::test::renderScan(scene.horizontal, spec, rng),
-                                   bi::test::renderScan(scene.vertical, spec, rng),
-                                   SurfaceKind::kColumn)
-                          .fix;
+    const auto scans = bi::test::renderColumnCase(truth, {}, spec, rng);
+    const auto& fix = perception.process(scans.horizontal, scans.vertical, SurfaceKind::kColumn).fix;
     ++cases;
     if (!fix.valid) continue;
     ++valid;

@@ -29,6 +29,25 @@ std::string webScan() {
       .dump();
 }
 
+// The same web with a column flush under it (examples/paper-five-span.yaml): one line from
+// z = +2.5 m down to the ground 17.5 m below (cut by the region at 12 m range).
+std::string flushScan() {
+  nlohmann::json ranges = nlohmann::json::array();
+  for (int i = 0; i < 720; ++i) {
+    const double a = -M_PI + i * 2.0 * M_PI / 720.0;
+    const double c = std::cos(a);
+    const double z = c > 1e-9 ? 4.5 / c * std::sin(a) : 0.0;
+    if (c > 1e-9 && z <= 2.5 && z >= -17.5) {
+      ranges.push_back(std::round(4.5 / c * 100.0) / 100.0);
+    } else {
+      ranges.push_back(nullptr);
+    }
+  }
+  return nlohmann::json{{"angle_min", -M_PI}, {"angle_increment", 2.0 * M_PI / 720.0},
+                        {"range_min", 0.1}, {"range_max", 40.0}, {"ranges", ranges}}
+      .dump();
+}
+
 std::string write(const std::string& name, const std::string& text) {
   const std::string path = std::string(::testing::TempDir()) + name;
   std::ofstream(path) << text;
@@ -96,6 +115,21 @@ TEST(LinesCli, GivenBadInputWhenRunThenOneLineAndExitTwo) {
   EXPECT_NE(located.err.find(":4:19: ranges[2]"), std::string::npos) << located.err;
   EXPECT_EQ(runCli("lines /nonexistent.json").exit_code, 2);
   EXPECT_EQ(runCli("lines " + write("bi_lines_ok.json", webScan()) + " --expect sideways").exit_code, 2);
+}
+
+TEST(LinesCli, GivenWebOverFlushColumnWhenJsonThenTopEdgeAndContinuationNoBottom) {
+  const auto path = write("bi_lines_flush.json", flushScan());
+  const auto result = runCli("lines " + path + " --expect girder --json");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const auto out = nlohmann::json::parse(result.out);
+  const auto& fix = out["fix"];
+  ASSERT_TRUE(fix["valid"].get<bool>()) << result.out;
+  EXPECT_NEAR(fix["standoff_m"].get<double>(), 4.5, 0.01);
+  EXPECT_NEAR(fix["edges"]["top_m"].get<double>(), 2.5, 0.06);
+  EXPECT_FALSE(fix["edges"].contains("bottom_m"));
+  ASSERT_TRUE(fix.contains("continuation_below"));
+  EXPECT_GT(fix["continuation_below"]["length_m"].get<double>(), 5.0);
+  EXPECT_NEAR(fix["continuation_below"]["rho_m"].get<double>(), 4.5, 0.01);
 }
 
 }  // namespace
