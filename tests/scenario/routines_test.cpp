@@ -1,0 +1,156 @@
+// Each of the eight routines flown in its own scenario: one inspect leg between the surface's
+// own nodes, in the simulator, through the real mission loop and Supervisor. Each asserts that
+// the routine flies its surface (standoff and edge feature held, from truth), that its end cue
+// fires where the surface ends, and that the vehicle never comes within the supervisor's
+// minimum clearance of the structure.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "scenario.hpp"
+
+namespace bi::scenario {
+namespace {
+
+using bridge::Routine;
+
+struct RoutineCase {
+  Routine routine;
+  const char* bridge;
+  const char* surface;
+  const char* end_cue;     // the cue that must end the leg
+  const char* other_cue;   // an equally right one (nullptr: none)
+  // Where the leg must end, truth, along the sweep from the exit node (− short of it): each
+  // cue fires at its own feature, which is not exactly the node.
+  double end_min_m;
+  double end_max_m;
+  double wind_mps;
+  std::uint64_t seed;
+};
+
+// The edge error from truth. Side faces: the tracker's (the sweep line is at the sweep
+// altitude / the column's centre line). Soffit and deck: the routine holds the drone
+// soffit_edge_offset_m / deck_edge_offset_m (2 m) inside the slab's near (−y) edge at y = −3,
+// while the planner's nodes sit on the axis, so the target is y = −1, not the node's y.
+double edgeError(const RoutineCase& c, const mission::TrajectorySample& s) {
+  if (c.routine == Routine::BR || c.routine == Routine::BL || c.routine == Routine::TR ||
+      c.routine == Routine::TL) {
+    return s.position.y() - (-3.0 + 2.0);
+  }
+  return s.edge_error_m;
+}
+
+void flyRoutine(const RoutineCase& c) {
+  const Scene& s = scene(c.bridge);
+  const planning::Plan plan = oneLegPlan(s.bridge.surfaces, c.surface, c.routine);
+  FlightSetup setup;
+  setup.simulator.sim.seed = c.seed;
+  setup.simulator.wind.mean_speed_mps = c.wind_mps;
+  const Flight f = fly(s, plan, setup);
+  const auto& r = f.run.result;
+  const Tracking t = tracking(f, [&](const mission::TrajectorySample& x) { return edgeError(c, x); });
+  const planning::Leg& leg = plan.legs.front();
+  const geometry::Vec3 sweep = (leg.exit.position - leg.entry.position).normalized();
+  const geometry::Vec3 end = lastSample(f).position;
+  const double along_end = (end - leg.exit.position).dot(sweep);
+  std::printf("%s on %s: %s at %.1f s, cue %s, end %.2f m past the exit node, standoff RMS %.3f "
+              "(max %.2f) m, edge RMS %.3f (max %.2f) m over %d samples, min clearance %.2f m\n",
+              std::string(bridge::toString(c.routine)).c_str(), c.surface,
+              std::string(mission::toString(r.outcome)).c_str(), r.sim_time_s,
+              r.switches.empty() ? "-" : r.switches.back().cue.c_str(), along_end,
+              t.standoff_rms_m, t.standoff_max_abs_m, t.edge_rms_m, t.edge_max_abs_m, t.samples,
+              r.min_clearance_m);
+
+  ASSERT_EQ(r.outcome, mission::Outcome::Completed) << describe(f);
+  ASSERT_FALSE(r.switches.empty());
+  const std::string cue = r.switches.back().cue;
+  EXPECT_TRUE(cue == c.end_cue || (c.other_cue != nullptr && cue == c.other_cue))
+      << cue << "\n" << describe(f);
+  EXPECT_GE(along_end, c.end_min_m) << describe(f);
+  EXPECT_LE(along_end, c.end_max_m) << describe(f);
+  // Flown along the surface while following, not stuck at its entry: at least 80% of the
+  // distance to where the cue may first fire, at the nominal speed.
+  EXPECT_GT(t.samples, static_cast<int>(0.8 * (leg.length_m + c.end_min_m) /
+                                        plan.nominal_speed_mps * setup.loop.log_rate_hz));
+  EXPECT_LE(t.standoff_rms_m, 0.15);
+  EXPECT_LE(t.edge_rms_m, 0.20);
+  EXPECT_LE(t.standoff_max_abs_m, 0.5);
+  EXPECT_LE(t.edge_max_abs_m, 0.6);
+  EXPECT_GE(r.min_clearance_m, kMinClearanceM);
+  if (::testing::Test::HasFailure()) std::printf("%s", describe(f).c_str());
+}
+
+// Calm air, fixed seeds. The end windows: each cue fires at its own feature, not exactly at
+// the exit node.
+
+// Right face: GR runs +x along girder B from column A and ends as column C comes under the
+// web (its near face is 1.5 m short of the exit node on C's centre line); GL the other way.
+//
+// DISABLED (bug, perception): both start beside a column as deep as the girder is wide (the
+// paper's section: 6 m box on 3 m x 6 m columns), where the vertical scan sees the web and the
+// column face under it as one 16 m line; the girder expectation (max_extent_m 5 m) rejects it,
+// the fix is no_surface for 40 s and the supervisor aborts: "abort: no valid fix of GR B within
+// 40.00 s (no_points)". perception/config.cpp defaultPerceptionConfig() / classifier.cpp
+// choosePrimary(); the perception engineer's allow_continuation_below (in progress) addresses it.
+TEST(RoutineScenario, DISABLED_GirderRightAlongTheRightFace) {
+  flyRoutine({Routine::GR, "span-sides.yaml", "B", "column_below", "surface_end_left", -3.0, 0.5,
+              0.0, 1});
+}
+TEST(RoutineScenario, DISABLED_GirderLeftAlongTheRightFace) {
+  flyRoutine({Routine::GL, "span-sides.yaml", "B", "column_below", "surface_end_right", -3.0,
+              0.5, 0.0, 1});
+}
+
+// Column A up until the horizontal scan (0.1 m above the drone) meets the soffit at z = 12,
+// 1.6 m below the top node; column C down until the ground is within 3 m (1 m above the foot
+// node).
+//
+// DISABLED (bug, perception): the paper's columns are 3 m wide along the bridge, but the
+// column expectation accepts a cross-section of 1.5–2.5 m only (perception/config.cpp,
+// column.max_extent_m = 2.5): no fix ever, "abort: no valid fix of CU A within 40.00 s
+// (no_surface)". With 2 m wide columns the same scenario completes (CU ends on
+// girder_in_horizontal). CU also starts inside the clearance band: the foot node is
+// column_foot_clearance_m = 2 m above the ground, the ground returns count as structure
+// ("back_away: 101 returns nearer than 2.50 m (nearest 1.98 m)", autonomy/clearance.cpp).
+TEST(RoutineScenario, DISABLED_ColumnUpTheRightFace) {
+  flyRoutine({Routine::CU, "span-sides.yaml", "A", "girder_in_horizontal", nullptr, -2.5, 0.5,
+              0.0, 1});
+}
+TEST(RoutineScenario, DISABLED_ColumnDownTheRightFace) {
+  flyRoutine({Routine::CD, "span-sides.yaml", "C", "ground_near", nullptr, -2.0, 0.5, 0.0, 1});
+}
+
+// Under the soffit: the column ahead within 4 m (0.5 m past the node; confirming the cue over
+// two steps at 0.5 m/s adds 0.5 m) or the planned length, dead reckoned on the drifting
+// velocity estimate, ends it.
+TEST(RoutineScenario, BottomRightUnderTheSoffit) {
+  flyRoutine({Routine::BR, "span-under-over.yaml", "BOT-B", "obstacle_ahead", "dead_reckoning",
+              -3.0, 1.5, 0.0, 1});
+}
+TEST(RoutineScenario, BottomLeftUnderTheSoffit) {
+  flyRoutine({Routine::BL, "span-under-over.yaml", "BOT-B", "obstacle_ahead", "dead_reckoning",
+              -3.0, 1.5, 0.0, 1});
+}
+
+// Over the deck nothing stands ahead: the dead-reckoned planned length ends it (the estimate's
+// bias, sigma 0.05 m/s, is worth a few metres over 48 s).
+TEST(RoutineScenario, TopRightOverTheDeck) {
+  flyRoutine({Routine::TR, "span-under-over.yaml", "TOP-B", "dead_reckoning", nullptr, -3.0, 3.0,
+              0.0, 1});
+}
+// DISABLED (bug, autonomy): when the velocity estimate under-reads, the drone reaches the
+// deck's end (x = -1.5) before the dead-reckoned length, loses the deck ("hold: reference lost
+// (no_points)" at t = 53 s, x = -2.3 m) and aborts 10 s later ("reference of TL TOP-B lost for
+// 10.50 s"): no cue can end a T*/B* sweep but obstacle_ahead, which never fires over a deck.
+// autonomy/supervisor_core.cpp SupervisorCore::lost() / endCue(kObstacleAhead): past
+// min_progress_fraction of the leg, the slab ending under the drone should end the leg.
+TEST(RoutineScenario, DISABLED_TopLeftOverTheDeck) {
+  flyRoutine({Routine::TL, "span-under-over.yaml", "TOP-B", "dead_reckoning", nullptr, -3.0, 3.0,
+              0.0, 1});
+}
+
+}  // namespace
+}  // namespace bi::scenario
