@@ -118,13 +118,14 @@ struct Candidates {
 // in the same order (Eigen's cross products, and its dot products summed as (x + y) + z), with
 // no fused multiply-adds (AVX2 here does not bring FMA), so the same bits; a rejected
 // candidate's distance is +inf. `count` is a multiple of kLanes (padding candidates are
-// degenerate and always rejected). Returns the smallest distance. Written without vector
+// degenerate and always rejected). Returns the smallest distance (+inf: no hit) and, in
+// `index`, the first candidate at it. Written without vector
 // arguments or results so that no function boundary depends on the vector ABI.
 template <class Lanes>
 __attribute__((always_inline)) inline double nearestCandidateIn(const geometry::Ray& ray,
                                                                 const Candidates& k,
                                                                 std::size_t count,
-                                                                double* distance) {
+                                                                std::size_t& index) {
   constexpr std::size_t n = sizeof(Lanes) / sizeof(double);
   const Lanes zero = Lanes{} + 0.0;
   const Lanes ox = zero + ray.origin.x(), oy = zero + ray.origin.y(), oz = zero + ray.origin.z();
@@ -133,7 +134,12 @@ __attribute__((always_inline)) inline double nearestCandidateIn(const geometry::
   const Lanes one = zero + 1.0, inf = zero + kInf;
   const Lanes tiny_det = zero + 1e-14, min_t = zero + 1e-9;
   Lanes best = inf;
-  for (std::size_t c = 0; c < count; c += n) {
+  // Each lane's nearest candidate so far (its index, exact in a double); a later candidate
+  // replaces it only when strictly nearer, so of equal distances the first is kept.
+  Lanes best_index = zero;
+  Lanes lane_index = zero;
+  for (std::size_t lane = 0; lane < n; ++lane) lane_index[lane] = static_cast<double>(lane);
+  for (std::size_t c = 0; c < count; c += n, lane_index += static_cast<double>(n)) {
     Lanes e1x, e1y, e1z, e2x, e2y, e2z, ax, ay, az;
     std::memcpy(&e1x, &k.edge1[0][c], sizeof(Lanes));
     std::memcpy(&e1y, &k.edge1[1][c], sizeof(Lanes));
@@ -160,30 +166,40 @@ __attribute__((always_inline)) inline double nearestCandidateIn(const geometry::
     const Lanes t = ((e2x * qx + e2y * qy) + e2z * qz) * inverse_det;
     const auto ok = det_ok & ~(u < zero) & ~(u > one) & ~(v < zero) & ~(u + v > one) & (t > min_t);
     const Lanes found = ok ? t : inf;
-    std::memcpy(distance + c, &found, sizeof found);
-    best = found < best ? found : best;
+    const auto nearer = found < best;
+    best = nearer ? found : best;
+    best_index = nearer ? lane_index : best_index;
   }
   double nearest = best[0];
-  for (std::size_t lane = 1; lane < n; ++lane) nearest = std::min(nearest, best[lane]);
+  double nearest_index = best_index[0];
+  for (std::size_t lane = 1; lane < n; ++lane) {
+    if (best[lane] < nearest || (best[lane] == nearest && best_index[lane] < nearest_index)) {
+      nearest = best[lane];
+      nearest_index = best_index[lane];
+    }
+  }
+  index = static_cast<std::size_t>(nearest_index);
   return nearest;
 }
 
 double nearestCandidateSse2(const geometry::Ray& ray, const Candidates& k, std::size_t count,
-                            double* distance) {
-  return nearestCandidateIn<Lanes2>(ray, k, count, distance);
+                            std::size_t& index) {
+  return nearestCandidateIn<Lanes2>(ray, k, count, index);
 }
 
 __attribute__((target("avx2"))) double nearestCandidateAvx2(const geometry::Ray& ray,
                                                             const Candidates& k,
-                                                            std::size_t count, double* distance) {
-  return nearestCandidateIn<Lanes4>(ray, k, count, distance);
+                                                            std::size_t count,
+                                                            std::size_t& index) {
+  return nearestCandidateIn<Lanes4>(ray, k, count, index);
 }
 
+// The smallest distance and, in `index`, the first candidate at it.
 double nearestCandidate(const geometry::Ray& ray, const Candidates& k, std::size_t count,
-                        double* distance) {
+                        std::size_t& index) {
   static const bool avx2 = __builtin_cpu_supports("avx2");
-  return avx2 ? nearestCandidateAvx2(ray, k, count, distance)
-              : nearestCandidateSse2(ray, k, count, distance);
+  return avx2 ? nearestCandidateAvx2(ray, k, count, index)
+              : nearestCandidateSse2(ray, k, count, index);
 }
 
 }  // namespace
@@ -562,14 +578,11 @@ void Bvh::intersectChunk(const geometry::Ray* rays, std::size_t count, double ma
       columns.edge2[axis][padded] = 0.0;
     }
   }
-  std::array<double, kBatchCandidates + kLanes> distance;
   for (std::size_t i = first; i <= last; ++i) {
     if (!usable[i]) continue;
-    const double best = nearestCandidate(rays[i], columns, padded, distance.data());
-    if (!(best <= max_distance)) continue;
-    // The first candidate at that distance (only exact ties could name another).
     std::size_t c = 0;
-    while (distance[c] != best) ++c;
+    const double best = nearestCandidate(rays[i], columns, padded, c);
+    if (!(best <= max_distance)) continue;
     hits[i] = BvhHit{best, ids_[candidates[c]]};
   }
 }

@@ -51,11 +51,47 @@ Simulator::Simulator(std::shared_ptr<const World> world, const bridge::Surfaces&
   updateClearance();
 }
 
+double Simulator::measureClearance(const geometry::Vec3& position) const {
+  // The distance to a set moves no faster than the point does, so the last distance plus the
+  // way flown since bounds the search: the tree is pruned from the start. The bound is padded
+  // far beyond rounding and only limits which triangles are looked at, so the distance found
+  // is the same as an unbounded search's, bit for bit.
+  double search = kClearanceSearch;
+  if (std::isfinite(measured_clearance_)) {
+    const double moved = (position - measured_position_).norm();
+    search = std::min(search, (measured_clearance_ + moved) * (1.0 + 1e-9) + 1e-6);
+  }
+  auto distance = world_->structureDistance(position, search);
+  if (!distance && search < kClearanceSearch) {
+    distance = world_->structureDistance(position, kClearanceSearch);
+  }
+  measured_position_ = position;
+  measured_clearance_ = distance ? *distance : std::numeric_limits<double>::infinity();
+  clearance_stale_ = false;
+  return measured_clearance_;
+}
+
 void Simulator::updateClearance() {
-  const auto distance = world_->structureDistance(vehicle_.truth().position, kClearanceSearch);
-  current_clearance_ = distance ? *distance : std::numeric_limits<double>::infinity();
-  min_clearance_ = std::min(min_clearance_, current_clearance_);
-  if (current_clearance_ < config_.vehicle.radius_m) collided_ = true;
+  const geometry::Vec3& position = vehicle_.truth().position;
+  if (std::isfinite(measured_clearance_)) {
+    // When even the nearest the structure can have come (the last distance less the way flown
+    // since, less a margin far beyond rounding) is farther than the closest approach so far
+    // and than the collision radius, this step can change neither: the query waits until
+    // currentClearance() asks. Every distance reported is still an exact query's.
+    const double moved = (position - measured_position_).norm();
+    const double nearest_possible = measured_clearance_ - moved - 1e-9 * (1.0 + measured_clearance_);
+    if (nearest_possible > min_clearance_ && nearest_possible >= config_.vehicle.radius_m) {
+      clearance_stale_ = true;
+      return;
+    }
+  }
+  const double clearance = measureClearance(position);
+  min_clearance_ = std::min(min_clearance_, clearance);
+  if (clearance < config_.vehicle.radius_m) collided_ = true;
+}
+
+double Simulator::currentClearance() const {
+  return clearance_stale_ ? measureClearance(vehicle_.truth().position) : measured_clearance_;
 }
 
 void Simulator::step() {

@@ -55,7 +55,8 @@ class Simulator {
   // Closest distance from the vehicle's centre to any structure (terrain excluded) over all
   // steps so far; +inf when nothing came within 1 km.
   double minClearance() const { return min_clearance_; }
-  double currentClearance() const { return current_clearance_; }
+  // The distance now (an exact query, made here if the steps since could skip it).
+  double currentClearance() const;
   bool collided() const { return collided_; }  // clearance fell below vehicle.radius_m
 
   const World& world() const { return *world_; }
@@ -68,6 +69,7 @@ class Simulator {
 
  private:
   void updateClearance();
+  double measureClearance(const geometry::Vec3& position) const;
 
   std::shared_ptr<const World> world_;
   SimulatorConfig config_;
@@ -84,7 +86,11 @@ class Simulator {
   std::uint64_t vertical_seen_ = 0;
   msg::SensorFrame frame_;
   double min_clearance_ = std::numeric_limits<double>::infinity();
-  double current_clearance_ = std::numeric_limits<double>::infinity();
+  // The last clearance query: its distance and where it was made; stale when steps since
+  // skipped it (they could not have changed the minimum or the collision flag).
+  mutable double measured_clearance_ = std::numeric_limits<double>::infinity();
+  mutable geometry::Vec3 measured_position_ = geometry::Vec3::Zero();
+  mutable bool clearance_stale_ = false;
   bool collided_ = false;
 };
 

@@ -30,7 +30,7 @@ Vec3 limitVelocity(Vec3 v, const VehicleConfig& c) {
 
 }  // namespace
 
-Vehicle::Vehicle(const VehicleConfig& config, std::uint64_t seed) : config_(config), rng_(seed) {
+Vehicle::Vehicle(const VehicleConfig& config, std::uint64_t seed) : config_(config), noise_(seed) {
   validate(config_);
   reset(Vec3::Zero(), 0.0, 0.0);
 }
@@ -172,18 +172,18 @@ void Vehicle::updateEstimates(double dt) {
   const VehicleConfig& c = config_;
   const double a = std::exp(-dt / c.velocity_bias_time_constant_s);
   const double drive = c.velocity_bias_sigma_mps * std::sqrt(1.0 - a * a);
-  for (int axis = 0; axis < 3; ++axis) velocity_bias_[axis] = a * velocity_bias_[axis] + drive * normal_(rng_);
+  for (int axis = 0; axis < 3; ++axis) velocity_bias_[axis] = a * velocity_bias_[axis] + drive * noise_.gaussian();
   Vec3 noise;
-  for (int axis = 0; axis < 3; ++axis) noise[axis] = c.velocity_noise_sigma_mps * normal_(rng_);
+  for (int axis = 0; axis < 3; ++axis) noise[axis] = c.velocity_noise_sigma_mps * noise_.gaussian();
   velocity_estimate_ = truth_.velocity + velocity_bias_ + noise;
   position_estimate_ += velocity_estimate_ * dt;
 
   const double attitude_sigma = geometry::degToRad(c.imu_attitude_noise_deg);
   const double rate_sigma = geometry::degToRad(c.imu_yaw_rate_noise_deg_s);
   imu_.stamp_s = truth_.time_s;
-  imu_.roll = truth_.roll + attitude_sigma * normal_(rng_);
-  imu_.pitch = truth_.pitch + attitude_sigma * normal_(rng_);
-  imu_.yaw_rate = truth_.yaw_rate + rate_sigma * normal_(rng_);
+  imu_.roll = truth_.roll + attitude_sigma * noise_.gaussian();
+  imu_.pitch = truth_.pitch + attitude_sigma * noise_.gaussian();
+  imu_.yaw_rate = truth_.yaw_rate + rate_sigma * noise_.gaussian();
 }
 
 }  // namespace bi::sim

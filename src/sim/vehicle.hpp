@@ -6,11 +6,11 @@
 // on the autopilot's own, imperfect velocity estimate, as PX4 does without GPS.
 
 #include <cstdint>
-#include <random>
 
 #include "core/messages.hpp"
 #include "geometry/types.hpp"
 #include "sim/config.hpp"
+#include "sim/sample_noise.hpp"
 
 namespace bi::sim {
 
@@ -60,8 +60,9 @@ class Vehicle {
   void updateEstimates(double dt);
 
   VehicleConfig config_;
-  std::mt19937_64 rng_;
-  std::normal_distribution<double> normal_{0.0, 1.0};
+  // Nine normal draws per physics step: the LiDARs' cheap generator rather than
+  // std::normal_distribution over mt19937_64 (a tenth of a step's cost).
+  SampleNoise noise_;
   VehicleTruth truth_;
 
   msg::VelocityCommand command_;

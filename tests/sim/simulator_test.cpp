@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -96,21 +97,51 @@ TEST(Simulator, ClearanceTracksTheClosestApproachToStructure) {
   config.vehicle = test::perfectEstimate(config.vehicle);
   Simulator sim(world, test::wallFace(5.0, -30, 30, 0, 20), config, {{0.0, 0, 3}, 0.0});
   EXPECT_NEAR(sim.minClearance(), 5.0, 1e-9);  // terrain 3 m below does not count
-  msg::VelocityCommand towards;
-  towards.linear_body = Vec3(1.0, 0, 0);
-  for (int k = 0; k < 30; ++k) {
-    sim.setCommand(towards);
-    sim.advanceTo(0.1 * (k + 1));
+  // Towards the wall and back, with an unbounded query after every step as the reference: the
+  // simulator bounds each query by the last distance plus the way flown, and skips the steps
+  // that cannot bring a new minimum, yet must report the same distances bit for bit.
+  double expected_min = sim.minClearance();
+  for (int k = 0; k < 60; ++k) {
+    msg::VelocityCommand command;
+    command.linear_body = Vec3(k < 30 ? 1.0 : -1.0, 0, 0);
+    sim.setCommand(command);
+    while (sim.time() + 0.5 * sim.stepSize() < 0.1 * (k + 1)) {
+      sim.step();
+      const auto unbounded = world->structureDistance(sim.truth().position, 1000.0);
+      ASSERT_TRUE(unbounded);
+      expected_min = std::min(expected_min, *unbounded);
+    }
+    if (k % 7 == 0) {
+      const auto unbounded = world->structureDistance(sim.truth().position, 1000.0);
+      EXPECT_EQ(sim.currentClearance(), *unbounded) << k;
+    }
   }
-  msg::VelocityCommand away;
-  away.linear_body = Vec3(-1.0, 0, 0);
-  for (int k = 30; k < 60; ++k) {
-    sim.setCommand(away);
-    sim.advanceTo(0.1 * (k + 1));
-  }
+  EXPECT_EQ(sim.minClearance(), expected_min);
   EXPECT_LT(sim.minClearance(), sim.currentClearance());
   EXPECT_GT(5.0 - sim.minClearance(), 1.5);  // it flew 2 m+ towards the wall
   EXPECT_FALSE(sim.collided());
+}
+
+TEST(Simulator, FlyingIntoTheWallIsACollision) {
+  const auto world = test::makeWorld(test::wallSolids(5.0, -30, 30, 0, 20));
+  SimulatorConfig config;
+  config.vehicle = test::perfectEstimate(config.vehicle);
+  Simulator sim(world, test::wallFace(5.0, -30, 30, 0, 20), config, {{0.0, 0, 10}, 0.0});
+  msg::VelocityCommand towards;
+  towards.linear_body = Vec3(1.0, 0, 0);
+  for (int k = 0; k < 30 && !sim.collided(); ++k) {
+    sim.setCommand(towards);
+    sim.advanceTo(0.1 * (k + 1));
+  }
+  EXPECT_FALSE(sim.collided());  // 3 s at up to 1 m/s: not yet within 0.55 m of x = 5
+  for (int k = 30; k < 80 && !sim.collided(); ++k) {
+    sim.setCommand(towards);
+    sim.advanceTo(0.1 * (k + 1));
+  }
+  EXPECT_TRUE(sim.collided());
+  EXPECT_LT(sim.minClearance(), config.vehicle.radius_m);
+  // It crossed within the last 0.1 s command period, at no more than 1 m/s.
+  EXPECT_GT(sim.minClearance(), config.vehicle.radius_m - 0.11);
 }
 
 TEST(Simulator, ClutterOccludesTheLidar) {
