@@ -77,6 +77,7 @@ void validate(const VehicleConfig& c, const SourceLocation& w) {
   requireRange(c.vertical_p, 0.0, 20.0, "vehicle.vertical_p", w);
   requireRange(c.vertical_i, 0.0, 20.0, "vehicle.vertical_i", w);
   requireRange(c.vertical_d, 0.0, 5.0, "vehicle.vertical_d", w);
+  requireRange(c.velocity_d_lowpass_hz, 0.0, 50.0, "vehicle.velocity_d_lowpass_hz", w);
   requireRange(c.hold_position_p, 0.0, 10.0, "vehicle.hold_position_p", w);
   requireRange(c.attitude_time_constant_s, 0.0, 2.0, "vehicle.attitude_time_constant_s", w);
   requireRange(c.thrust_time_constant_s, 0.0, 1.0, "vehicle.thrust_time_constant_s", w);

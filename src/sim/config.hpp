@@ -30,6 +30,9 @@ struct VehicleConfig {
   double vertical_p = 4.0;
   double vertical_i = 2.0;
   double vertical_d = 0.0;
+  // PX4 MPC_VELD_LP: the D term acts on the velocity's derivative low-passed at this cutoff
+  // (0: unfiltered).
+  double velocity_d_lowpass_hz = 5.0;
   double hold_position_p = 0.95;  // PX4 MPC_XY_P, used while holding after a setpoint timeout
   double attitude_time_constant_s = 0.15;  // roll/pitch follow the demanded tilt with this lag
   double thrust_time_constant_s = 0.05;    // motor spin-up

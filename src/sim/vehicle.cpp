@@ -43,6 +43,7 @@ void Vehicle::reset(const Vec3& position, double yaw, double t) {
   has_command_ = false;
   command_received_s_ = -1e300;
   velocity_integral_.setZero();
+  velocity_derivative_.setZero();
   specific_thrust_ = kGravity;
   yaw_rate_setpoint_ = 0.0;
   velocity_bias_.setZero();
@@ -102,7 +103,7 @@ void Vehicle::step(double dt, const Vec3& wind) {
   const Vec3 gain_i(c.horizontal_i, c.horizontal_i, c.vertical_i);
   const Vec3 gain_d(c.horizontal_d, c.horizontal_d, c.vertical_d);
   const Vec3 acceleration_sp = error.cwiseProduct(gain_p) + velocity_integral_ -
-                               truth_.acceleration.cwiseProduct(gain_d);
+                               velocity_derivative_.cwiseProduct(gain_d);
 
   // _accelerationControl: the thrust direction from (a_x, a_y, g), tilt-limited; the vertical
   // thrust from a_z, limited to the motors' range; the horizontal part from the direction, then
@@ -158,6 +159,14 @@ void Vehicle::step(double dt, const Vec3& wind) {
             -c.vertical_drag_per_s * air.z());
   drag -= c.quadratic_drag_per_m * air.norm() * air;
   truth_.acceleration = specific_thrust_ * body_z - Vec3(0.0, 0.0, kGravity) + drag;
+  // PX4 differentiates its velocity estimate and low-passes it (MPC_VELD_LP). That estimate is
+  // propagated from the IMU, so its short-term derivative is the acceleration; its errors are
+  // slow. Differentiating this model's white estimate noise instead would be an artefact of
+  // the physics rate, so the filter takes the acceleration.
+  const double derivative_alpha =
+      c.velocity_d_lowpass_hz > 0.0 ? lagFactor(dt, 1.0 / (2.0 * geometry::kPi * c.velocity_d_lowpass_hz))
+                                    : 1.0;
+  velocity_derivative_ += (truth_.acceleration - velocity_derivative_) * derivative_alpha;
 
   // Semi-implicit Euler.
   truth_.velocity += truth_.acceleration * dt;

@@ -71,6 +71,7 @@ class Vehicle {
   geometry::Vec3 hold_target_ = geometry::Vec3::Zero();  // in the estimate's frame
 
   geometry::Vec3 velocity_integral_ = geometry::Vec3::Zero();  // m/s²
+  geometry::Vec3 velocity_derivative_ = geometry::Vec3::Zero();  // m/s², low-passed for D
   double specific_thrust_ = kGravity;                          // m/s², lagged
   double yaw_rate_setpoint_ = 0.0;
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include "test_world.hpp"
 
@@ -46,23 +47,59 @@ double riseTime(Vehicle& vehicle, const Vec3& body_step, int axis) {
   return reached;
 }
 
-TEST(Vehicle, GivenDefaultGainsWhenStepInForwardVelocityThenTimeConstantIsAboutPx4s) {
-  Vehicle vehicle(perfectEstimate(VehicleConfig{}), 1);
-  vehicle.reset({0, 0, 20}, 0.0, 0.0);
-  const double tau = riseTime(vehicle, Vec3(1.0, 0, 0), 0);
-  // 1/P = 0.56 s for the ideal loop; D, the attitude lag and the rotor drag move it a little.
-  EXPECT_GT(tau, 0.45);
-  EXPECT_LT(tau, 0.75);
-  EXPECT_NEAR(vehicle.truth().velocity.x(), 1.0, 0.02);  // the integrator removes drag's error
-  EXPECT_NEAR(vehicle.truth().velocity.y(), 0.0, 1e-9);
+// The bare loop: no attitude or motor lag, no drag, no integrator. PX4's velocity PID in
+// acceleration units on a point mass, a = P·e − D·a, is first order with τ = (1 + D)/P exactly.
+VehicleConfig bareLoop(VehicleConfig config) {
+  config = perfectEstimate(config);
+  config.attitude_time_constant_s = 0.0;
+  config.thrust_time_constant_s = 0.0;
+  config.rotor_drag_per_s = 0.0;
+  config.vertical_drag_per_s = 0.0;
+  config.quadratic_drag_per_m = 0.0;
+  config.horizontal_i = 0.0;
+  config.vertical_i = 0.0;
+  return config;
+}
+
+TEST(Vehicle, TheBareVelocityLoopHasPx4sTimeConstants) {
+  // 1/P = 0.556 s with P alone; (1 + D)/P = 0.667 s with PX4's D on the (filtered) measured
+  // acceleration; vertically 1/P = 0.25 s (D = 0). Each within 3 ms (the first crossing is
+  // counted in whole 2 ms steps).
+  const auto tau = [](VehicleConfig config, const Vec3& step, int axis) {
+    Vehicle vehicle(config, 1);
+    vehicle.reset({0, 0, 20}, 0.0, 0.0);
+    return riseTime(vehicle, step, axis);
+  };
+  VehicleConfig p_only = bareLoop(VehicleConfig{});
+  p_only.horizontal_d = 0.0;
+  EXPECT_NEAR(tau(p_only, Vec3(1, 0, 0), 0), 1.0 / 1.8, 0.003);
+  const VehicleConfig pd = bareLoop(VehicleConfig{});
+  EXPECT_NEAR(tau(pd, Vec3(1, 0, 0), 0), 1.2 / 1.8, 0.003);
+  EXPECT_NEAR(tau(pd, Vec3(0, 0, 1), 2), 1.0 / 4.0, 0.003);
+}
+
+TEST(Vehicle, GivenDefaultGainsWhenStepInForwardVelocityThenTheRiseTimeIsTheModelledPx4s) {
+  // The bare loop's 0.667 s, plus the attitude lag (S900 0.15 s, PX4's MC_ROLL_P 6.5 gives
+  // 1/6.5), slowed a little more by rotor drag (it takes P/(P + k) of the error until the
+  // integrator catches up): 0.72 s measured for the S900, 0.69 s for the iris. Not the 1/P =
+  // 0.56 s of the P term alone (docs/simulator.md, "Vehicle").
+  for (const auto& [preset, expected] : {std::pair<const char*, double>{"s900", 0.72},
+                                         std::pair<const char*, double>{"iris", 0.69}}) {
+    Vehicle vehicle(perfectEstimate(vehiclePreset(preset)), 1);
+    vehicle.reset({0, 0, 20}, 0.0, 0.0);
+    const double tau = riseTime(vehicle, Vec3(1.0, 0, 0), 0);
+    EXPECT_NEAR(tau, expected, 0.015) << preset;
+    EXPECT_NEAR(vehicle.truth().velocity.x(), 1.0, 0.02) << preset;  // the integrator removes drag's error
+    EXPECT_NEAR(vehicle.truth().velocity.y(), 0.0, 1e-9) << preset;
+  }
 }
 
 TEST(Vehicle, GivenDefaultGainsWhenStepInVerticalVelocityThenTimeConstantIsAboutAQuarterSecond) {
   Vehicle vehicle(perfectEstimate(VehicleConfig{}), 1);
   vehicle.reset({0, 0, 20}, 0.0, 0.0);
   const double tau = riseTime(vehicle, Vec3(0, 0, 1.0), 2);
-  EXPECT_GT(tau, 0.2);
-  EXPECT_LT(tau, 0.36);
+  // 1/P = 0.25 s: measured 0.250 s, the motors' 0.05 s lag and the integrator cancelling.
+  EXPECT_NEAR(tau, 0.25, 0.01);
   EXPECT_NEAR(vehicle.truth().velocity.z(), 1.0, 0.02);
 }
 
