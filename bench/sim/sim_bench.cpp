@@ -4,75 +4,25 @@
 
 #include <benchmark/benchmark.h>
 
-#include <ctime>
 #include <cmath>
-#include <memory>
 #include <random>
-#include <string>
+#include <vector>
 
-#include "bridge/load.hpp"
+#include "girder_pass.hpp"
 #include "sim/simulator.hpp"
 
 namespace {
 
+using bi::bench::girderPassOrSkip;
+using bi::bench::threadSeconds;
 using bi::geometry::Vec3;
-
-// CPU time of this thread: the machine is shared, so wall time would measure the neighbours.
-double threadSeconds() {
-  timespec now{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
-}
-
-struct Scene {
-  std::shared_ptr<const bi::sim::World> world;
-  bi::bridge::Surfaces surfaces;
-  std::string error;
-};
-
-const Scene& vtti() {
-  static const Scene scene = [] {
-    Scene s;
-    try {
-      auto loaded = bi::bridge::loadBridge(std::string(BI_SOURCE_DIR) +
-                                           "/examples/vtti-smart-road.yaml");
-      if (!loaded.solids) {
-        s.error = "vtti-smart-road.yaml has no solids";
-        return s;
-      }
-      s.world = std::make_shared<const bi::sim::World>(std::move(*loaded.solids));
-      s.surfaces = std::move(loaded.surfaces);
-    } catch (const std::exception& e) {
-      s.error = e.what();
-    }
-    return s;
-  }();
-  return scene;
-}
-
-// The first girder face of the right side: where the paper flew (GR at 4.5 m standoff).
-const bi::bridge::Surface* girderFace(const Scene& scene) {
-  for (const auto& surface : scene.surfaces.surfaces) {
-    if (surface.kind == bi::bridge::SurfaceKind::Girder && surface.face == bi::bridge::Face::Right) {
-      return &surface;
-    }
-  }
-  return nullptr;
-}
 
 // Rays as the LiDARs cast them: from points at the standoff along the girder, in the
 // horizontal and vertical scan planes, 40 m long.
 void BM_RayCastLidarLike(benchmark::State& state) {
-  const Scene& scene = vtti();
-  if (!scene.world) {
-    state.SkipWithError(scene.error.c_str());
-    return;
-  }
-  const auto* face = girderFace(scene);
-  if (face == nullptr) {
-    state.SkipWithError("no right girder face");
-    return;
-  }
+  const auto* pass = girderPassOrSkip(state);
+  if (pass == nullptr) return;
+  const bi::bridge::Surface* face = pass->face;
   std::mt19937_64 rng(1);
   std::uniform_real_distribution<double> along(0.0, 1.0);
   std::uniform_real_distribution<double> angle(-bi::geometry::kPi, bi::geometry::kPi);
@@ -91,7 +41,7 @@ void BM_RayCastLidarLike(benchmark::State& state) {
   std::size_t hits = 0;
   std::size_t i = 0;
   for (auto _ : state) {
-    const auto hit = scene.world->castRay(rays[i], 40.0);
+    const auto hit = pass->world->castRay(rays[i], 40.0);
     hits += hit ? 1 : 0;
     benchmark::DoNotOptimize(hit);
     i = (i + 1) % rays.size();
@@ -100,7 +50,7 @@ void BM_RayCastLidarLike(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["hit_fraction"] =
       static_cast<double>(hits) / static_cast<double>(std::max<std::int64_t>(state.iterations(), 1));
-  state.counters["triangles"] = static_cast<double>(scene.world->solids().mesh.size());
+  state.counters["triangles"] = static_cast<double>(pass->world->solids().mesh.size());
 }
 BENCHMARK(BM_RayCastLidarLike)->MeasureProcessCPUTime();
 
@@ -109,16 +59,8 @@ BENCHMARK(BM_RayCastLidarLike)->MeasureProcessCPUTime();
 // (Arg 1, the single-ray tree search) against the batched casts (Arg 0: the default batch).
 // Both give the same ranges bit for bit (tests/sim/bvh_batch_test.cpp).
 void BM_LidarSamples(benchmark::State& state) {
-  const Scene& scene = vtti();
-  if (!scene.world) {
-    state.SkipWithError(scene.error.c_str());
-    return;
-  }
-  const auto* face = girderFace(scene);
-  if (face == nullptr) {
-    state.SkipWithError("no right girder face");
-    return;
-  }
+  const auto* pass = girderPassOrSkip(state);
+  if (pass == nullptr) return;
   const bool vertical = state.range(1) != 0;
   bi::sim::LidarConfig config =
       vertical ? bi::sim::verticalLidarDefaults() : bi::sim::horizontalLidarDefaults();
@@ -126,17 +68,14 @@ void BM_LidarSamples(benchmark::State& state) {
   config.sample_rate_hz = 10000.0;
   bi::sim::Lidar lidar(config, 1);
   if (state.range(0) > 0) lidar.setBatchSize(static_cast<int>(state.range(0)));
-  const Vec3 n = face->outward_normal;
-  const double yaw = std::atan2(-n.y(), -n.x());
-  const Vec3 along = (face->nodes[1].position - face->nodes[0].position).normalized();
-  const Vec3 start = face->nodes[0].position;
   const auto pose_at = [&](double t) {
-    return bi::geometry::poseFromYawPitchRoll(start + 0.5 * t * along, yaw + 0.02 * t, 0.01, 0.0);
+    return bi::geometry::poseFromYawPitchRoll(pass->start + 0.5 * t * pass->along,
+                                              pass->yaw + 0.02 * t, 0.01, 0.0);
   };
   double t = 0.0;
   for (auto _ : state) {
     t += 0.004;
-    benchmark::DoNotOptimize(lidar.advanceTo(*scene.world, t, pose_at));
+    benchmark::DoNotOptimize(lidar.advanceTo(*pass->world, t, pose_at));
   }
   state.counters["samples_per_s"] = benchmark::Counter(
       static_cast<double>(lidar.samplesTaken()), benchmark::Counter::kIsRate);
@@ -153,16 +92,8 @@ BENCHMARK(BM_LidarSamples)
 // The whole simulator flying GR along the first right girder span at 0.5 m/s, 4.5 m off,
 // setpoints at 10 Hz. Args: LiDAR samples per scan at 10 Hz, physics rate in Hz.
 void BM_SimulatorRealTimeFactor(benchmark::State& state) {
-  const Scene& scene = vtti();
-  if (!scene.world) {
-    state.SkipWithError(scene.error.c_str());
-    return;
-  }
-  const auto* face = girderFace(scene);
-  if (face == nullptr) {
-    state.SkipWithError("no right girder face");
-    return;
-  }
+  const auto* pass = girderPassOrSkip(state);
+  if (pass == nullptr) return;
   bi::sim::SimulatorConfig config;
   const double samples = static_cast<double>(state.range(0));
   for (auto* lidar : {&config.horizontal, &config.vertical}) {
@@ -172,12 +103,6 @@ void BM_SimulatorRealTimeFactor(benchmark::State& state) {
   config.sim.physics_rate_hz = static_cast<double>(state.range(1));
   config.wind.mean_speed_mps = 5.0;
   config.camera.frame_rate_hz = 2.0;
-  const Vec3 n = face->outward_normal;
-  const double yaw = std::atan2(-n.y(), -n.x());  // facing the surface
-  const Vec3 along = (face->nodes[1].position - face->nodes[0].position).normalized();
-  // World direction of travel into the body frame (yaw only).
-  const Vec3 body_along(std::cos(yaw) * along.x() + std::sin(yaw) * along.y(),
-                        -std::sin(yaw) * along.x() + std::cos(yaw) * along.y(), 0.0);
   constexpr double kSimSeconds = 10.0;
   double sim_seconds = 0.0;
   double cpu_seconds = 0.0;
@@ -185,14 +110,13 @@ void BM_SimulatorRealTimeFactor(benchmark::State& state) {
   double coverage_cells = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
-    bi::sim::Simulator sim(scene.world, scene.surfaces, config,
-                           {face->nodes[0].position, yaw});
+    bi::sim::Simulator sim(pass->world, pass->surfaces, config, {pass->start, pass->yaw});
     state.ResumeTiming();
     const double start = threadSeconds();
     for (int k = 1; k <= static_cast<int>(kSimSeconds * 10); ++k) {
       bi::msg::VelocityCommand command;
       command.stamp_s = sim.time();
-      command.linear_body = 0.5 * body_along;
+      command.linear_body = 0.5 * pass->body_along;
       sim.setCommand(command);
       sim.advanceTo(0.1 * k);
       benchmark::DoNotOptimize(sim.sensorFrame());
