@@ -1,9 +1,9 @@
 // The supervisor's failsafes with the fault injected in the simulator, during a GR sweep of the
 // right girder face (the paper's main routine) on bridges/span-set-back.yaml: a LiDAR lost for
 // 2 s, both LiDARs silent for 2 s, a gust of 8 m/s towards the girder, a scan full of spurious
-// returns, and the command stream gone stale for 2 s. Each shows the vehicle never comes within the minimum clearance
-// (truth) and that the supervisor holds, backs away or waits as designed, then resumes and
-// finishes the leg.
+// returns, and the command stream gone stale for 2 s. Each shows the vehicle never comes
+// within the minimum clearance (truth) and that the supervisor holds, backs away or waits as
+// designed, then resumes and finishes the leg.
 
 #include <gtest/gtest.h>
 
@@ -94,7 +94,8 @@ Window window(const Flight& f, double from_t, double to_t) {
 void print(const char* name, const FaultyFlight& ff, const Window& w) {
   const auto& r = ff.flight.run.result;
   std::printf("%s: fault %.1f–%.1f s (follow from %.1f s), %s at %.1f s, window: min clearance "
-              "%.2f m, max speed %.2f m/s, drift %.2f m (%.2f m towards the girder), %d hold samples; "
+              "%.2f m, max speed %.2f m/s, drift %.2f m (%.2f m towards the girder), %d hold "
+              "samples; "
               "mission min clearance %.2f m, standoff RMS %.3f m\n",
               name, ff.faults.first_t_s, ff.faults.last_t_s, ff.faults.follow_t_s,
               std::string(mission::toString(r.outcome)).c_str(), r.sim_time_s, w.min_clearance_m,

@@ -51,7 +51,8 @@ void flyRoutine(const RoutineCase& c) {
   setup.simulator.wind.mean_speed_mps = c.wind_mps;
   const Flight f = fly(s, plan, setup);
   const auto& r = f.run.result;
-  const Tracking t = tracking(f, [&](const mission::TrajectorySample& x) { return edgeError(c, x); });
+  const Tracking t =
+      tracking(f, [&](const mission::TrajectorySample& x) { return edgeError(c, x); });
   const planning::Leg& leg = plan.legs.front();
   const geometry::Vec3 sweep = (leg.exit.position - leg.entry.position).normalized();
   const geometry::Vec3 end = lastSample(f).position;
@@ -78,7 +79,7 @@ void flyRoutine(const RoutineCase& c) {
   EXPECT_LE(t.standoff_rms_m, 0.15);
   // The issue bounds the girder edge (altitude below the top) at 0.20 m RMS; the column centre
   // line is held to the same. Soffit and deck edge offsets have no bound in the issue: 0.30 m
-  // here (measured 0.14-0.21 m, mostly a steady offset of the drone outwards of the 2 m target).
+  // here (measured 0.14-0.21 m, mostly a steady offset outwards of the 2 m target).
   EXPECT_LE(t.edge_rms_m, isSlab(c.routine) ? 0.30 : 0.20);
   EXPECT_LE(t.standoff_max_abs_m, 0.5);
   EXPECT_LE(t.edge_max_abs_m, 0.6);

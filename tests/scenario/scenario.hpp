@@ -56,7 +56,7 @@ inline const Scene& scene(const std::string& name) {
 }
 
 // One inspect leg over `surface_id` with `routine`, between the surface's own nodes in the
-// routine's direction (routines[i] sweeps nodes[i] → nodes[1 − i]), as the planner would emit it.
+// routine's direction (routines[i] sweeps nodes[i] → nodes[1 − i]), as the planner emits it.
 inline planning::Plan oneLegPlan(const bridge::Surfaces& surfaces, const std::string& surface_id,
                                  bridge::Routine routine) {
   const bridge::Surface* s = surfaces.find(surface_id);
