@@ -88,21 +88,6 @@ float Lidar::measure(const World& world, const geometry::Isometry3& body_pose, i
   return rangeFrom(world.castRay(ray, config_.range_max_m), gaussian);
 }
 
-geometry::Ray* Lidar::prepareSample(int slot) {
-  // The same draws, in the same order, as measure().
-  ++samples_taken_;
-  const auto s = static_cast<std::size_t>(slot);
-  if (slot == 0) batch_cast_ = 0;
-  batch_gaussian_[s] = noise_.gaussian();
-  const double dropout_draw = noise_.uniform();
-  if (dropout_draw < config_.dropout_probability) {
-    batch_ray_of_[s] = -1;
-    return nullptr;
-  }
-  batch_ray_of_[s] = batch_cast_;
-  return &batch_rays_[static_cast<std::size_t>(batch_cast_++)];
-}
-
 int Lidar::advanceBetween(const World& world, double t_end, double t0,
                           const geometry::Isometry3& pose0, double t1,
                           const geometry::Isometry3& pose1) {

@@ -104,9 +104,22 @@ class Lidar {
     }
     return completed;
   }
-  // The random draws of the next sample, into batch slot `slot`; the ray to fill in, or null
-  // for a dropout (nothing to cast).
-  geometry::Ray* prepareSample(int slot);
+  // The random draws of the next sample, into batch slot `slot` (the same draws, in the same
+  // order, as measure()); the ray to fill in, or null for a dropout (nothing to cast). Inline:
+  // it runs for every sample.
+  geometry::Ray* prepareSample(int slot) {
+    ++samples_taken_;
+    const auto s = static_cast<std::size_t>(slot);
+    if (slot == 0) batch_cast_ = 0;
+    batch_gaussian_[s] = noise_.gaussian();
+    const double dropout_draw = noise_.uniform();
+    if (dropout_draw < config_.dropout_probability) {
+      batch_ray_of_[s] = -1;
+      return nullptr;
+    }
+    batch_ray_of_[s] = batch_cast_;
+    return &batch_rays_[static_cast<std::size_t>(batch_cast_++)];
+  }
   // Casts the first `count` prepared samples and stores their ranges from next_sample_ on.
   void castBatch(const World& world, int count);
   float rangeFrom(const std::optional<WorldHit>& hit, double gaussian) const;

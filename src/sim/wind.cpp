@@ -30,14 +30,14 @@ DrydenScales drydenLowAltitude(double height_m, double w20_mps) {
   return s;
 }
 
-DrydenTurbulence::DrydenTurbulence(std::uint64_t seed) : rng_(seed) {}
+DrydenTurbulence::DrydenTurbulence(std::uint64_t seed) : noise_(seed) {}
 
 geometry::Vec3 DrydenTurbulence::step(double dt, double airspeed_mps, const DrydenScales& s) {
   const double speed = std::max(airspeed_mps, kMinAirspeed);
   // One unit-variance first-order Gauss–Markov stage, discretised exactly.
   const auto markov = [&](double& state, double length) {
     const double a = std::exp(-dt * speed / length);
-    state = a * state + std::sqrt(1.0 - a * a) * normal_(rng_);
+    state = a * state + std::sqrt(1.0 - a * a) * noise_.gaussian();
     return a;
   };
   // The second stage is driven by the first (zero-order hold on its input).

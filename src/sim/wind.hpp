@@ -8,6 +8,7 @@
 
 #include "geometry/types.hpp"
 #include "sim/config.hpp"
+#include "sim/sample_noise.hpp"
 
 namespace bi::sim {
 
@@ -34,8 +35,7 @@ class DrydenTurbulence {
   geometry::Vec3 current() const { return current_; }
 
  private:
-  std::mt19937_64 rng_;
-  std::normal_distribution<double> normal_{0.0, 1.0};
+  SampleNoise noise_;  // five draws per physics step: the cheap generator
   double u_ = 0.0;
   double v1_ = 0.0;
   double v2_ = 0.0;
