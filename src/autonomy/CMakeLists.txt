@@ -1,3 +1,3 @@
 bi_add_module(autonomy
-  SOURCES clearance.cpp event_log.cpp supervisor_config.cpp supervisor_types.cpp supervisor_core.cpp supervisor.cpp
+  SOURCES clearance.cpp event_log.cpp supervisor_config.cpp supervisor_config_yaml.cpp supervisor_types.cpp supervisor_core.cpp supervisor.cpp
   DEPS core geometry planning perception control)

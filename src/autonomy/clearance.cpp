@@ -15,31 +15,42 @@ ClearanceMonitor::ClearanceMonitor(const perception::PerceptionConfig& perceptio
 }
 
 void ClearanceMonitor::accumulate(const perception::ScanPoints& points, bool vertical,
-                                  double margin_m, geometry::Vec3& sum) {
+                                  double margin_m, const geometry::Vec3& level_z,
+                                  geometry::Vec3& sum) {
+  const bool ground_filter = level_z.allFinite();
   last_.returns += points.counts.returns;
   for (const geometry::Vec2& p : points.plane) {
     const double r = p.norm();
     if (!std::isfinite(r) || r <= 0.0) continue;
+    const geometry::Vec3 body = vertical ? geometry::Vec3(p.x(), 0.0, p.y())
+                                         : geometry::Vec3(p.x(), p.y(), 0.0);
+    if (ground_filter && level_z.dot(body) < -config_.ground_band_m) continue;
     if (std::isnan(last_.min_range_m) || r < last_.min_range_m) last_.min_range_m = r;
     if (r < config_.min_clearance_m) ++last_.close_returns;
     if (r < config_.min_clearance_m + margin_m) {
       // The direction comes from the whole hysteresis band, so backing away continues until
       // the drone is clear of it, not only of the minimum.
       ++last_.near_returns;
-      const geometry::Vec3 body = vertical ? geometry::Vec3(p.x(), 0.0, p.y())
-                                           : geometry::Vec3(p.x(), p.y(), 0.0);
       sum += body / r;
     }
   }
 }
 
-const Clearance& ClearanceMonitor::update(const msg::SensorFrame& frame, double margin_m) {
+const Clearance& ClearanceMonitor::update(const msg::SensorFrame& frame, double margin_m,
+                                          bool ground_below_ok) {
   horizontal_.convert(frame.horizontal, roi_, horizontal_points_);
   vertical_.convert(frame.vertical, roi_, vertical_points_);
   last_ = Clearance{};
   geometry::Vec3 sum = geometry::Vec3::Zero();
-  accumulate(horizontal_points_, false, margin_m, sum);
-  accumulate(vertical_points_, true, margin_m, sum);
+  // Z-Y-X attitude: the level frame is the body rotated by pitch then roll; its z row.
+  const double roll = std::isfinite(frame.imu.roll) ? frame.imu.roll : 0.0;
+  const double pitch = std::isfinite(frame.imu.pitch) ? frame.imu.pitch : 0.0;
+  const geometry::Vec3 level_z =
+      ground_below_ok ? geometry::Vec3(-std::sin(pitch), std::cos(pitch) * std::sin(roll),
+                                       std::cos(pitch) * std::cos(roll))
+                      : geometry::Vec3::Constant(perception::kNaN);
+  accumulate(horizontal_points_, false, margin_m, level_z, sum);
+  accumulate(vertical_points_, true, margin_m, level_z, sum);
   if (last_.near_returns > 0) {
     const geometry::Vec3 mean = sum / static_cast<double>(last_.near_returns);
     last_.coherence = std::min(1.0, mean.norm());

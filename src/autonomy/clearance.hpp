@@ -16,6 +16,11 @@ struct ClearanceConfig {
   double min_clearance_m = 2.5;
   int min_close_returns = 3;
   double ahead_cone_rad = geometry::degToRad(25.0);
+  // Taking off and landing, the ground below is where the drone is meant to be: returns
+  // more than this below the drone's level plane (levelled with the IMU's roll and pitch) are
+  // then not "too close". Just off the ground it is near at every downward angle, and a
+  // horizontal scan tilted by the wind hits it too; structure beside the drone stays in view.
+  double ground_band_m = 0.1;
 };
 
 struct Clearance {
@@ -32,16 +37,19 @@ class ClearanceMonitor {
  public:
   ClearanceMonitor(const perception::PerceptionConfig& perception, const ClearanceConfig& config);
 
-  // `margin_m`: the hysteresis band counted in near_returns.
-  const Clearance& update(const msg::SensorFrame& frame, double margin_m);
+  // `margin_m`: the hysteresis band counted in near_returns. `ground_below_ok`: taking off or
+  // landing (returns below the drone are the ground, not structure).
+  const Clearance& update(const msg::SensorFrame& frame, double margin_m,
+                          bool ground_below_ok = false);
   // Returns of the last horizontal scan within the cone about body direction `direction`
   // (unit, in the x–y plane) nearer than `range_m`.
   int returnsAhead(const geometry::Vec3& direction, double range_m) const;
   const Clearance& last() const { return last_; }
 
  private:
+  // `level_z`: the z row of the body → level rotation (NaN row: no ground filter).
   void accumulate(const perception::ScanPoints& points, bool vertical, double margin_m,
-                  geometry::Vec3& sum);
+                  const geometry::Vec3& level_z, geometry::Vec3& sum);
 
   ClearanceConfig config_;
   perception::ScanConverter horizontal_;

@@ -33,6 +33,10 @@ std::optional<std::string> validate(const SupervisorConfig& c) {
       {"obstacle_ahead_m", c.obstacle_ahead_m, 50.0},
       {"hop_speed_mps", c.hop_speed_mps, 3.0},
       {"max_dt_s", c.max_dt_s, 10.0},
+      {"land_speed_mps", c.land_speed_mps, 3.0},
+      {"ground_ignore_height_m", c.ground_ignore_height_m, 10.0},
+      {"land_height_m", c.land_height_m, 10.0},
+      {"land_timeout_s", c.land_timeout_s, 3600.0},
   };
   for (const Field& f : fields) {
     if (!positive(f.value) || f.value > f.max) {

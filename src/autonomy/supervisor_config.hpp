@@ -47,6 +47,17 @@ struct SupervisorConfig {
   int hop_min_returns = 5;            // returns in either scan: the structure still in view
   DeadReckoning dead_reckoning = DeadReckoning::kVelocityEstimate;
 
+  // Within this of the ground (the vertical scan's height, or climbed off the launch point)
+  // on a take-off or landing, no return counts as too close: it is all ground and gear.
+  double ground_ignore_height_m = 1.0;
+
+  // Landing after the last leg (off: finished as soon as the last leg is flown, hovering). The
+  // camera keeps recording on the way down: the last column's foot gets imaged too.
+  bool land_at_end = false;
+  double land_speed_mps = 0.5;
+  double land_height_m = 0.6;     // landed with the ground (vertical scan, straight below) nearer
+  double land_timeout_s = 120.0;  // no ground within this: stop and hover (finished)
+
   // The drone's yaw in the world frame at the first step (operators know which way it faces
   // at launch: towards +y on the right face). Only hops use it; it is then carried by the IMU's
   // yaw rate and re-anchored at the end of every horizontal sweep.

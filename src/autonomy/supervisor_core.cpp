@@ -116,6 +116,18 @@ std::optional<double> SupervisorCore::facingYaw(int leg) const {
   return std::atan2(-s * d.x() / horizontal, s * d.y() / horizontal);
 }
 
+bool SupervisorCore::takeOffOrLanding(int leg) const {
+  if (leg < 0 || leg >= static_cast<int>(plan_.legs.size())) return false;
+  const planning::Leg& l = plan_.legs[static_cast<std::size_t>(leg)];
+  if (l.kind != planning::LegKind::Hop) return false;
+  constexpr double kSamePoint_m = 0.5;
+  const bool take_off =
+      leg == 0 && plan_.launch && (l.entry.position - *plan_.launch).norm() < kSamePoint_m;
+  const bool landing = leg + 1 == static_cast<int>(plan_.legs.size()) && plan_.landing &&
+                       (l.exit.position - *plan_.landing).norm() < kSamePoint_m;
+  return take_off || landing;
+}
+
 std::string SupervisorCore::label(int leg) const {
   if (leg < 0 || leg >= static_cast<int>(plan_.legs.size())) return "end";
   const planning::Leg& l = plan_.legs[static_cast<std::size_t>(leg)];
@@ -176,7 +188,8 @@ State SupervisorCore::resumeState() const {
   switch (state_) {
     case State::kPassColumn:
     case State::kDescend:
-    case State::kHop: return state_;
+    case State::kHop:
+    case State::kLand: return state_;
     case State::kStale:
     case State::kBackAway: return resume_;
     default: return State::kAcquire;
@@ -199,8 +212,11 @@ void SupervisorCore::startHop() {
     if ((hop_yaw_ = facingYaw(i))) break;
   }
   const Vec3 d = l.exit.position - l.entry.position;
-  enter(State::kHop, "hop",
-        "leg " + std::to_string(leg_) + " is a hop of " + num(l.length_m) + " m (" +
+  const bool ground = takeOffOrLanding(leg_);
+  const char* what = !ground ? "hop" : leg_ == 0 ? "take_off" : "land";
+  enter(State::kHop, what,
+        std::string(ground ? "ground below ignored by the clearance check; " : "") + "leg " +
+            std::to_string(leg_) + " is a hop of " + num(l.length_m) + " m (" +
             std::to_string(l.waypoints.size()) + " corners, net " + num(d.x()) + ", " +
             num(d.y()) + ", " + num(d.z()) + " m) flown by dead reckoning");
 }
@@ -211,7 +227,15 @@ void SupervisorCore::startCurrentLeg(std::string_view why, bool new_leg) {
     edge_waived_ = false;
   }
   if (leg_ >= static_cast<int>(plan_.legs.size())) {
-    enter(State::kFinished, "finish", "all " + std::to_string(plan_.legs.size()) + " legs flown");
+    const std::string flown = "all " + std::to_string(plan_.legs.size()) + " legs flown";
+    if (config_.land_at_end && !plan_.legs.empty()) {
+      enter(State::kLand, "land",
+            flown + ": descend at " + num(config_.land_speed_mps) +
+                " m/s until the ground is within " + num(config_.land_height_m) +
+                " m (ground below ignored by the clearance check)");
+    } else {
+      enter(State::kFinished, "finish", flown);
+    }
     return;
   }
   if (!routineOf(leg_)) {
@@ -386,7 +410,21 @@ msg::VelocityCommand SupervisorCore::decide(const msg::SensorFrame& frame,
     }
   }
 
-  const Clearance& clear = clearance_.update(frame, config_.clearance_margin_m);
+  const State flying = state_ == State::kBackAway ? resume_ : state_;
+  const bool ground_leg =
+      flying == State::kLand || (flying == State::kHop && takeOffOrLanding(leg_));
+  Clearance clear = clearance_.update(frame, config_.clearance_margin_m, ground_leg);
+  // Standing on (or just over) the ground, everything near is ground and landing gear: the
+  // launch and landing points are planned clear of structure.
+  const double height = cues_.ground_near.value;
+  const bool on_ground =
+      ground_leg && ((std::isfinite(height) && height < config_.ground_ignore_height_m) ||
+                     (leg_ == 0 && state_ == State::kHop && hop_segment_ == 0 &&
+                      hop_travelled_m_ < config_.ground_ignore_height_m));
+  if (on_ground) {
+    clear.close_returns = 0;
+    clear.near_returns = 0;
+  }
   if (state_ == State::kBackAway) {
     if (clear.near_returns < config_.min_close_returns) {
       const State back = resume_;
@@ -422,10 +460,11 @@ msg::VelocityCommand SupervisorCore::decide(const msg::SensorFrame& frame,
   switch (state_) {
     case State::kAcquire: return acquire(perceived, dt);
     case State::kFollow: return follow(perceived, dt);
-    case State::kLost: return lost(perceived);
+    case State::kLost: return lost(perceived, dt);
     case State::kPassColumn: return passColumn(perceived, dt);
     case State::kDescend: return descend(perceived);
     case State::kHop: return hop(dt);
+    case State::kLand: return land();
     default: return hold;
   }
 }
@@ -512,10 +551,24 @@ msg::VelocityCommand SupervisorCore::follow(const perception::PerceptionResult&,
   return command;
 }
 
-msg::VelocityCommand SupervisorCore::lost(const perception::PerceptionResult&) {
-  const msg::VelocityCommand hold{t_, Vec3::Zero(), 0.0};
+msg::VelocityCommand SupervisorCore::lost(const perception::PerceptionResult&, double dt) {
+  msg::VelocityCommand hold{t_, Vec3::Zero(), 0.0};
   const RoutineSpec& spec = control::routineSpec(*routineOf(leg_));
   const planning::Leg& l = plan_.legs[static_cast<std::size_t>(leg_)];
+  // A column climbed to its top loses its face where the girder begins, and a scan plane
+  // tilted by the wind sees only part of the web: climb on by dead reckoning until the girder
+  // fills the horizontal scan, as far as the leg's overrun allows.
+  const bool climb_on = spec.end_cue == control::EndCue::kGirderInHorizontal &&
+                        progress_m_ >= config_.min_progress_fraction * l.length_m;
+  if (climb_on) {
+    progress_m_ += std::max(0.0, deadReckonedVelocity().dot(nominalDirection(spec))) * dt;
+    if (progress_m_ >= config_.overrun_fraction * l.length_m) {
+      finishLeg("dead_reckoning", "column face lost near its top and no girder by " +
+                                      num(progress_m_) + " of " + num(l.length_m) + " m");
+      return hold;
+    }
+    hold.linear_body = nominalDirection(spec) * config_.control.nominal_speed_mps;
+  }
   // The surface may have ended under us: its end cue still counts.
   if (progress_m_ >= config_.min_progress_fraction * l.length_m) {
     const char* cue = endCue(spec, cues_);
@@ -634,6 +687,25 @@ msg::VelocityCommand SupervisorCore::hop(double dt) {
   }
   finishLeg("dead_reckoning", "hop flown: " + std::to_string(hop_points_.size() - 1) +
                                   " segments by dead reckoning");
+  return command;
+}
+
+msg::VelocityCommand SupervisorCore::land() {
+  msg::VelocityCommand command{t_, Vec3::Zero(), 0.0};
+  const double below = cues_.ground_near.value;
+  const bool down = std::isfinite(below) && below < config_.land_height_m;
+  cue_count_ = down ? cue_count_ + 1 : 0;
+  if (cue_count_ >= config_.cue_confirm_steps) {
+    enter(State::kFinished, "landed", "ground " + num(below) + " m below: landed");
+    return command;
+  }
+  if (t_ - state_t_ > config_.land_timeout_s) {
+    enter(State::kFinished, "finish",
+          "no ground within " + num(config_.land_height_m) + " m after " +
+              num(config_.land_timeout_s) + " s of descending: hover here");
+    return command;
+  }
+  command.linear_body.z() = -config_.land_speed_mps;
   return command;
 }
 

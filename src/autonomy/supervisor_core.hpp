@@ -38,10 +38,11 @@ class SupervisorCore {
                               const perception::PerceptionResult& perceived, double dt);
   msg::VelocityCommand acquire(const perception::PerceptionResult& perceived, double dt);
   msg::VelocityCommand follow(const perception::PerceptionResult& perceived, double dt);
-  msg::VelocityCommand lost(const perception::PerceptionResult& perceived);
+  msg::VelocityCommand lost(const perception::PerceptionResult& perceived, double dt);
   msg::VelocityCommand passColumn(const perception::PerceptionResult& perceived, double dt);
   msg::VelocityCommand descend(const perception::PerceptionResult& perceived);
   msg::VelocityCommand hop(double dt);
+  msg::VelocityCommand land();
 
   void enter(State next, std::string_view decision, const std::string& reason);
   void finishLeg(std::string_view cue, const std::string& reason);
@@ -56,6 +57,8 @@ class SupervisorCore {
   std::optional<control::RoutineId> routineOf(int leg) const;
   std::optional<double> facingYaw(int leg) const;
   std::string label(int leg) const;
+  // The hop off the launch point or down to the landing point: the ground below is expected.
+  bool takeOffOrLanding(int leg) const;
   const char* endCue(const control::RoutineSpec& spec, const perception::Cues& cues) const;
   // Velocity along `direction_body` the progress estimate integrates (estimate or own command).
   geometry::Vec3 deadReckonedVelocity() const;

@@ -12,6 +12,7 @@ std::string_view toString(State state) {
     case State::kLost: return "lost";
     case State::kStale: return "stale";
     case State::kBackAway: return "back_away";
+    case State::kLand: return "land";
     case State::kFinished: return "finished";
     case State::kAborted: return "aborted";
   }

@@ -23,6 +23,7 @@ enum class State : std::uint8_t {
   kLost,           // reference lost: hold, re-acquire, abort after lost_timeout_s
   kStale,          // no fresh scan: hold (zero velocity) until scans come back
   kBackAway,       // too close: move away from the nearest returns first
+  kLand,           // every leg flown: straight down until the ground is just below
   kFinished,
   kAborted,
 };

@@ -3,7 +3,8 @@
 set(BI_MISSION_SOURCES settings.cpp sim_sections.cpp tracking.cpp loop.cpp)
 set(BI_MISSION_DEPS core geometry bridge planning sim)
 if(TARGET bi_autonomy)
-  list(APPEND BI_MISSION_SOURCES supervisor_autopilot.cpp fly_bridge.cpp)
+  list(APPEND BI_MISSION_SOURCES supervisor_autopilot.cpp fly_bridge.cpp perception_setup.cpp
+       autonomy_setup.cpp)
   list(APPEND BI_MISSION_DEPS perception control autonomy)
 endif()
 bi_add_module(mission

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "mission/autonomy_setup.hpp"
 #include "mission/supervisor_autopilot.hpp"
 #include "planning/mission_planning.hpp"
 #include "planning/planner.hpp"
@@ -48,10 +49,11 @@ FlownBridge flyBridge(const std::string& bridge_path, const FlyOptions& options)
   setup.simulator = simulator;
   setup.loop = flown.settings.loop;
 
-  auto config = autonomy::defaultSupervisorConfig();
+  AutonomySetup autonomy = autonomySetup(
+      flown.settings, flown.bridge.model ? &*flown.bridge.model : nullptr);
   // The operator knows which way the drone faces at launch; nothing else comes from the world.
-  config.initial_yaw_rad = startState(plan, flown.bridge.surfaces).yaw;
-  SupervisorAutopilot autopilot(plan, config, perception::defaultPerceptionConfig());
+  autonomy.supervisor.initial_yaw_rad = startState(plan, flown.bridge.surfaces).yaw;
+  SupervisorAutopilot autopilot(plan, autonomy.supervisor, autonomy.perception);
   if (options.on_plan) options.on_plan(plan, timeLimit(plan, setup.loop));
   flown.run = runMission(setup, autopilot, options.progress);
   return flown;

@@ -1,6 +1,9 @@
 #include "mission/settings.hpp"
 
 #include "core/yaml_reader.hpp"
+#ifdef BI_HAVE_SUPERVISOR
+#include "mission/autonomy_setup.hpp"
+#endif
 #include "mission/sim_sections.hpp"
 #include "planning/mission_planning.hpp"
 
@@ -71,13 +74,16 @@ MissionSettings parseMissionSettings(const std::string& yaml_text,
   if (const auto section = root.optionalMap("wind")) readWind(*section, simulator.wind);
   if (const auto section = root.optionalMap("clutter")) readClutter(*section, settings.clutter);
   if (const auto section = root.optionalMap("sim")) readSim(*section, simulator.sim);
-  // The autonomy's sections have no loader yet: refusing them beats ignoring a user's gains.
+#ifdef BI_HAVE_SUPERVISOR
+  checkAutonomySections(root);
+#else
+  // Without the autonomy nothing reads these: refusing them beats ignoring a user's gains.
   for (const char* key : {"control", "supervisor", "perception"}) {
     if (const auto section = root.optionalMap(key); section && !section->keys().empty()) {
-      root.fail(key, "is not read by this build yet (the autonomy's defaults apply; see "
-                     "docs/missions.md); remove the section");
+      root.fail(key, "is not read by this build (it has no autonomy); remove the section");
     }
   }
+#endif
   // The planning section is checked now so that a typo there fails before anything flies.
   planning::PlannerOptions scratch;
   planning::applyMissionPlanningText(yaml_text, path_for_messages, scratch);

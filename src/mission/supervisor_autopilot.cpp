@@ -1,5 +1,7 @@
 #include "mission/supervisor_autopilot.hpp"
 
+#include <algorithm>
+
 namespace bi::mission {
 
 SupervisorAutopilot::SupervisorAutopilot(const planning::Plan& plan,
@@ -10,8 +12,8 @@ SupervisorAutopilot::SupervisorAutopilot(const planning::Plan& plan,
 msg::VelocityCommand SupervisorAutopilot::step(const msg::SensorFrame& frame) {
   const msg::VelocityCommand command = supervisor_.step(frame);
   const autonomy::SupervisorStatus& s = supervisor_.status();
-  status_.leg = supervisor_.finished() ? static_cast<int>(supervisor_.plan().legs.size()) - 1
-                                       : s.leg;
+  // Finished or landing after the last leg: still the last leg for the logs.
+  status_.leg = std::min(s.leg, static_cast<int>(supervisor_.plan().legs.size()) - 1);
   status_.following = s.state == autonomy::State::kFollow && s.fix_valid;
   status_.phase = std::string(autonomy::toString(s.state));
   status_.standoff_measured_m = s.standoff_m;

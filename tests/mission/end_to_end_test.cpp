@@ -43,8 +43,8 @@ TEST(FlyBridge, FliesTheOneSpanBridgeWithoutTouchingIt) {
   EXPECT_EQ(r.seed, 2u);
 }
 
-// Enable once the Supervisor completes missions (issue 7's routines and supervisor part).
-TEST(FlyBridge, DISABLED_CompletesTheOneSpanBridgeInThePlannedOrder) {
+// Issue 7's acceptance figures on a short bridge, in the issue's 3 m/s wind.
+TEST(FlyBridge, CompletesTheOneSpanBridgeInThePlannedOrder) {
   FlyOptions options;
   options.wind_mps = 3.0;
   const auto flown = flyBridge(kOneSpan, options);

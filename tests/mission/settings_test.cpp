@@ -90,7 +90,9 @@ TEST(MissionSettings, ErrorsPointAtTheLineAndField) {
   EXPECT_NE(errorOf("mission: {control_rate_hz: fast}\n").find("control_rate_hz"),
             std::string::npos);
   EXPECT_NE(errorOf("planning: {solver: magic}\n").find("solver"), std::string::npos);
-  EXPECT_NE(errorOf("control: {standoff_m: 3}\n").find("control"), std::string::npos);
+  EXPECT_NE(errorOf("control: {standoff_m: 30}\n").find("m.yaml:1:23: control.standoff_m"),
+            std::string::npos)
+      << errorOf("control: {standoff_m: 30}\n");
   EXPECT_NE(errorOf("mission: {a: [\n"), "");  // syntax
   EXPECT_NE(errorOf("# nothing\n"), "");        // empty
 }

@@ -1,0 +1,77 @@
+#include "autonomy/supervisor_config_yaml.hpp"
+
+#include <string_view>
+#include <vector>
+
+namespace bi::autonomy {
+namespace {
+
+using yaml::MapReader;
+using yaml::Range;
+
+struct NumberField {
+  std::string_view key;
+  double* value;
+  Range range;
+};
+
+struct CountField {
+  std::string_view key;
+  int* value;
+};
+
+}  // namespace
+
+void readSupervisorConfig(const MapReader& section, SupervisorConfig& c) {
+  const std::vector<NumberField> numbers = {
+      {"scan_timeout_s", &c.scan_timeout_s, Range::positive(10.0)},
+      {"max_dt_s", &c.max_dt_s, Range::positive(10.0)},
+      {"lost_timeout_s", &c.lost_timeout_s, Range::positive(600.0)},
+      {"acquire_timeout_s", &c.acquire_timeout_s, Range::positive(600.0)},
+      {"min_clearance_m", &c.min_clearance_m, Range::positive(20.0)},
+      {"clearance_margin_m", &c.clearance_margin_m, Range::nonNegative(10.0)},
+      {"back_away_speed_mps", &c.back_away_speed_mps, Range::positive(3.0)},
+      {"back_away_coherence", &c.back_away_coherence, Range::nonNegative(1.0)},
+      {"acquire_standoff_tolerance_m", &c.acquire_standoff_tolerance_m, Range::positive(5.0)},
+      {"acquire_edge_tolerance_m", &c.acquire_edge_tolerance_m, Range::positive(5.0)},
+      {"min_progress_fraction", &c.min_progress_fraction, Range::nonNegative(1.0)},
+      {"overrun_fraction", &c.overrun_fraction, Range::positive(10.0)},
+      {"column_pass_m", &c.column_pass_m, Range::nonNegative(20.0)},
+      {"column_foot_height_m", &c.column_foot_height_m, Range::positive(50.0)},
+      {"descend_speed_mps", &c.descend_speed_mps, Range::positive(3.0)},
+      {"descend_timeout_s", &c.descend_timeout_s, Range::positive(600.0)},
+      {"obstacle_ahead_m", &c.obstacle_ahead_m, Range::positive(50.0)},
+      {"hop_speed_mps", &c.hop_speed_mps, Range::positive(3.0)},
+      {"land_speed_mps", &c.land_speed_mps, Range::positive(3.0)},
+      {"ground_ignore_height_m", &c.ground_ignore_height_m, Range::positive(10.0)},
+      {"land_height_m", &c.land_height_m, Range::positive(10.0)},
+      {"land_timeout_s", &c.land_timeout_s, Range::positive(3600.0)},
+  };
+  const std::vector<CountField> counts = {
+      {"min_close_returns", &c.min_close_returns}, {"settle_steps", &c.settle_steps},
+      {"reacquire_steps", &c.reacquire_steps},     {"cue_confirm_steps", &c.cue_confirm_steps},
+      {"hop_min_returns", &c.hop_min_returns},
+  };
+  std::vector<std::string_view> keys;
+  for (const auto& f : numbers) keys.push_back(f.key);
+  for (const auto& f : counts) keys.push_back(f.key);
+  keys.push_back("dead_reckoning");
+  keys.push_back("land_at_end");
+  section.allowKeys(keys);
+  for (const auto& f : numbers) {
+    if (section.has(f.key)) *f.value = section.number(f.key, f.range);
+  }
+  for (const auto& f : counts) {
+    if (section.has(f.key)) *f.value = static_cast<int>(section.integer(f.key, 1, 1000));
+  }
+  if (section.has("dead_reckoning")) {
+    c.dead_reckoning =
+        section.choice("dead_reckoning", {"velocity_estimate", "own_commands"}) == "own_commands"
+            ? DeadReckoning::kOwnCommands
+            : DeadReckoning::kVelocityEstimate;
+  }
+  c.land_at_end = section.boolean("land_at_end", c.land_at_end);
+  if (const auto problem = validate(c)) section.failHere(*problem);
+}
+
+}  // namespace bi::autonomy
