@@ -1,6 +1,7 @@
 #include "sim/lidar.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -10,6 +11,10 @@ namespace {
 
 constexpr double kBatchAngle = 8.0 * geometry::kPi / 180.0;  // rad
 constexpr int kMinBatch = 4;
+// A batch is first cast this much farther than the same samples reached a rotation ago
+// (the vehicle moves and turns a little in between; a miss only costs a second cast).
+constexpr double kReachMargin = 1.25;
+constexpr double kReachSlack = 1.0;  // m
 
 }  // namespace
 
@@ -113,12 +118,50 @@ int Lidar::advanceBetween(const World& world, double t_end, double t0,
   });
 }
 
+double Lidar::expectedReach(int count) const {
+  // The same samples of the previous rotation, 1/rotation_rate ago: if all of them returned,
+  // this batch most likely hits within a little more than the farthest of them.
+  if (scan_count_ == 0 || latest_.ranges.size() != static_cast<std::size_t>(samples_per_scan_)) {
+    return config_.range_max_m;
+  }
+  double farthest = 0.0;
+  for (int slot = 0; slot < count; ++slot) {
+    const float range = latest_.ranges[static_cast<std::size_t>(next_sample_ + slot)];
+    if (std::isnan(range)) continue;  // a dropout says nothing
+    if (range == std::numeric_limits<float>::infinity()) return config_.range_max_m;
+    farthest = std::max(farthest, static_cast<double>(range));
+  }
+  return std::min(config_.range_max_m, kReachMargin * farthest + kReachSlack);
+}
+
 void Lidar::castBatch(const World& world, int count) {
   const auto cast = static_cast<std::size_t>(batch_cast_);
   if (cast == 1) {
     batch_hits_[0] = world.castRay(batch_rays_[0], config_.range_max_m);
   } else if (cast > 1) {
-    world.castRays(batch_rays_.data(), cast, config_.range_max_m, batch_hits_.data());
+    // A shorter common volume holds far fewer triangles. The nearest hit within a shorter
+    // reach is the nearest hit (the same distance, bit for bit); only the rays that find
+    // nothing so near are cast again to the full range, so the ranges never depend on the
+    // guess, only the speed does.
+    const double reach = expectedReach(count);
+    world.castRays(batch_rays_.data(), cast, reach, batch_hits_.data());
+    if (reach < config_.range_max_m) {
+      std::array<geometry::Ray, kMaxBatch> again;
+      std::array<std::size_t, kMaxBatch> again_of;
+      std::array<std::optional<WorldHit>, kMaxBatch> again_hits;
+      std::size_t n = 0;
+      for (std::size_t i = 0; i < cast; ++i) {
+        if (batch_hits_[i]) continue;
+        again[n] = batch_rays_[i];
+        again_of[n++] = i;
+      }
+      if (n == 1) {
+        batch_hits_[again_of[0]] = world.castRay(again[0], config_.range_max_m);
+      } else if (n > 1) {
+        world.castRays(again.data(), n, config_.range_max_m, again_hits.data());
+        for (std::size_t j = 0; j < n; ++j) batch_hits_[again_of[j]] = again_hits[j];
+      }
+    }
   }
   for (int slot = 0; slot < count; ++slot) {
     const auto s = static_cast<std::size_t>(slot);

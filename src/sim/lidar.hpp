@@ -122,6 +122,8 @@ class Lidar {
   }
   // Casts the first `count` prepared samples and stores their ranges from next_sample_ on.
   void castBatch(const World& world, int count);
+  // How far the next `count` samples are first cast (at most range_max).
+  double expectedReach(int count) const;
   float rangeFrom(const std::optional<WorldHit>& hit, double gaussian) const;
   void finishScan();
   void resetMessage(msg::LaserScan& scan, double stamp) const;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "test_world.hpp"
 
@@ -284,6 +285,34 @@ TEST(Lidar, StepwiseInterpolationMatchesSlerpBetweenTheStepsEnds) {
     // Measured ~1e-5 m, at 20-40 m ranges grazing the wall (where a 1e-8 rad difference in
     // direction moves the hit by microns) plus float rounding; the LiDAR quantises to 1 cm.
     EXPECT_LT(worst, 5e-5);
+  }
+}
+
+TEST(Lidar, ScansDoNotDependOnTheReachGuessedFromThePreviousRotation) {
+  // Batches are first cast a little farther than the same samples reached a rotation ago. A
+  // rotation in a near world, then one in a far one: every guess is too short, and the scan
+  // must still be exactly a fresh LiDAR's; and the other way round (guesses far too long).
+  const World near(test::wallSolids(3.0, -20, 20, 0, 20));
+  const World far(test::wallSolids(12.0, -30, 30, 0, 20));
+  LidarConfig config = exactLidar(horizontalLidarDefaults());
+  config.rotation_rate_hz = 10.0;
+  config.sample_rate_hz = 10000.0;
+  const auto pose_at = [](double t) { return hoverAt({0.5 * t, 0, 10}, 0.3 * t); };
+  for (const auto& [first, second] : {std::pair{&near, &far}, std::pair{&far, &near}}) {
+    Lidar guessing(config, 1);
+    Lidar fresh(config, 1);
+    guessing.scanOnce(*first, 0.0, pose_at);
+    const auto expected = fresh.scanOnce(*second, 0.1, pose_at);
+    const auto scan = guessing.scanOnce(*second, 0.1, pose_at);
+    ASSERT_EQ(scan.ranges.size(), expected.ranges.size());
+    int returns = 0;
+    for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+      const float a = expected.ranges[i];
+      const float b = scan.ranges[i];
+      EXPECT_TRUE((std::isnan(a) && std::isnan(b)) || a == b) << i;
+      returns += std::isfinite(a) ? 1 : 0;
+    }
+    EXPECT_GT(returns, 300);
   }
 }
 
