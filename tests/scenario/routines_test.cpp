@@ -29,6 +29,9 @@ struct RoutineCase {
   double end_max_m;
   double wind_mps;
   std::uint64_t seed;
+  // Fly GR along the girder from mid-span first and enter the column from it (the supervisor's
+  // girder -> column transition: on to the centre line, descend until the column is fixed).
+  bool via_girder = false;
 };
 
 // The edge error from truth. Side faces: the tracker's (the sweep line is at the sweep
@@ -45,15 +48,27 @@ double edgeError(const RoutineCase& c, const mission::TrajectorySample& s) {
 
 void flyRoutine(const RoutineCase& c) {
   const Scene& s = scene(c.bridge);
-  const planning::Plan plan = oneLegPlan(s.bridge.surfaces, c.surface, c.routine);
+  planning::Plan plan = oneLegPlan(s.bridge.surfaces, c.surface, c.routine);
+  if (c.via_girder) {
+    planning::Plan girder = oneLegPlan(s.bridge.surfaces, "B", Routine::GR);
+    girder.legs.front().entry.position.x() = 12.0;
+    girder.legs.front().length_m = 12.0;
+    girder.legs.front().duration_s = 24.0;
+    girder.legs.push_back(plan.legs.front());
+    girder.length_m += plan.length_m - 12.0;
+    girder.duration_s += plan.duration_s - 24.0;
+    plan = girder;
+  }
+  const int leg_index = static_cast<int>(plan.legs.size()) - 1;
   FlightSetup setup;
   setup.simulator.sim.seed = c.seed;
   setup.simulator.wind.mean_speed_mps = c.wind_mps;
   const Flight f = fly(s, plan, setup);
   const auto& r = f.run.result;
   const Tracking t =
-      tracking(f, [&](const mission::TrajectorySample& x) { return edgeError(c, x); });
-  const planning::Leg& leg = plan.legs.front();
+      tracking(f, [&](const mission::TrajectorySample& x) { return edgeError(c, x); },
+               leg_index);
+  const planning::Leg& leg = plan.legs.back();
   const geometry::Vec3 sweep = (leg.exit.position - leg.entry.position).normalized();
   const geometry::Vec3 end = lastSample(f).position;
   const double along_end = (end - leg.exit.position).dot(sweep);
@@ -66,7 +81,10 @@ void flyRoutine(const RoutineCase& c) {
               r.min_clearance_m);
 
   ASSERT_EQ(r.outcome, mission::Outcome::Completed) << describe(f);
-  ASSERT_FALSE(r.switches.empty());
+  ASSERT_EQ(r.switches.size(), plan.legs.size()) << describe(f);
+  if (c.via_girder) {
+    EXPECT_EQ(r.switches.front().cue, "column_below") << describe(f);
+  }
   const std::string cue = r.switches.back().cue;
   EXPECT_TRUE(cue == c.end_cue || (c.other_cue != nullptr && cue == c.other_cue))
       << cue << "\n" << describe(f);
@@ -104,8 +122,9 @@ TEST(RoutineScenario, GirderLeftAlongTheRightFace) {
 }
 
 // Column A up until the horizontal scan (0.1 m above the drone) meets the soffit at z = 12,
-// 1.6 m below the top node; column C down until the ground is within 3 m (1 m above the foot
-// node).
+// 1.6 m below the top node; column C down, entered from a GR sweep of girder B (the paper's
+// girder -> column transition), until the ground is within 3 m (the foot node's height on
+// span-narrow-columns.yaml; confirming the cue over two steps adds 0.5 m).
 //
 // DISABLED (bug, perception): the paper's columns are 3 m wide along the bridge, but the
 // column expectation accepts a cross-section of 1.5–2.5 m only (perception/config.cpp,
@@ -114,14 +133,38 @@ TEST(RoutineScenario, GirderLeftAlongTheRightFace) {
 // girder_in_horizontal). CU also starts inside the clearance band: the foot node is
 // column_foot_clearance_m = 2 m above the ground, the ground returns count as structure
 // ("back_away: 100 returns nearer than 2.50 m (nearest 1.98 m)", autonomy/clearance.cpp).
-// CD (from the top node of column C): "abort: no valid fix of CD C within 40.00 s
-// (no_surface)".
+// CD (entered from GR B): "descend: at the column's centre line", then "abort: no column fix
+// within 20.00 s of descending".
 TEST(RoutineScenario, DISABLED_ColumnUpTheRightFace) {
   flyRoutine({Routine::CU, "span-sides.yaml", "A", "girder_in_horizontal", nullptr, -2.5, 0.5,
               0.0, 1});
 }
 TEST(RoutineScenario, DISABLED_ColumnDownTheRightFace) {
-  flyRoutine({Routine::CD, "span-sides.yaml", "C", "ground_near", nullptr, -2.0, 0.5, 0.0, 1});
+  flyRoutine({Routine::CD, "span-sides.yaml", "C", "ground_near", nullptr, -2.0, 1.0, 0.0, 1,
+              true});
+}
+// CD as a plan's first leg (or after a hop): its entry node is the column's top node, at the
+// girder's sweep altitude, where the horizontal scan (the column's primary) sees the web, not
+// the column.
+// DISABLED (bug, autonomy): acquiring CD there never finds the column ("abort: no valid fix of
+// CD C within 40.00 s (no_surface)", also on 2 m columns). Only the girder -> column
+// transition descends to the column (SupervisorCore::descend()); acquire() for a CD leg should
+// descend the same way (autonomy/supervisor_core.cpp startCurrentLeg() / acquire()), or the
+// planner should put CD's entry below the soffit.
+TEST(RoutineScenario, DISABLED_ColumnDownAsTheFirstLeg) {
+  flyRoutine({Routine::CD, "span-narrow-columns.yaml", "C", "ground_near", nullptr, -2.0, 0.5,
+              0.0, 1});
+}
+
+// The same two routines on columns 2 m wide (bridges/span-narrow-columns.yaml, foot nodes 3 m
+// above the ground), which the default perception accepts: the routine law itself in the sim.
+TEST(RoutineScenario, ColumnUpANarrowColumn) {
+  flyRoutine({Routine::CU, "span-narrow-columns.yaml", "A", "girder_in_horizontal", nullptr,
+              -2.5, 0.5, 0.0, 1});
+}
+TEST(RoutineScenario, ColumnDownANarrowColumn) {
+  flyRoutine({Routine::CD, "span-narrow-columns.yaml", "C", "ground_near", nullptr, -2.0, 1.0,
+              0.0, 1, true});
 }
 
 // Under the soffit: the column ahead within 4 m (0.5 m past the node; confirming the cue over

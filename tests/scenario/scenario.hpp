@@ -151,14 +151,16 @@ struct Tracking {
 };
 
 // edge_of(sample) gives the second axis' error; by default the tracker's (the offset from the
-// sweep line across it, in the surface's plane).
+// sweep line across it, in the surface's plane). leg >= 0: that leg's samples only.
 inline Tracking tracking(const Flight& f,
                          const std::function<double(const mission::TrajectorySample&)>& edge_of =
-                             {}) {
+                             {},
+                         int leg = -1) {
   Tracking t;
   double ss = 0.0, es = 0.0;
   for (const auto& s : f.run.log.trajectory) {
     if (!s.following || !std::isfinite(s.standoff_error_m)) continue;
+    if (leg >= 0 && s.leg != leg) continue;
     const double e = edge_of ? edge_of(s) : s.edge_error_m;
     ++t.samples;
     ss += s.standoff_error_m * s.standoff_error_m;
