@@ -46,10 +46,15 @@ ConeStats CueTracker::cone(const ScanPoints& points, double bearing, double half
   }
   stats.count = static_cast<int>(scratch_.size());
   if (scratch_.empty()) return stats;
-  std::sort(scratch_.begin(), scratch_.end());
+  // Three order statistics: selections, not a sort.
   const std::size_t n = scratch_.size();
-  stats.median_m = scratch_[n / 2];
-  stats.spread_m = scratch_[(3 * n) / 4] - scratch_[n / 4];
+  const auto at = [&](std::size_t k) {
+    std::nth_element(scratch_.begin(), scratch_.begin() + static_cast<std::ptrdiff_t>(k), scratch_.end());
+    return scratch_[k];
+  };
+  stats.median_m = at(n / 2);
+  const double upper = at((3 * n) / 4);
+  stats.spread_m = upper - at(n / 4);
   return stats;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "perception/line_fit.hpp"
@@ -15,9 +16,17 @@ constexpr int kMaxDropoutRun = 8;
 constexpr int kMaxRhoBins = 8192;
 
 // Where ray `ray` meets the line, as an offset along `dir`; false when it never does.
-bool rayHit(const ScanPoints& points, int ray, const geometry::Line2& line,
-            const geometry::Vec2& dir, double& offset, double& range) {
-  const geometry::Vec2 normal = line.normal();
+// A line with its normal computed once (the edge and gap tests evaluate it ray by ray).
+struct FastLine {
+  explicit FastLine(const geometry::Line2& l) : rho(l.rho), normal(l.normal()) {}
+  double rho;
+  geometry::Vec2 normal;
+  double signedDistance(const geometry::Vec2& p) const { return normal.dot(p) - rho; }
+};
+
+bool rayHit(const ScanPoints& points, int ray, const FastLine& line, const geometry::Vec2& dir,
+            double& offset, double& range) {
+  const geometry::Vec2& normal = line.normal;
   const double denom = normal.dot(points.ray_dir[ray]);
   if (denom <= 1e-6) return false;
   range = (line.rho - normal.dot(points.origin)) / denom;
@@ -39,7 +48,7 @@ int neighbourRay(const ScanPoints& points, int ray, int step) {
 // returns from behind the line, or meets another surface at a concave corner (the web under
 // the deck overhang). Not seen when something in front hides it, when the scan ends, or when
 // the silence is a dropout (a ray just beyond returns from the line again).
-void findEdge(const ScanPoints& points, const geometry::Line2& line, const geometry::Vec2& dir,
+void findEdge(const ScanPoints& points, const FastLine& line, const geometry::Vec2& dir,
               int ray, double t, double outward, double band, double corner, bool& seen,
               double& edge) {
   seen = false;
@@ -186,7 +195,7 @@ void findEdge(const ScanPoints& points, const geometry::Line2& line, const geome
     if (confirmed && next >= 0 && measured(next)) {
       const geometry::Vec2 other = hitPoint(next);
       const geometry::Vec2 along = other - hit;
-      const double denom = line.normal().dot(along);
+      const double denom = line.normal.dot(along);
       if (std::abs(denom) > 1e-9 && line.signedDistance(other) < band) {
         const double meet = dir.dot(hit + (-distance / denom) * along);
         const double slack = std::max(band, 0.25 * std::abs(offset - last));
@@ -217,7 +226,7 @@ void findEdge(const ScanPoints& points, const geometry::Line2& line, const geome
 // real gap in the surface: one of them got past it (a return from behind, or a long silence).
 // Returns in front of the line are occlusion and a short silence is dropouts: the surface
 // goes on behind them.
-bool realGap(const ScanPoints& points, const geometry::Line2& line, double band, int a, int b) {
+bool realGap(const ScanPoints& points, const FastLine& line, double band, int a, int b) {
   const int rays = static_cast<int>(points.state.size());
   const int lo = std::min(a, b);
   const int hi = std::max(a, b);
@@ -297,9 +306,10 @@ void describeSegment(const ScanPoints& points, const geometry::Line2& line, cons
   out.end = foot + hi * out.direction;
   out.start_ray = points.index[lo_member];
   out.end_ray = points.index[hi_member];
-  findEdge(points, line, out.direction, out.start_ray, lo, -1.0, inlier_band_m,
+  const FastLine fast(line);
+  findEdge(points, fast, out.direction, out.start_ray, lo, -1.0, inlier_band_m,
            start_corner_distance_m, out.start_edge_seen, out.start_edge_m);
-  findEdge(points, line, out.direction, out.end_ray, hi, 1.0, inlier_band_m,
+  findEdge(points, fast, out.direction, out.end_ray, hi, 1.0, inlier_band_m,
            end_corner_distance_m, out.end_edge_seen, out.end_edge_m);
 }
 
@@ -327,36 +337,89 @@ LineExtractor::LineExtractor(const LineSearch& search) : search_(search) {
     cos_[static_cast<std::size_t>(k)] = static_cast<float>(std::cos(theta));
     sin_[static_cast<std::size_t>(k)] = static_cast<float>(std::sin(theta));
   }
-  acc_.assign(static_cast<std::size_t>(n_theta_) * static_cast<std::size_t>(n_rho_), 0);
+  // Each row has one more cell than bins: votes out of range land there (no branch in the
+  // voting loop) and it is cleared before the peaks are read.
+  row_ = n_rho_ + 1;
+  acc_.assign(static_cast<std::size_t>(n_theta_) * static_cast<std::size_t>(row_), 0);
   candidates_.reserve(acc_.size());
-  pair_sums_.assign(acc_.size(), 0);
+  pair_sums_.assign(acc_.size() + 2 * static_cast<std::size_t>(row_), 0);
+  peak_mask_.assign(static_cast<std::size_t>(row_) + 8, 0);
 }
 
 void LineExtractor::vote(const geometry::Vec2& p, int delta) {
   const float x = static_cast<float>(p.x());
   const float y = static_cast<float>(p.y());
   const auto d = static_cast<std::int16_t>(delta);
-  const auto n_rho = static_cast<unsigned>(n_rho_);
   std::int16_t* row = acc_.data();
-  for (int k = 0; k < n_theta_; ++k, row += n_rho_) {
-    const float rho = x * cos_[static_cast<std::size_t>(k)] + y * sin_[static_cast<std::size_t>(k)];
-    if (rho < 0.0F) continue;
-    const auto bin = static_cast<unsigned>(rho * inv_rho_step_);
-    if (bin < n_rho) row[bin] = static_cast<std::int16_t>(row[bin] + d);
+  for (int k = 0; k < n_theta_; ++k, row += row_) {
+    const auto bin = rhoBin(x * cos_[static_cast<std::size_t>(k)] + y * sin_[static_cast<std::size_t>(k)]);
+    row[bin] = static_cast<std::int16_t>(row[bin] + d);
   }
 }
 
+void LineExtractor::voteAll(int voters) {
+  // Row by row: the bins of a row are computed for all voters at once (vectorised), then
+  // counted.
+  std::int16_t* row = acc_.data();
+  const float* vx = voter_x_.data();
+  const float* vy = voter_y_.data();
+  std::uint16_t* bins = voter_bin_.data();
+  for (int k = 0; k < n_theta_; ++k, row += row_) {
+    const float c = cos_[static_cast<std::size_t>(k)];
+    const float s = sin_[static_cast<std::size_t>(k)];
+    for (int v = 0; v < voters; ++v) bins[v] = rhoBin(vx[v] * c + vy[v] * s);
+    for (int v = 0; v < voters; ++v) ++row[bins[v]];
+  }
+}
+
+LineMoments LineExtractor::moments(const ScanPoints& points, const geometry::Line2& line,
+                                   double band) const {
+  LineMoments m;
+  m.origin = line.foot();
+  const double nx = std::cos(line.theta);
+  const double ny = std::sin(line.theta);
+  const double ox = m.origin.x();
+  const double oy = m.origin.y();
+  const int n = static_cast<int>(points.plane.size());
+  const geometry::Vec2* p = points.plane.data();
+  const std::uint8_t* used = used_.data();
+  // Branchless (the compiler vectorises it): a return outside the band weighs 0.
+  double count = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, syy = 0.0, sxy = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double x = p[i].x() - ox;
+    const double y = p[i].y() - oy;
+    const double d = nx * x + ny * y;  // the foot lies on the line
+    const double w = (used[i] == 0U && std::abs(d) <= band) ? 1.0 : 0.0;
+    count += w;
+    sx += w * x;
+    sy += w * y;
+    sxx += w * x * x;
+    syy += w * y * y;
+    sxy += w * x * y;
+  }
+  m.count = static_cast<int>(count);
+  m.sx = sx;
+  m.sy = sy;
+  m.sxx = sxx;
+  m.syy = syy;
+  m.sxy = sxy;
+  return m;
+}
+
 int LineExtractor::collect(const ScanPoints& points, const geometry::Line2& line, double band) {
-  inliers_.clear();
   const geometry::Vec2 normal = line.normal();
   const int n = static_cast<int>(points.plane.size());
+  inliers_.resize(static_cast<std::size_t>(n));  // within the reserved capacity
+  int* out = inliers_.data();
+  int count = 0;
   for (int i = 0; i < n; ++i) {
-    if (used_[static_cast<std::size_t>(i)] != 0U) continue;
-    if (std::abs(normal.dot(points.plane[static_cast<std::size_t>(i)]) - line.rho) <= band) {
-      inliers_.push_back(i);
-    }
+    out[count] = i;
+    const bool in = used_[static_cast<std::size_t>(i)] == 0U &&
+                    std::abs(normal.dot(points.plane[static_cast<std::size_t>(i)]) - line.rho) <= band;
+    count += in ? 1 : 0;
   }
-  return static_cast<int>(inliers_.size());
+  inliers_.resize(static_cast<std::size_t>(count));
+  return count;
 }
 
 void LineExtractor::finishSegment(const ScanPoints& points, const int* members, int count,
@@ -415,7 +478,7 @@ void LineExtractor::addSegments(const ScanPoints& points, const geometry::Line2&
         }
         split = step > search_.gap_spacings * spacing;
         // ...or the rays between got past the surface.
-        split = split || realGap(points, line, search_.inlier_band_m,
+        split = split || realGap(points, FastLine(line), search_.inlier_band_m,
                                  points.index[static_cast<std::size_t>(order_[k - 1].member)],
                                  points.index[static_cast<std::size_t>(order_[k].member)]);
       }
@@ -435,6 +498,9 @@ void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
   if (n < search_.min_support || search_.max_lines == 0) return;
   if (used_.size() < static_cast<std::size_t>(n)) {
     used_.resize(static_cast<std::size_t>(n));
+    voter_x_.resize(static_cast<std::size_t>(n));
+    voter_y_.resize(static_cast<std::size_t>(n));
+    voter_bin_.resize(static_cast<std::size_t>(n));
     inliers_.reserve(static_cast<std::size_t>(n));
     order_.reserve(static_cast<std::size_t>(n));
     piece_.reserve(static_cast<std::size_t>(n));
@@ -445,86 +511,108 @@ void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
   // also keeps the 16-bit cells far from overflow.
   constexpr int kMaxVoters = 240;
   const int stride = std::max(1, (n + kMaxVoters - 1) / kMaxVoters);
-  for (int i = 0; i < n; i += stride) vote(points.plane[static_cast<std::size_t>(i)], 1);
+  int voters = 0;
+  for (int i = 0; i < n; i += stride, ++voters) {
+    voter_x_[static_cast<std::size_t>(voters)] = static_cast<float>(points.plane[static_cast<std::size_t>(i)].x());
+    voter_y_[static_cast<std::size_t>(voters)] = static_cast<float>(points.plane[static_cast<std::size_t>(i)].y());
+  }
+  voteAll(voters);
   const int min_votes = std::max(3, search_.min_support / stride);
+  std::int16_t* a = acc_.data();
+  const std::size_t row = static_cast<std::size_t>(row_);
+  const std::size_t bins = static_cast<std::size_t>(n_rho_);
+  for (std::size_t k = 0; k < static_cast<std::size_t>(n_theta_); ++k) a[k * row + bins] = 0;
 
   // Peaks are scored over two neighbouring ρ bins: a surface whose ρ falls on a bin boundary
-  // splits its votes, and would otherwise lose to a worse line through clutter. Candidates go
-  // into a heap once; a popped candidate whose score fell (its returns were explained by a
-  // line) is pushed back with its current score.
-  const std::size_t cells = acc_.size() - 1;
-  std::int16_t* a = acc_.data();
+  // splits its votes, and would otherwise lose to a worse line through clutter. Only local
+  // maxima are candidates (a cell beside a higher one would only ever yield a near-duplicate);
+  // each round takes the candidate with the highest current score (scores fall as lines
+  // explain their returns).
   candidates_.clear();
-  // Only local maxima: a cell beside a higher one would only ever yield a near-duplicate.
-  const std::size_t row = static_cast<std::size_t>(n_rho_);
-  auto pair = [&](std::size_t i) { return i + 1 < acc_.size() ? a[i] + a[i + 1] : a[i]; };
-  // Most cells are empty: sums of neighbouring pairs first (vectorised), then blocks whose
-  // maximum is below the threshold are skipped whole.
-  std::int16_t* sums = pair_sums_.data();
-  for (std::size_t i = 0; i < cells; ++i) sums[i] = static_cast<std::int16_t>(a[i] + a[i + 1]);
-  constexpr std::size_t kBlock = 16;
-  for (std::size_t i = 0; i < cells; ++i) {
-    if (i % kBlock == 0 && i + kBlock <= cells) {
-      std::int16_t block_max = 0;
-      for (std::size_t b = 0; b < kBlock; ++b) block_max = std::max(block_max, sums[i + b]);
-      if (block_max < min_votes) {
-        i += kBlock - 1;
-        continue;
+  auto pair = [&](std::size_t i) { return a[i] + a[i + 1]; };  // the dump cell is 0
+  // Sums of neighbouring pairs, row by row, framed by a zero row above and below and a zero
+  // in each row's dump position; then the local maxima over the threshold as a mask
+  // (branchless, vectorised); only the few set cells are visited.
+  const std::size_t rows = static_cast<std::size_t>(n_theta_);
+  std::int16_t* sums = pair_sums_.data() + row;  // row k of the sums starts at sums + k * row
+  for (std::size_t k = 0; k < rows; ++k) {
+    const std::int16_t* r = a + k * row;
+    std::int16_t* sr = sums + k * row;
+    for (std::size_t j = 0; j < bins; ++j) sr[j] = static_cast<std::int16_t>(r[j] + r[j + 1]);
+    sr[bins] = 0;
+  }
+  std::uint8_t* mask = peak_mask_.data();
+  const auto threshold = static_cast<std::int16_t>(min_votes);
+  for (std::size_t k = 0; k < rows; ++k) {
+    const std::int16_t* sr = sums + k * row;
+    const std::int16_t* up = sr - row;
+    const std::int16_t* down = sr + row;
+    mask[0] = static_cast<std::uint8_t>(sr[0] >= threshold && sr[0] >= sr[1] && sr[0] >= up[0] &&
+                                        sr[0] >= down[0]);
+    for (std::size_t j = 1; j < bins; ++j) {
+      const std::int16_t v = sr[j];
+      mask[j] = static_cast<std::uint8_t>((v >= threshold) & (v >= sr[j - 1]) & (v >= sr[j + 1]) &
+                                          (v >= up[j]) & (v >= down[j]));
+    }
+    for (std::size_t j = 0; j < bins; j += 8) {
+      std::uint64_t word = 0;
+      std::memcpy(&word, mask + j, sizeof word);  // the mask has 8 spare bytes
+      if (word == 0) continue;
+      for (std::size_t b = j; b < std::min(bins, j + 8); ++b) {
+        if (mask[b] != 0U) {
+          candidates_.push_back({sr[b], static_cast<std::uint32_t>(k * row + b)});
+        }
       }
     }
-    const int score = sums[i];
-    if (score < min_votes) continue;
-    const std::size_t j = i % row;
-    if (j > 0 && pair(i - 1) > score) continue;
-    if (j + 1 < row && pair(i + 1) > score) continue;
-    if (i >= row && pair(i - row) > score) continue;
-    if (i + row < cells && pair(i + row) > score) continue;
-    candidates_.push_back({static_cast<std::int16_t>(score), static_cast<std::uint32_t>(i)});
   }
-  const auto less = [](const Candidate& x, const Candidate& y) { return x.score < y.score; };
-  std::make_heap(candidates_.begin(), candidates_.end(), less);
   auto suppress = [&](std::size_t peak) {
-    const int k0 = static_cast<int>(peak / static_cast<std::size_t>(n_rho_));
-    const int j0 = static_cast<int>(peak % static_cast<std::size_t>(n_rho_));
+    const int k0 = static_cast<int>(peak / row);
+    const int j0 = static_cast<int>(peak % row);
     for (int k = std::max(0, k0 - 1); k <= std::min(n_theta_ - 1, k0 + 1); ++k) {
       for (int j = std::max(0, j0 - 1); j <= std::min(n_rho_ - 1, j0 + 2); ++j) {
-        a[static_cast<std::size_t>(k) * static_cast<std::size_t>(n_rho_) + static_cast<std::size_t>(j)] = 0;
+        a[static_cast<std::size_t>(k) * row + static_cast<std::size_t>(j)] = 0;
       }
     }
   };
 
   const int attempts = 3 * search_.max_lines + 2;
   int attempt = 0;
-  while (!candidates_.empty() && attempt < attempts && out.count < search_.max_lines) {
-    std::pop_heap(candidates_.begin(), candidates_.end(), less);
-    const Candidate top = candidates_.back();
-    candidates_.pop_back();
-    const std::size_t peak = top.index;
-    const int current = a[peak] + a[peak + 1];
-    if (current < min_votes) continue;
-    if (current < top.score) {
-      candidates_.push_back({static_cast<std::int16_t>(current), top.index});
-      std::push_heap(candidates_.begin(), candidates_.end(), less);
-      continue;
+  while (attempt < attempts && out.count < search_.max_lines) {
+    // The strongest candidate now; the ones whose score fell below the threshold go.
+    std::size_t best = candidates_.size();
+    int current = min_votes - 1;
+    for (std::size_t c = 0; c < candidates_.size();) {
+      const int score = pair(candidates_[c].index);
+      if (score < min_votes) {
+        candidates_[c] = candidates_.back();
+        candidates_.pop_back();
+        continue;
+      }
+      if (score > current || (score == current && candidates_[c].index < candidates_[best].index)) {
+        current = score;
+        best = c;
+      }
+      ++c;
     }
+    if (best >= candidates_.size()) break;
+    const std::size_t peak = candidates_[best].index;
+    candidates_[best] = candidates_.back();
+    candidates_.pop_back();
     ++attempt;
-    const int k = static_cast<int>(peak / static_cast<std::size_t>(n_rho_));
-    const int j = static_cast<int>(peak % static_cast<std::size_t>(n_rho_));
+    const int k = static_cast<int>(peak / row);
+    const int j = static_cast<int>(peak % row);
     const double theta = theta_lo_ + k * search_.theta_step_rad;
     geometry::Line2 line{(j + 1.0) * search_.rho_step_m, theta};
 
-    bool ok = collect(points, line, search_.coarse_band_m + 0.5 * search_.rho_step_m) >=
-              search_.min_support;
+    // Refits on the returns within a band of the previous line: the grid only seeds it.
+    bool ok = true;
+    double band = search_.coarse_band_m + 0.5 * search_.rho_step_m;
     for (int r = 0; ok && r < std::max(search_.refinements, 1); ++r) {
-      const auto fit = fitLineTls(points.plane.data(), inliers_.data(),
-                                  static_cast<int>(inliers_.size()), line.theta);
-      if (!fit) {
-        ok = false;
-        break;
-      }
-      line = fit->line;
-      const double band = r == 0 ? search_.coarse_band_m : search_.inlier_band_m;
-      ok = collect(points, line, std::max(band, search_.inlier_band_m)) >= search_.min_support;
+      const LineMoments m = moments(points, line, band);
+      const auto fit = m.count >= search_.min_support ? fitLineTls(m, line.theta) : std::nullopt;
+      ok = fit.has_value();
+      if (ok) line = fit->line;
+      band = std::max(r == 0 ? search_.coarse_band_m : search_.inlier_band_m, search_.inlier_band_m);
     }
     if (ok) ok = collect(points, line, search_.inlier_band_m) >= search_.min_support;
     const int before = out.count;
@@ -541,7 +629,8 @@ void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
       used_[static_cast<std::size_t>(member)] = 1;
       if (member % stride == 0) vote(points.plane[static_cast<std::size_t>(member)], -1);
     }
-    if (a[peak] + a[peak + 1] >= current) suppress(peak);  // progress whatever the band
+    for (std::size_t kk = 0; kk < static_cast<std::size_t>(n_theta_); ++kk) a[kk * row + bins] = 0;
+    if (pair(peak) >= current) suppress(peak);  // progress whatever the band
   }
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "perception/config.hpp"
+#include "perception/line_fit.hpp"
 #include "perception/scan_points.hpp"
 #include "perception/types.hpp"
 
@@ -27,6 +28,15 @@ class LineExtractor {
 
  private:
   void vote(const geometry::Vec2& p, int delta);
+  void voteAll(int voters);
+  // The accumulator cell of a ρ within a row: the row's dump cell (n_rho_) when out of range.
+  std::uint16_t rhoBin(float rho) const {
+    const float bin = rho * inv_rho_step_;
+    return bin >= 0.0F && bin < static_cast<float>(n_rho_) ? static_cast<std::uint16_t>(bin)
+                                                            : static_cast<std::uint16_t>(n_rho_);
+  }
+  // Sums of the unexplained returns within `band` of the line.
+  LineMoments moments(const ScanPoints& points, const geometry::Line2& line, double band) const;
   int collect(const ScanPoints& points, const geometry::Line2& line, double band);
   void addSegments(const ScanPoints& points, const geometry::Line2& line, LineSet& out);
   void finishSegment(const ScanPoints& points, const int* members, int count,
@@ -35,11 +45,15 @@ class LineExtractor {
   LineSearch search_;
   int n_theta_ = 0;
   int n_rho_ = 0;
+  int row_ = 1;  // accumulator row length: n_rho_ bins and a dump cell
   double theta_lo_ = 0.0;
   float inv_rho_step_ = 1.0F;
   std::vector<float> cos_;
   std::vector<float> sin_;
   std::vector<std::int16_t> acc_;
+  std::vector<float> voter_x_;  // the returns that vote (a subsample of dense scans)
+  std::vector<float> voter_y_;
+  std::vector<std::uint16_t> voter_bin_;
   std::vector<std::uint8_t> used_;   // per return: already explained by a line
   std::vector<int> inliers_;         // return indices
   struct Ordered {
@@ -53,7 +67,8 @@ class LineExtractor {
     std::uint32_t index;
   };
   std::vector<Candidate> candidates_;
-  std::vector<std::int16_t> pair_sums_;
+  std::vector<std::int16_t> pair_sums_;  // framed by a zero row above and below
+  std::vector<std::uint8_t> peak_mask_;  // one row's local maxima
 };
 
 // Fills a segment's extents and edges from its inliers (exposed for the benchmark peers, which
