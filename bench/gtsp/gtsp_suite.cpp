@@ -2,7 +2,8 @@
 // for several seeds and prints the table recorded in docs/benchmarks.md (GTSP section).
 //
 //   gtsp_suite [--data DIR] [--seeds N] [--first-seed S] [--solver auto|exact|lns]
-//              [--time-limit S] [--only SUBSTRING] [--max-clusters M]
+//              [--time-limit S] [--only SUBSTR[,SUBSTR...]] [--max-clusters M]
+//              [--memetic 0|1] [--population N] [--stall-generations N]
 
 #include <algorithm>
 #include <chrono>
@@ -52,6 +53,15 @@ std::vector<Row> readOptima(const std::string& path) {
   return rows;
 }
 
+// `filter` is a comma-separated list of name substrings.
+bool matchesAny(const std::string& name, const std::string& filter) {
+  std::istringstream parts(filter);
+  std::string part;
+  while (std::getline(parts, part, ','))
+    if (!part.empty() && name.find(part) != std::string::npos) return true;
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -68,6 +78,16 @@ int main(int argc, char** argv) {
     else if (arg == "--seeds" && has_value) seeds = std::atoi(argv[++i]);
     else if (arg == "--first-seed" && has_value) first_seed = std::atoi(argv[++i]);
     else if (arg == "--only" && has_value) only = argv[++i];
+    else if (arg == "--memetic" && has_value) options.lns.memetic = std::atoi(argv[++i]) != 0;
+    else if (arg == "--min-restarts" && has_value) options.lns.min_restarts = std::atoi(argv[++i]);
+    else if (arg == "--stall-restarts" && has_value) options.lns.stall_restarts = std::atoi(argv[++i]);
+    else if (arg == "--stall-populations" && has_value) options.lns.stall_populations = std::atoi(argv[++i]);
+    else if (arg == "--warm" && has_value) options.lns.warm_restarts = std::atoi(argv[++i]) != 0;
+    else if (arg == "--neighbours" && has_value) options.lns.neighbours = std::atoi(argv[++i]);
+    else if (arg == "--intensify" && has_value) options.lns.intensify_steps = std::atoi(argv[++i]);
+    else if (arg == "--anneal-after" && has_value) options.lns.anneal_trials_after = std::atoi(argv[++i]);
+    else if (arg == "--population" && has_value) options.lns.population = std::atoi(argv[++i]);
+    else if (arg == "--stall-generations" && has_value) options.lns.stall_generations = std::atoi(argv[++i]);
     else if (arg == "--max-clusters" && has_value) max_clusters = std::atoi(argv[++i]);
     else if (arg == "--time-limit" && has_value) options.time_limit_s = std::atof(argv[++i]);
     else if (arg == "--solver" && has_value) {
@@ -79,8 +99,9 @@ int main(int argc, char** argv) {
       options.solver = *solver;
     } else {
       std::fprintf(stderr, "usage: gtsp_suite [--data DIR] [--seeds N] [--first-seed S] "
-                           "[--solver auto|exact|lns] [--time-limit S] [--only SUBSTR] "
-                           "[--max-clusters M]\n");
+                           "[--solver auto|exact|lns] [--time-limit S] [--only SUBSTR[,SUBSTR...]] "
+                           "[--max-clusters M] [--memetic 0|1] [--population N] "
+                           "[--stall-generations N]\n");
       return 2;
     }
   }
@@ -101,7 +122,7 @@ int main(int argc, char** argv) {
   std::map<int, Bucket> scaling;  // by cluster-count bucket
   std::vector<double> per_seed_time(static_cast<std::size_t>(seeds), 0.0);
   for (const Row& row : rows) {
-    if (!only.empty() && row.name.find(only) == std::string::npos) continue;
+    if (!only.empty() && !matchesAny(row.name, only)) continue;
     if (row.clusters > max_clusters) continue;
     const auto instance = bi::gtsp::readGtsplib(data + "/" + row.name + ".gtsp");
     double cost_sum = 0.0, best = 1e300, time_sum = 0.0, max_time = 0.0, ttb_sum = 0.0, gsum = 0.0,

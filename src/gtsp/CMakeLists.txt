@@ -6,6 +6,7 @@ bi_add_module(gtsp
     gtsplib.cpp
     instance.cpp
     lns.cpp
+    lns_memetic.cpp
     lns_search.cpp
     lns_work.cpp
     noon_bean.cpp

@@ -4,7 +4,11 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
 
+#include "gtsp/lns_memetic.hpp"
 #include "gtsp/lns_search.hpp"
 #include "gtsp/lns_work.hpp"
 #include "gtsp/shape_setup.hpp"
@@ -58,80 +62,101 @@ class Roulette {
   std::array<int, N> uses_;
 };
 
-}  // namespace
+// The best tour over every phase and why the search stopped.
+struct Progress {
+  std::vector<int> best;
+  double best_cost = 1e300;
+  std::string reason;
+  bool stopped = false;  // by a cap (time or iterations): no later phase runs
 
-double defaultLnsTimeCap(int clusters) {
-  const double m = static_cast<double>(std::max(1, clusters));
-  return std::clamp(2.3e-6 * m * m * m, 0.1, 120.0);
+  void consider(const std::vector<int>& tour, double cost, SolveResult& result, double now) {
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = tour;
+      result.time_to_best_s = now;
+    }
+  }
+};
+
+// Whether `after` improves on `before` beyond rounding.
+bool improves(double after, double before, int m) {
+  return after < before - 1e-9 * std::max(1.0, std::fabs(before) / m);
 }
 
-SolveResult solveLns(const Instance& instance, const SolveOptions& options) {
-  const auto t0 = Clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
-  SolveResult result;
-  result.solver = Solver::kLns;
-  result.cost = kForbidden;
-  auto finish = [&](SolveStatus status, std::string reason) {
-    result.status = status;
-    result.stop_reason = std::move(reason);
-    result.time_s = elapsed();
-    return result;
-  };
-  if (std::string problem = instance.validate(); !problem.empty())
-    return finish(SolveStatus::kInvalidInput, "invalid instance: " + problem);
-  if (std::string problem = detail::checkShapeOptions(instance, options); !problem.empty())
-    return finish(SolveStatus::kInvalidInput, "invalid options: " + problem);
-  if (instance.clusterCount() == 1) {
-    result.tour = {instance.cluster(0).front()};
-    result.cost = 0.0;
-    return finish(SolveStatus::kFeasible, "single cluster");
+// Memetic populations until `stall_populations` in a row bring no new best (after
+// min_restarts), or a cap.
+void runPopulations(detail::LnsSearch& search, const detail::LnsProblem& problem, const LnsOptions& tuning,
+                    double cap, const std::function<double()>& elapsed, Progress& progress,
+                    SolveResult& result) {
+  detail::Memetic memetic(search, problem);
+  detail::MemeticSettings settings;
+  settings.population = tuning.population > 0 ? tuning.population : std::clamp(problem.m, 40, 200);
+  settings.stall_generations = tuning.stall_generations;
+  settings.intensify_steps = tuning.intensify_steps;
+  settings.polish_width = tuning.polish_width;
+  settings.max_children = tuning.max_iterations;
+  settings.time_cap_s = cap;
+  const std::vector<int> no_seed;
+  int stale = 0;
+  while (true) {
+    if (result.restarts >= tuning.max_restarts) {
+      progress.reason = "restart cap (" + std::to_string(tuning.max_restarts) + ")";
+      return;
+    }
+    if (result.restarts >= tuning.min_restarts && stale >= tuning.stall_populations) {
+      progress.reason = std::to_string(stale) + " populations without improvement";
+      return;
+    }
+    ++result.restarts;
+    const detail::MemeticOutcome out =
+        memetic.run(settings, result.iterations, tuning.warm_restarts ? progress.best : no_seed, elapsed);
+    result.iterations += out.children;
+    stale = improves(out.best_cost, progress.best_cost, problem.m) ? 0 : stale + 1;
+    if (out.best_cost < progress.best_cost) {
+      progress.best_cost = out.best_cost;
+      progress.best = out.best;
+      result.time_to_best_s = out.time_to_best_s;
+    }
+    if (out.stopped_by_clock || out.stopped_by_cap) {
+      progress.stopped = true;
+      progress.reason = out.stopped_by_clock ? "time limit (" + std::to_string(cap) + " s)"
+                                             : "iteration cap (" + std::to_string(tuning.max_iterations) + ")";
+      return;
+    }
   }
+}
 
-  const LnsOptions& tuning = options.lns;
-  const detail::LnsProblem problem = detail::makeLnsProblem(instance, options, tuning.neighbours);
-  detail::LnsSearch search(problem, options.seed);
-  const double cap = options.time_limit_s > 0.0 ? options.time_limit_s
-                                                : defaultLnsTimeCap(instance.clusterCount());
+// Annealed destroy/repair trials (GLNS-style): cold from a fresh tour each, or warm from the
+// best so far; they end after `stall_trials` trials in a row without a new best (once
+// `min_trials` ran), or a cap.
+void runTrials(detail::LnsSearch& search, const detail::LnsProblem& problem, const LnsOptions& tuning,
+               double cap, int min_trials, int stall_trials, bool warm,
+               const std::function<double()>& elapsed, Progress& progress, SolveResult& result) {
   const int m = problem.m;
   // Small instances get a floor on both: their neighbourhoods are tiny, iterations cheap.
   const int stale_limit = std::max(300, static_cast<int>(tuning.iterations_per_cluster * m));
   const int max_removal = std::max(std::min(m - 1, 6), static_cast<int>(tuning.max_removal_fraction * m));
-
   const int polish_width = tuning.polish_width;
   const int polish_after = std::max(10, stale_limit / 20);
-  std::vector<int> best;
-  double best_cost = 1e300;
   std::vector<int> tour, candidate;
   tour.reserve(static_cast<std::size_t>(m));
   candidate.reserve(static_cast<std::size_t>(m));
+  auto consider = [&](const std::vector<int>& t, double c) { progress.consider(t, c, result, elapsed()); };
   int stale_trials = 0;
-  std::string reason;
-  bool out_of_time = false;
-  while (!out_of_time) {
+  for (int trial = 0;; ++trial) {
     if (result.restarts >= tuning.max_restarts) {
-      reason = "restart cap (" + std::to_string(tuning.max_restarts) + ")";
-      break;
+      progress.reason = "restart cap (" + std::to_string(tuning.max_restarts) + ")";
+      return;
     }
-    if (result.restarts >= tuning.min_restarts && stale_trials >= tuning.stall_restarts) {
-      reason = std::to_string(stale_trials) + " restarts without improvement";
-      break;
+    if (trial >= min_trials && stale_trials >= stall_trials) {
+      progress.reason = std::to_string(stale_trials) + " restarts without improvement";
+      return;
     }
     ++result.restarts;
-    const double before = best_cost;
-    if (tuning.warm_restarts && !best.empty()) {
-      tour = best;
-    } else {
-      tour = search.initialTour();
-    }
+    const double before = progress.best_cost;
+    tour = warm && !progress.best.empty() ? progress.best : search.initialTour();
     double current = search.cost(tour);
     double trial_best = current;
-    auto consider = [&](const std::vector<int>& t, double c) {
-      if (c < best_cost) {
-        best_cost = c;
-        best = t;
-        result.time_to_best_s = elapsed();
-      }
-    };
     consider(tour, current);
     const double eps = 1e-9 * std::max(1.0, std::fabs(current) / m);
     const double t_start = tuning.start_temperature * std::max(current, 1e-12) / m;  // a fraction of an average edge
@@ -147,14 +172,14 @@ SolveResult solveLns(const Instance& instance, const SolveOptions& options) {
     const double planned = static_cast<double>(stale_limit);
     for (std::int64_t it = 0; static_cast<double>(it) < planned || stale < stale_limit / 4; ++it) {
       if (tuning.max_iterations > 0 && result.iterations >= tuning.max_iterations) {
-        out_of_time = true;
-        reason = "iteration cap (" + std::to_string(tuning.max_iterations) + ")";
-        break;
+        progress.stopped = true;
+        progress.reason = "iteration cap (" + std::to_string(tuning.max_iterations) + ")";
+        return;
       }
       if (elapsed() > cap) {
-        out_of_time = true;
-        reason = "time limit (" + std::to_string(cap) + " s)";
-        break;
+        progress.stopped = true;
+        progress.reason = "time limit (" + std::to_string(cap) + " s)";
+        return;
       }
       const int r = removals.pick(search);
       const int ins = insertions.pick(search);
@@ -170,7 +195,7 @@ SolveResult solveLns(const Instance& instance, const SolveOptions& options) {
       double score = 0.0;
       const bool accept = c < current - eps ||
                           search.uniform() < std::exp(-(c - current) / std::max(temperature, 1e-300));
-      if (c < best_cost - eps) score = 3.0;
+      if (c < progress.best_cost - eps) score = 3.0;
       else if (c < current - eps) score = 1.0;
       else if (accept && c > current + eps) score = 0.3;  // a real move, not the same tour back
       if (c < trial_best - eps) {
@@ -197,29 +222,101 @@ SolveResult solveLns(const Instance& instance, const SolveOptions& options) {
         insertions.update();
       }
     }
-    if (!out_of_time && polish_width > 0) {  // the trial's end point gets a last exact polish
+    if (polish_width > 0) {  // the trial's end point gets a last exact polish
       candidate = tour;
       if (search.windowPolish(candidate, polish_width)) {
         search.localSearch(candidate);
         consider(candidate, search.cost(candidate));
       }
     }
-    stale_trials = best_cost < before - eps ? 0 : stale_trials + 1;
+    stale_trials = progress.best_cost < before - eps ? 0 : stale_trials + 1;
+  }
+}
+
+}  // namespace
+
+double defaultLnsTimeCap(int clusters) {
+  // 90 % of glns-cpp's default-mode times on GTSPLIB (issue 3, 2 cores), interpolated log-log
+  // between them; cubic below and above, floor 0.1 s, ceiling 120 s.
+  constexpr std::array<std::array<double, 2>, 6> kAnchors{{{40.0, 0.16},
+                                                           {89.0, 1.66},
+                                                           {107.0, 2.93},
+                                                           {157.0, 12.5},
+                                                           {201.0, 20.5},
+                                                           {217.0, 33.9}}};
+  const double m = static_cast<double>(std::max(1, clusters));
+  double t = 0.0;
+  if (m <= kAnchors.front()[0]) {
+    t = kAnchors.front()[1] * std::pow(m / kAnchors.front()[0], 3.0);
+  } else if (m >= kAnchors.back()[0]) {
+    t = kAnchors.back()[1] * std::pow(m / kAnchors.back()[0], 3.0);
+  } else {
+    for (std::size_t i = 0; i + 1 < kAnchors.size(); ++i) {
+      const auto& lo = kAnchors[i];
+      const auto& hi = kAnchors[i + 1];
+      if (m > hi[0]) continue;
+      const double f = std::log(m / lo[0]) / std::log(hi[0] / lo[0]);
+      t = std::exp(std::log(lo[1]) + f * (std::log(hi[1]) - std::log(lo[1])));
+      break;
+    }
+  }
+  return std::clamp(0.9 * t, 0.1, 120.0);
+}
+
+SolveResult solveLns(const Instance& instance, const SolveOptions& options) {
+  const auto t0 = Clock::now();
+  const std::function<double()> elapsed = [&] {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  SolveResult result;
+  result.solver = Solver::kLns;
+  result.cost = kForbidden;
+  auto finish = [&](SolveStatus status, std::string reason) {
+    result.status = status;
+    result.stop_reason = std::move(reason);
+    result.time_s = elapsed();
+    return result;
+  };
+  if (std::string problem = instance.validate(); !problem.empty())
+    return finish(SolveStatus::kInvalidInput, "invalid instance: " + problem);
+  if (std::string problem = detail::checkShapeOptions(instance, options); !problem.empty())
+    return finish(SolveStatus::kInvalidInput, "invalid options: " + problem);
+  if (instance.clusterCount() == 1) {
+    result.tour = {instance.cluster(0).front()};
+    result.cost = 0.0;
+    return finish(SolveStatus::kFeasible, "single cluster");
+  }
+
+  const LnsOptions& tuning = options.lns;
+  const detail::LnsProblem problem = detail::makeLnsProblem(
+      instance, options, tuning.neighbours > 0 ? tuning.neighbours : (instance.symmetric() ? 6 : 10));
+  detail::LnsSearch search(problem, options.seed);
+  const double cap = options.time_limit_s > 0.0 ? options.time_limit_s
+                                                : defaultLnsTimeCap(instance.clusterCount());
+  Progress progress;
+  if (tuning.memetic) {
+    runPopulations(search, problem, tuning, cap, elapsed, progress, result);
+    if (!progress.stopped && tuning.anneal_trials_after > 0)
+      runTrials(search, problem, tuning, cap, 1, tuning.anneal_trials_after, true, elapsed, progress, result);
+  } else {
+    runTrials(search, problem, tuning, cap, tuning.min_restarts, tuning.stall_restarts, tuning.warm_restarts,
+              elapsed, progress, result);
   }
 
   // Back to the caller's nodes: drop the depot of a path, starting right after it.
+  std::vector<int>& best = progress.best;
   if (problem.depot >= 0 && !best.empty()) {
     const auto it = std::find(best.begin(), best.end(), problem.depot);
     std::rotate(best.begin(), it, best.end());
     best.erase(best.begin());
   }
   result.tour = best;
-  if (best.empty() || best_cost >= problem.penalty) {
+  if (best.empty() || progress.best_cost >= problem.penalty) {
     result.tour.clear();
-    return finish(SolveStatus::kTimeout, "no tour avoiding the forbidden edges found (" + reason + ")");
+    return finish(SolveStatus::kTimeout, "no tour avoiding the forbidden edges found (" + progress.reason + ")");
   }
   result.cost = tourCost(instance, result.tour, options.shape);
-  return finish(SolveStatus::kFeasible, reason);
+  return finish(SolveStatus::kFeasible, progress.reason);
 }
 
 }  // namespace bi::gtsp

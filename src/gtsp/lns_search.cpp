@@ -37,6 +37,7 @@ LnsSearch::LnsSearch(const LnsProblem& problem, std::uint64_t seed)
   active_.assign(m, 0);
   queue_.reserve(m);
   inserted_.reserve(m);
+  chosen_.assign(m, -1);
 }
 
 double LnsSearch::cost(const std::vector<int>& tour) const {
@@ -557,11 +558,26 @@ void LnsSearch::localSearch(std::vector<int>& tour) {
   settle(tour);
 }
 
+void LnsSearch::localSearchAround(std::vector<int>& tour, const std::vector<int>& clusters) {
+  for (int c : clusters) activate(c);
+  settle(tour);
+}
+
 void LnsSearch::settle(std::vector<int>& tour) {
   for (int round = 0; round < 100; ++round) {
     drainQueue(tour);
+    for (int v : tour) chosen_[static_cast<std::size_t>(p_.cluster_of[static_cast<std::size_t>(v)])] = v;
     if (!reselectNodes(tour)) break;
-    for (std::size_t i = 0; i < tour.size(); ++i) activateNode(tour[i]);
+    // Re-selection usually changes a few nodes: only their surroundings can offer new moves
+    // (re-examining every cluster made each iteration cost O(m) and dominated the run time).
+    const int len = static_cast<int>(tour.size());
+    for (int i = 0; i < len; ++i) {
+      const int v = tour[static_cast<std::size_t>(i)];
+      if (chosen_[static_cast<std::size_t>(p_.cluster_of[static_cast<std::size_t>(v)])] == v) continue;
+      activateNode(v);
+      activateNode(tour[static_cast<std::size_t>(wrap(i - 1, len))]);
+      activateNode(tour[static_cast<std::size_t>(wrap(i + 1, len))]);
+    }
   }
 }
 

@@ -26,6 +26,9 @@ class LnsSearch {
                      int k);
   // 2-opt (symmetric), or-opt, cluster re-insertion and node re-selection until none improves.
   void localSearch(std::vector<int>& tour);
+  // The same, starting with only `clusters` examined (the rest become active when a move
+  // touches them): for tours that are locally optimal except around a few places.
+  void localSearchAround(std::vector<int>& tour, const std::vector<int>& clusters);
   // Exact best nodes for the tour's cluster order (shortest path through the cluster sequence,
   // started from every node of the smallest cluster). Returns true if it improved.
   bool reselectNodes(std::vector<int>& tour);
@@ -74,6 +77,7 @@ class LnsSearch {
   std::vector<char> active_;
   std::vector<int> queue_;
   std::vector<int> inserted_;
+  std::vector<int> chosen_;       // per cluster: its node before a re-selection
 };
 
 }  // namespace bi::gtsp::detail

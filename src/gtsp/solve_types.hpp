@@ -47,7 +47,9 @@ struct LnsOptions {
   // A trial anneals over this many iterations per cluster, then ends once a quarter of that
   // passes without improving its best.
   double iterations_per_cluster = 20.0;
-  int neighbours = 6;            // neighbour-list length for local moves
+  // Neighbour-list length for local moves; 0 = adaptive: 6 on symmetric instances, 10 on
+  // asymmetric ones (their cheap edges are directed, so fewer of the near list are useful).
+  int neighbours = 0;
   double max_removal_fraction = 0.3;  // a destroy step removes 1 .. this share of the clusters
   // Simulated-annealing start temperature as a fraction of the tour's average edge; it cools
   // as a trial stalls.
@@ -60,6 +62,17 @@ struct LnsOptions {
   // Total destroy/repair iterations over all trials; 0 = no cap. With a cap (and no time limit
   // reached) a run is fully deterministic.
   std::int64_t max_iterations = 0;
+  // Memetic layer (Gutin & Karapetyan 2010) instead of annealed trials: a population of locally
+  // optimal tours bred by ordered crossover; max_iterations then counts crossover children.
+  bool memetic = true;
+  int population = 0;            // 0 = adaptive: one tour per cluster, within 40 .. 200
+  int stall_generations = 25;    // a population ends after this many generations without a new best
+  // Populations after min_restarts: stop after this many in a row without a new best.
+  int stall_populations = 3;
+  int intensify_steps = 50;      // destroy/repair descent steps on the best after each generation
+  // After the populations: annealed trials warm from the best, until this many in a row bring
+  // no new best; 0 = none.
+  int anneal_trials_after = 2;
 };
 
 struct SolveOptions {
