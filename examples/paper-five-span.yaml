@@ -52,7 +52,7 @@ inspect:
   # (55 deg vertically) spans 4.5 m of the face: 2.5 m below the top it leaves the web's top
   # 0.3 m out of frame, so this 4 m web is swept at its middle height, 2.0 m below the top.
   sweep_below_top_m: 2.0
-  column_foot_clearance_m: 3.5  # column foot nodes 3.5 m above the ground (clear of the 2.5 m minimum)
+  column_foot_clearance_m: 3.0  # column foot nodes 3 m above the ground (beyond the 2.5 m minimum)
 
 # Take-off point: on the ground at the foot of column K, at the standoff off its face, so the
 # planner needs no --start option.

@@ -32,4 +32,4 @@ inspect:
   faces: [right, bottom]
   standoff_m: 3.0
   sweep_below_top_m: 1.5
-  column_foot_clearance_m: 3.5
+  column_foot_clearance_m: 3.0

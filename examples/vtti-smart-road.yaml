@@ -68,7 +68,7 @@ inspect:
     bottom: 4.5
     top: 5.0      # a little higher over the deck, clear of traffic and lamp posts (assumed)
   sweep_below_top_m: 2.5        # as in the paper
-  column_foot_clearance_m: 3.5
+  column_foot_clearance_m: 3.0
 
 # Take-off beside the fourth pier's right face, on the ground (z = terrain at x = 509).
 launch: {x_m: 509, y_m: -8.5, z_m: 22.6}

@@ -16,7 +16,7 @@ ClearanceMonitor::ClearanceMonitor(const perception::PerceptionConfig& perceptio
 
 void ClearanceMonitor::accumulate(const perception::ScanPoints& points, bool vertical,
                                   double margin_m, const geometry::Vec3& level_z,
-                                  geometry::Vec3& sum) {
+                                  geometry::Vec3& sum, geometry::Vec3& soft_sum) {
   const bool ground_filter = level_z.allFinite();
   last_.returns += points.counts.returns;
   for (const geometry::Vec2& p : points.plane) {
@@ -27,6 +27,13 @@ void ClearanceMonitor::accumulate(const perception::ScanPoints& points, bool ver
     if (ground_filter && level_z.dot(body) < -config_.ground_band_m) continue;
     if (std::isnan(last_.min_range_m) || r < last_.min_range_m) last_.min_range_m = r;
     if (r < config_.min_clearance_m) ++last_.close_returns;
+    if (r < config_.soft_clearance_m) {
+      ++last_.soft_returns;
+      soft_sum += body / r;
+      if (std::isnan(last_.soft_min_range_m) || r < last_.soft_min_range_m) {
+        last_.soft_min_range_m = r;
+      }
+    }
     if (r < config_.min_clearance_m + margin_m) {
       // The direction comes from the whole hysteresis band, so backing away continues until
       // the drone is clear of it, not only of the minimum.
@@ -49,8 +56,10 @@ const Clearance& ClearanceMonitor::update(const msg::SensorFrame& frame, double 
       ground_below_ok ? geometry::Vec3(-std::sin(pitch), std::cos(pitch) * std::sin(roll),
                                        std::cos(pitch) * std::cos(roll))
                       : geometry::Vec3::Constant(perception::kNaN);
-  accumulate(horizontal_points_, false, margin_m, level_z, sum);
-  accumulate(vertical_points_, true, margin_m, level_z, sum);
+  geometry::Vec3 soft_sum = geometry::Vec3::Zero();
+  accumulate(horizontal_points_, false, margin_m, level_z, sum, soft_sum);
+  accumulate(vertical_points_, true, margin_m, level_z, sum, soft_sum);
+  if (soft_sum.norm() > 1e-9) last_.soft_away_body = -soft_sum.normalized();
   if (last_.near_returns > 0) {
     const geometry::Vec3 mean = sum / static_cast<double>(last_.near_returns);
     last_.coherence = std::min(1.0, mean.norm());

@@ -21,6 +21,9 @@ struct ClearanceConfig {
   // then not "too close". Just off the ground it is near at every downward angle, and a
   // horizontal scan tilted by the wind hits it too; structure beside the drone stays in view.
   double ground_band_m = 0.1;
+  // Flying without a surface fix (hops, descents, landing), returns nearer than this push the
+  // drone away gently, before the wind can carry it into the back-away band.
+  double soft_clearance_m = 3.5;
 };
 
 struct Clearance {
@@ -31,6 +34,9 @@ struct Clearance {
   geometry::Vec3 away_body = geometry::Vec3::Zero();
   double coherence = 0.0;
   int returns = 0;                        // measured returns of both scans (structure in view)
+  int soft_returns = 0;                   // nearer than soft_clearance_m
+  geometry::Vec3 soft_away_body = geometry::Vec3::Zero();  // unit, away from them
+  double soft_min_range_m = perception::kNaN;
 };
 
 class ClearanceMonitor {
@@ -49,7 +55,7 @@ class ClearanceMonitor {
  private:
   // `level_z`: the z row of the body → level rotation (NaN row: no ground filter).
   void accumulate(const perception::ScanPoints& points, bool vertical, double margin_m,
-                  const geometry::Vec3& level_z, geometry::Vec3& sum);
+                  const geometry::Vec3& level_z, geometry::Vec3& sum, geometry::Vec3& soft_sum);
 
   ClearanceConfig config_;
   perception::ScanConverter horizontal_;

@@ -23,6 +23,7 @@ std::optional<std::string> validate(const SupervisorConfig& c) {
       {"lost_timeout_s", c.lost_timeout_s, 600.0},
       {"acquire_timeout_s", c.acquire_timeout_s, 600.0},
       {"min_clearance_m", c.min_clearance_m, 20.0},
+      {"soft_clearance_m", c.soft_clearance_m, 30.0},
       {"back_away_speed_mps", c.back_away_speed_mps, 3.0},
       {"acquire_standoff_tolerance_m", c.acquire_standoff_tolerance_m, 5.0},
       {"acquire_edge_tolerance_m", c.acquire_edge_tolerance_m, 5.0},
@@ -46,7 +47,8 @@ std::optional<std::string> validate(const SupervisorConfig& c) {
   const Field fractions[] = {{"clearance_margin_m", c.clearance_margin_m, 10.0},
                              {"back_away_coherence", c.back_away_coherence, 1.0},
                              {"min_progress_fraction", c.min_progress_fraction, 1.0},
-                             {"column_pass_m", c.column_pass_m, 20.0}};
+                             {"column_pass_m", c.column_pass_m, 20.0},
+                             {"descend_past_m", c.descend_past_m, 20.0}};
   for (const Field& f : fractions) {
     if (!std::isfinite(f.value) || f.value < 0.0 || f.value > f.max) {
       return std::string(f.name) + " must be within [0, " + std::to_string(f.max) + "]";

@@ -22,6 +22,9 @@ struct SupervisorConfig {
   double acquire_timeout_s = 40.0;   // a leg's surface not acquired within this → abort
   double min_clearance_m = 2.5;      // any return closer → back away first
   double clearance_margin_m = 0.5;   // back away until every return is beyond min + margin
+  // Without a surface fix (hops, descents, landing) returns nearer than this push the drone
+  // away at standoff.kp per metre inside (at most back_away_speed_mps): wind cannot carry it in.
+  double soft_clearance_m = 3.5;
   int min_close_returns = 3;         // returns needed under the minimum (one speck is noise)
   double back_away_speed_mps = 0.5;
   double back_away_coherence = 0.3;  // |mean direction| of the close returns below this → hold
@@ -40,6 +43,7 @@ struct SupervisorConfig {
   double column_foot_height_m = 3.0;  // CD ends with the ground below closer than this
   double descend_speed_mps = 0.5;     // girder → column: descend until the column is fixed
   double descend_timeout_s = 20.0;
+  double descend_past_m = 1.5;        // on down once the column is fixed, before acquiring it
   double obstacle_ahead_m = 4.0;      // B*/T*: structure this close along the motion axis
 
   // Hops.

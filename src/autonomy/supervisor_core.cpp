@@ -42,6 +42,7 @@ bool isGirder(RoutineId id) { return id == RoutineId::kGR || id == RoutineId::kG
 ClearanceConfig clearanceConfig(const SupervisorConfig& c) {
   ClearanceConfig out;
   out.min_clearance_m = c.min_clearance_m;
+  out.soft_clearance_m = c.soft_clearance_m;
   out.min_close_returns = c.min_close_returns;
   return out;
 }
@@ -457,12 +458,36 @@ msg::VelocityCommand SupervisorCore::decide(const msg::SensorFrame& frame,
     return hold;
   }
 
+  if (state_ == State::kHop || state_ == State::kDescend || state_ == State::kLand) {
+    return withRepulsion(decideState(perceived, dt), on_ground);
+  }
+  return decideState(perceived, dt);
+}
+
+msg::VelocityCommand SupervisorCore::withRepulsion(msg::VelocityCommand command,
+                                                   bool on_ground) const {
+  const Clearance& clear = clearance_.last();
+  if (on_ground || clear.soft_returns < config_.min_close_returns ||
+      !std::isfinite(clear.soft_min_range_m)) {
+    return command;
+  }
+  const double push = std::min(config_.back_away_speed_mps,
+                               config_.control.standoff.kp *
+                                   (config_.soft_clearance_m - clear.soft_min_range_m));
+  command.linear_body += clear.soft_away_body * push;
+  return command;
+}
+
+msg::VelocityCommand SupervisorCore::decideState(const perception::PerceptionResult& perceived,
+                                                 double dt) {
+  msg::VelocityCommand hold;
+  hold.stamp_s = t_;
   switch (state_) {
     case State::kAcquire: return acquire(perceived, dt);
     case State::kFollow: return follow(perceived, dt);
     case State::kLost: return lost(perceived, dt);
     case State::kPassColumn: return passColumn(perceived, dt);
-    case State::kDescend: return descend(perceived);
+    case State::kDescend: return descend(perceived, dt);
     case State::kHop: return hop(dt);
     case State::kLand: return land();
     default: return hold;
@@ -597,6 +622,7 @@ msg::VelocityCommand SupervisorCore::passColumn(const perception::PerceptionResu
   const RoutineSpec& spec = control::routineSpec(*transition_routine_);
   pass_m_ += std::max(0.0, deadReckonedVelocity().dot(nominalDirection(spec))) * dt;
   if (pass_m_ >= config_.column_pass_m) {
+    column_fixed_ = false;
     enter(State::kDescend, "descend",
           "at the column's centre line (" + num(pass_m_) + " m past the cue): descend at " +
               num(config_.descend_speed_mps) + " m/s until the column is fixed");
@@ -611,14 +637,25 @@ msg::VelocityCommand SupervisorCore::passColumn(const perception::PerceptionResu
   return command;
 }
 
-msg::VelocityCommand SupervisorCore::descend(const perception::PerceptionResult&) {
+msg::VelocityCommand SupervisorCore::descend(const perception::PerceptionResult&, double dt) {
   msg::VelocityCommand command{t_, Vec3::Zero(), 0.0};
   const bool column = fix_.valid && fix_.kind == perception::SurfaceKind::kColumn &&
                       std::isfinite(fix_.standoff_m);
   valid_count_ = column ? valid_count_ + 1 : 0;
-  if (valid_count_ >= config_.reacquire_steps) {
-    startCurrentLeg("column fixed in the horizontal scan at " + num(fix_.standoff_m) + " m", true);
-    return command;
+  if (!column_fixed_ && valid_count_ >= config_.reacquire_steps) {
+    column_fixed_ = true;
+    pass_m_ = 0.0;
+  }
+  if (column_fixed_) {
+    // Just under the web a wind-tilted horizontal scan still catches the girder: go on down
+    // before acquiring, so that drifting while settling cannot lose the column again.
+    pass_m_ += std::max(0.0, -deadReckonedVelocity().z()) * dt;
+    if (pass_m_ >= config_.descend_past_m) {
+      startCurrentLeg("column fixed in the horizontal scan (" + num(fix_.standoff_m) +
+                          " m), then " + num(pass_m_) + " m lower",
+                      true);
+      return command;
+    }
   }
   if (t_ - state_t_ > config_.descend_timeout_s) {
     abort("no column fix within " + num(config_.descend_timeout_s) + " s of descending");

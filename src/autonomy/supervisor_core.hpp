@@ -36,11 +36,14 @@ class SupervisorCore {
  private:
   msg::VelocityCommand decide(const msg::SensorFrame& frame,
                               const perception::PerceptionResult& perceived, double dt);
+  msg::VelocityCommand decideState(const perception::PerceptionResult& perceived, double dt);
+  // Hops, descents and landing fly without a surface fix: near structure pushes them away.
+  msg::VelocityCommand withRepulsion(msg::VelocityCommand command, bool on_ground) const;
   msg::VelocityCommand acquire(const perception::PerceptionResult& perceived, double dt);
   msg::VelocityCommand follow(const perception::PerceptionResult& perceived, double dt);
   msg::VelocityCommand lost(const perception::PerceptionResult& perceived, double dt);
   msg::VelocityCommand passColumn(const perception::PerceptionResult& perceived, double dt);
-  msg::VelocityCommand descend(const perception::PerceptionResult& perceived);
+  msg::VelocityCommand descend(const perception::PerceptionResult& perceived, double dt);
   msg::VelocityCommand hop(double dt);
   msg::VelocityCommand land();
 
@@ -90,6 +93,7 @@ class SupervisorCore {
   int cue_count_ = 0;
   const char* pending_cue_ = nullptr;
   bool edge_waived_ = false;
+  bool column_fixed_ = false;  // descending: the column has been fixed
   std::optional<control::RoutineId> transition_routine_;
 
   std::vector<geometry::Vec3> hop_points_;

@@ -87,7 +87,7 @@ struct Inspection {
   // Side sweeps fly this far below the girder's top edge (the deck top), as in the paper.
   double sweep_below_top_m = 2.5;
   // Column foot nodes are this far above the ground at the column.
-  double column_foot_clearance_m = 3.5;
+  double column_foot_clearance_m = 3.0;
   bool inspects(Face face) const;
 };
 

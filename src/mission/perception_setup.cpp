@@ -77,6 +77,7 @@ perception::PerceptionConfig perceptionConfigFor(const bridge::Model& model,
   const Span web = webExtent(model);
   perception::SurfaceExpectation& girder = base.expectation(SurfaceKind::kGirder);
   setExtent(girder, web, tolerance);
+  girder.max_extent_m += tolerance.girder_below_m;
   // The horizontal scan confirms the web along the bridge: a couple of metres always show.
   girder.secondary_min_extent_m = std::min(girder.secondary_min_extent_m, web.lo);
 

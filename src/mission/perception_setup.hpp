@@ -14,6 +14,10 @@ namespace bi::mission {
 struct PerceptionTolerance {
   double fraction = 0.2;  // of the nominal extent, either way
   double min_m = 0.6;     // but at least this (two rays apart at 12 m, plus an edge bracket)
+  // A girder is also recognised from up to this far below its web (the web continued by a
+  // flush column, its top edge seen): the drone arrives there from a column top, early when
+  // the wind tilts its horizontal scan onto the web.
+  double girder_below_m = 1.5;
 };
 
 // `base` with the column, girder, soffit and deck expectations and the girder cue sized for

@@ -81,7 +81,7 @@ TEST(Photo, IdsFollowPositionNotListOrder) {
   EXPECT_EQ(s[2].id, "C");
   // Scale and origin: pixel (100, 400) is x = 0, z = 0; 10 px = 1 m.
   EXPECT_NEAR(s[0].nodes[0].position.x(), 0.0, 1e-12);
-  EXPECT_NEAR(s[0].nodes[0].position.z(), 3.5, 1e-12);  // default foot clearance
+  EXPECT_NEAR(s[0].nodes[0].position.z(), 3.0, 1e-12);  // default foot clearance
   EXPECT_NEAR(s[2].nodes[0].position.x(), 40.0, 1e-12);
   // The girder's top edge is v = 200 -> z = 20 m; the sweep flies 2.5 m below it.
   EXPECT_NEAR(s[1].nodes[0].position.z(), 17.5, 1e-12);

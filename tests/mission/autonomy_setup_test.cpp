@@ -57,7 +57,7 @@ TEST(PerceptionSetup, HaunchedInclinedGirderSpansItsShallowestToDeepestWeb) {
   const double slope = std::cos(model.girder.web_inclination_rad);
   EXPECT_LT(girder.min_extent_m, (3.5 - 0.3) / slope);
   EXPECT_GT(girder.max_extent_m, (7.5 - 0.3) / slope);
-  EXPECT_LT(girder.max_extent_m, 7.5 / slope + 2.0);
+  EXPECT_LT(girder.max_extent_m, 7.5 / slope + 2.0 + PerceptionTolerance{}.girder_below_m);
   const auto& column = config.expectation(SurfaceKind::kColumn);
   EXPECT_LT(column.min_extent_m, 4.0);
   EXPECT_GT(column.max_extent_m, 4.0);

@@ -22,5 +22,5 @@ inspect:
   faces: [right]
   standoff_m: 4.5
   sweep_below_top_m: 2.0
-  column_foot_clearance_m: 3.5
+  column_foot_clearance_m: 3.0
 launch: {x_m: 30, y_m: -7.5, z_m: 0}
