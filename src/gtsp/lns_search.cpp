@@ -349,6 +349,7 @@ bool LnsSearch::tryTwoOpt(std::vector<int>& tour, int i) {
       if (c != b && d != a) {
         const double gain = p_.c(a, b) + p_.c(c, d) - p_.c(a, c) - p_.c(b, d);
         if (gain > eps_) {
+          last_gain_ = gain;
           reverseSegment(tour, i + 1, j);
           activateNode(a), activateNode(b), activateNode(c), activateNode(d);
           return true;
@@ -360,6 +361,7 @@ bool LnsSearch::tryTwoOpt(std::vector<int>& tour, int i) {
       if (c != b && d != a) {
         const double gain = p_.c(b, a) + p_.c(d, c) - p_.c(a, c) - p_.c(b, d);
         if (gain > eps_) {
+          last_gain_ = gain;
           reverseSegment(tour, i, j - 1);
           activateNode(a), activateNode(b), activateNode(c), activateNode(d);
           return true;
@@ -440,6 +442,7 @@ bool LnsSearch::tryOrOpt(std::vector<int>& tour, int p, int s) {
     }
   }
   if (best_u < 0) return false;
+  last_gain_ = gain - best;
   activateNode(a), activateNode(b), activateNode(f), activateNode(l);
   if (s == 1 && best_u == a) {
     tour[static_cast<std::size_t>(wrap(p, len))] = best_node;
@@ -465,6 +468,26 @@ bool LnsSearch::tryOrOpt(std::vector<int>& tour, int p, int s) {
   tour.assign(scratch_.begin(), scratch_.end());
   indexPositions(tour);
   return true;
+}
+
+std::optional<double> LnsSearch::tryMove(std::vector<int>& tour, int cluster, Move move) {
+  const int len = static_cast<int>(tour.size());
+  if (len < 3) return std::nullopt;
+  indexPositions(tour);
+  const int i = pos_[static_cast<std::size_t>(cluster)];
+  if (i < 0) return std::nullopt;
+  bool applied = false;
+  switch (move) {
+    case Move::kTwoOpt: applied = p_.symmetric && len >= 5 && tryTwoOpt(tour, i); break;
+    case Move::kOrOpt1: applied = tryOrOpt(tour, i, 1); break;
+    case Move::kOrOpt2: applied = tryOrOpt(tour, i, 2); break;
+    case Move::kOrOpt3: applied = tryOrOpt(tour, i, 3); break;
+  }
+  // The moves leave cluster flags for the local search's queue: clear them.
+  for (int c : queue_) active_[static_cast<std::size_t>(c)] = 0;
+  queue_.clear();
+  if (!applied) return std::nullopt;
+  return last_gain_;
 }
 
 bool LnsSearch::improveFrom(std::vector<int>& tour, int cluster) {

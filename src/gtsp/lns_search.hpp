@@ -3,6 +3,7 @@
 // each). Buffers are allocated once per search, so an iteration does not allocate.
 
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -37,6 +38,13 @@ class LnsSearch {
   // its two fixed neighbours: order and nodes. Returns true if the tour improved.
   bool windowPolish(std::vector<int>& tour, int width);
 
+  // One local move from `cluster`'s position, applied if it improves: kTwoOpt (symmetric only),
+  // kOrOpt1..3 (move a segment of 1..3 clusters; one cluster also re-chooses its node). Returns
+  // the cost decrease the move predicted, or nullopt when none applied. For tests: each
+  // prediction must equal the recomputed cost difference.
+  enum class Move { kTwoOpt, kOrOpt1, kOrOpt2, kOrOpt3 };
+  std::optional<double> tryMove(std::vector<int>& tour, int cluster, Move move);
+
   std::mt19937_64& rng() { return rng_; }
   double uniform() { return std::uniform_real_distribution<double>(0.0, 1.0)(rng_); }
   int below(int bound) { return static_cast<int>(std::uniform_int_distribution<int>(0, bound - 1)(rng_)); }
@@ -63,6 +71,7 @@ class LnsSearch {
   mutable std::uint64_t noise_state_ = 0x9e3779b97f4a7c15ULL;
   double edge_scale_ = 1.0;
   double eps_ = 1e-9;
+  double last_gain_ = 0.0;        // predicted decrease of the last applied move
   std::vector<int> pos_;          // per cluster: position in the tour, -1 if removed
   std::vector<int> removed_;      // clusters awaiting insertion
   std::vector<double> key_;       // per cluster scratch (gains, distances)

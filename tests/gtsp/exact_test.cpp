@@ -8,60 +8,27 @@
 #include "brute_force.hpp"
 #include "gtsp/solve.hpp"
 #include "random_instances.hpp"
+#include "referee.hpp"
 
 namespace bi::gtsp {
 namespace {
 
-struct Shape {
-  TourShape shape;
-  bool fix_start;
-  bool fix_end;
-};
-
-constexpr Shape kShapes[] = {{TourShape::kCycle, false, false},
-                             {TourShape::kPath, false, false},
-                             {TourShape::kPath, true, false},
-                             {TourShape::kPath, false, true},
-                             {TourShape::kPath, true, true}};
-
-void expectMatchesBruteForce(const Instance& instance, const SolveOptions& options,
-                             const std::string& what) {
-  const double reference = test::bruteForce(instance, options);
-  const SolveResult result = solveExact(instance, options);
-  if (reference == kForbidden) {
-    EXPECT_EQ(result.status, SolveStatus::kInfeasible) << what;
-    EXPECT_TRUE(result.tour.empty()) << what;
-    return;
-  }
-  ASSERT_EQ(result.status, SolveStatus::kOptimal) << what << ": " << result.stop_reason;
-  EXPECT_NEAR(result.cost, reference, 1e-9 * (1.0 + std::fabs(reference))) << what;
-  EXPECT_EQ(checkTour(instance, result.tour, options), "") << what;
-  EXPECT_NEAR(tourCost(instance, result.tour, options.shape), result.cost, 1e-9 * (1.0 + std::fabs(reference)))
-      << what;
-}
-
 TEST(ExactSolver, AgreesWithBruteForceOnThousandsOfRandomInstances) {
   int checked = 0;
   for (std::uint64_t seed = 1; seed <= 800; ++seed) {
-    test::RandomSpec spec;
-    spec.clusters = 1 + static_cast<int>(seed % 6);
-    spec.max_cluster_size = spec.clusters >= 6 ? 2 : 3;
-    spec.symmetric = seed % 3 == 0;
-    spec.real_costs = seed % 4 == 1;
-    spec.forbidden_probability = seed % 5 == 2 ? 0.5 : (seed % 5 == 3 ? 0.15 : 0.0);
-    const Instance instance = test::randomInstance(spec, seed);
+    const int clusters = 1 + static_cast<int>(seed % 6);
+    const Instance instance = test::randomInstance(test::variedSpec(seed, clusters, clusters >= 6 ? 2 : 3), seed);
     ASSERT_EQ(instance.validate(), "");
-    for (const Shape& shape : kShapes) {
-      SolveOptions options;
-      options.shape = shape.shape;
-      const int m = instance.clusterCount();
-      if (shape.fix_start) options.start_cluster = static_cast<int>(seed % static_cast<std::uint64_t>(m));
-      if (shape.fix_end) {
-        if (m < 2) continue;
-        options.end_cluster = static_cast<int>((seed + 1) % static_cast<std::uint64_t>(m));
-      }
-      expectMatchesBruteForce(instance, options, "seed " + std::to_string(seed) + " shape " +
-                                                     std::string(toString(shape.shape)));
+    for (int variant = 0; variant < test::kShapeVariants; ++variant) {
+      const auto options = test::shapeVariant(seed, clusters, variant);
+      if (!options) continue;
+      // The exact solver rejects equal start and end clusters (m > 1) as invalid options.
+      if (options->start_cluster && options->end_cluster && clusters > 1 &&
+          *options->start_cluster == *options->end_cluster)
+        continue;
+      const std::string what = "seed " + std::to_string(seed) + " shape variant " + std::to_string(variant);
+      test::expectMatchesReference(instance, *options, solveExact(instance, *options),
+                                   test::bruteForce(instance, *options), SolveStatus::kOptimal, what);
       ++checked;
     }
   }

@@ -6,51 +6,36 @@
 
 #include "gtsp/solve.hpp"
 #include "random_instances.hpp"
+#include "referee.hpp"
 
 namespace bi::gtsp {
 namespace {
 
-TEST(LnsSolver, FindsTheExactOptimumOnRandomSmallInstances) {
+// Both search modes: the default memetic populations and the annealed trials alone.
+void expectLnsFindsTheOptimum(bool memetic) {
   int compared = 0;
   for (std::uint64_t seed = 1; seed <= 80; ++seed) {
-    test::RandomSpec spec;
-    spec.clusters = 2 + static_cast<int>(seed % 9);
-    spec.max_cluster_size = 4;
-    spec.symmetric = seed % 2 == 0;
-    spec.real_costs = seed % 3 == 0;
-    spec.forbidden_probability = seed % 5 == 0 ? 0.3 : 0.0;
-    const Instance instance = test::randomInstance(spec, seed);
-    SolveOptions options;
+    const Instance instance = test::randomInstance(test::variedSpec(seed, 2 + static_cast<int>(seed % 9), 4), seed);
+    SolveOptions options = test::variedShape(seed, instance.clusterCount());
     options.seed = seed;
-    // Far away: the search ends by its restart rule, so the result does not depend on the
+    options.lns.memetic = memetic;
+    // Far away: the search ends by its own rules, so the result does not depend on the
     // machine's speed (sanitizers, load).
     options.time_limit_s = 60.0;
-    if (seed % 4 == 1) {
-      options.shape = TourShape::kPath;
-      options.start_cluster = 0;
-    } else if (seed % 4 == 2) {
-      options.shape = TourShape::kPath;
-      options.end_cluster = spec.clusters - 1;
-    } else if (seed % 4 == 3) {
-      options.shape = TourShape::kPath;
-    }
     const SolveResult exact = solveExact(instance, options);
-    const SolveResult lns = solveLns(instance, options);
+    if (exact.status == SolveStatus::kInvalidInput) continue;  // start = end cluster
     const std::string what = "seed " + std::to_string(seed);
-    if (exact.status == SolveStatus::kInfeasible) {
-      EXPECT_NE(lns.status, SolveStatus::kFeasible) << what;
-      continue;
-    }
-    ASSERT_EQ(exact.status, SolveStatus::kOptimal) << what;
-    ASSERT_EQ(lns.status, SolveStatus::kFeasible) << what << ": " << lns.stop_reason;
-    EXPECT_NEAR(lns.cost, exact.cost, 1e-9 * (1.0 + std::fabs(exact.cost))) << what;
-    EXPECT_EQ(checkTour(instance, lns.tour, options), "") << what;
-    EXPECT_NEAR(tourCost(instance, lns.tour, options.shape), lns.cost, 1e-6) << what;
-    EXPECT_LE(lns.time_to_best_s, lns.time_s);
-    ++compared;
+    test::expectMatchesReference(instance, options, solveLns(instance, options),
+                                 exact.status == SolveStatus::kInfeasible ? kForbidden : exact.cost,
+                                 SolveStatus::kFeasible, what);
+    if (exact.status == SolveStatus::kOptimal) ++compared;
   }
-  EXPECT_GE(compared, 55);
+  EXPECT_GE(compared, 50);
 }
+
+TEST(LnsSolver, FindsTheExactOptimumOnRandomSmallInstances) { expectLnsFindsTheOptimum(true); }
+
+TEST(LnsSolver, AnnealedTrialsAloneFindTheExactOptimumToo) { expectLnsFindsTheOptimum(false); }
 
 TEST(LnsSolver, SameSeedSameTour) {
   test::RandomSpec spec;
