@@ -121,12 +121,8 @@ void BM_PaperFiveSpanOpenLoop(benchmark::State& state) {
 }
 BENCHMARK(BM_PaperFiveSpanOpenLoop)->Arg(0)->Arg(3)->Unit(benchmark::kSecond)->Iterations(1);
 
-// Args: seed, mean wind (m/s).
-void BM_PaperFiveSpanMission(benchmark::State& state) {
-  const std::string bridge = std::string(BI_SOURCE_DIR) + "/examples/paper-five-span.yaml";
-  bi::mission::FlyOptions options;
-  options.seed = static_cast<std::uint64_t>(state.range(0));
-  options.wind_mps = static_cast<double>(state.range(1));
+void flyAndCount(benchmark::State& state, const std::string& bridge,
+                 const bi::mission::FlyOptions& options) {
   double sim_time = 0.0, wall_time = 0.0;
   bi::mission::FlownBridge flown;
   for (auto _ : state) {
@@ -147,7 +143,28 @@ void BM_PaperFiveSpanMission(benchmark::State& state) {
   state.counters["standoff_rms_m"] = r.standoff_rms_m;
   state.counters["edge_rms_m"] = r.edge_rms_m;
   state.counters["legs"] = static_cast<double>(r.legs.size());
+  state.counters["coverage_mean_pct"] = r.coverage_mean_pct;
 }
+
+const std::string kPaper = std::string(BI_SOURCE_DIR) + "/examples/paper-five-span.yaml";
+
+// Args: seed, mean wind (m/s) along +x with the default turbulence.
+void BM_PaperFiveSpanMission(benchmark::State& state) {
+  bi::mission::FlyOptions options;
+  options.seed = static_cast<std::uint64_t>(state.range(0));
+  options.wind_mps = static_cast<double>(state.range(1));
+  flyAndCount(state, kPaper, options);
+}
+
+// Issue 7's acceptance wind (examples/missions/windy.yaml: 3 m/s onto the face, moderate
+// turbulence, an 8 m/s gust). Arg: seed.
+void BM_PaperFiveSpanWindy(benchmark::State& state) {
+  bi::mission::FlyOptions options;
+  options.mission_path = std::string(BI_SOURCE_DIR) + "/examples/missions/windy.yaml";
+  options.seed = static_cast<std::uint64_t>(state.range(0));
+  flyAndCount(state, kPaper, options);
+}
+BENCHMARK(BM_PaperFiveSpanWindy)->DenseRange(1, 5)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_PaperFiveSpanMission)
     ->Args({1, 0})
     ->Args({1, 3})
