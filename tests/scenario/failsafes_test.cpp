@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -40,10 +41,9 @@ struct FaultyFlight {
   FaultLog faults;
 };
 
-FaultyFlight flyWithFaults(const std::vector<Fault>& schedule, FlightSetup setup = {},
+FaultyFlight flyWithFaults(const Scene& s, const planning::Plan& plan,
+                           const std::vector<Fault>& schedule, const FlightSetup& setup = {},
                            std::uint64_t fault_seed = 99) {
-  const Scene& s = scene(kBridge);
-  const planning::Plan plan = midSpanGirderRight(s.bridge.surfaces);
   std::unique_ptr<FaultyAutopilot> faulty;
   FaultyFlight out;
   out.flight = fly(s, plan, setup, [&](mission::Autopilot& real) -> mission::Autopilot& {
@@ -52,6 +52,11 @@ FaultyFlight flyWithFaults(const std::vector<Fault>& schedule, FlightSetup setup
   });
   out.faults = faulty->log();
   return out;
+}
+
+FaultyFlight flyWithFaults(const std::vector<Fault>& schedule) {
+  const Scene& s = scene(kBridge);
+  return flyWithFaults(s, midSpanGirderRight(s.bridge.surfaces), schedule);
 }
 
 // The leg still ends on its cue over the far column (x = 24).
@@ -71,7 +76,7 @@ struct Window {
   double min_clearance_m = 1e9;
   double max_speed_mps = 0.0;
   double max_drift_m = 0.0;     // from where the vehicle was when the fault began
-  double max_approach_m = 0.0;  // of that, towards the girder (+y)
+  double max_approach_m = 0.0;  // of that, towards +y (the right girder face)
   int holding_samples = 0;      // PX4 in hold (no fresh setpoint)
 };
 
@@ -94,7 +99,7 @@ Window window(const Flight& f, double from_t, double to_t) {
 void print(const char* name, const FaultyFlight& ff, const Window& w) {
   const auto& r = ff.flight.run.result;
   std::printf("%s: fault %.1f–%.1f s (follow from %.1f s), %s at %.1f s, window: min clearance "
-              "%.2f m, max speed %.2f m/s, drift %.2f m (%.2f m towards the girder), %d hold "
+              "%.2f m, max speed %.2f m/s, drift %.2f m (%.2f m towards +y), %d hold "
               "samples; "
               "mission min clearance %.2f m, standoff RMS %.3f m\n",
               name, ff.faults.first_t_s, ff.faults.last_t_s, ff.faults.follow_t_s,
@@ -239,6 +244,71 @@ TEST(FailsafeScenario, StaleCommandStreamHoldsThenResumes) {
   EXPECT_GE(w.min_clearance_m, kMinClearanceM);
   EXPECT_GE(f.run.result.min_clearance_m, kMinClearanceM);
   expectLegCompleted(f);
+}
+
+// Under the soffit (BR on bridges/span-under-over.yaml, the soffit 4.5 m above): the vertical
+// scanner, which sees the soffit, lost for 2 s; then the command stream stale for 2 s. The
+// drone must hold below the slab, not climb into it, and finish the sweep.
+void expectSoffitSweepCompleted(const Flight& f) {
+  const auto& r = f.run.result;
+  ASSERT_EQ(r.outcome, mission::Outcome::Completed) << describe(f);
+  ASSERT_EQ(r.switches.size(), 1U);
+  EXPECT_TRUE(r.switches.back().cue == "obstacle_ahead" ||
+              r.switches.back().cue == "dead_reckoning")
+      << describe(f);
+  EXPECT_NEAR(lastSample(f).position.x(), 18.0, 3.0) << describe(f);
+}
+
+double maxClimb(const Flight& f, double from_t, double to_t) {
+  double z0 = std::numeric_limits<double>::quiet_NaN(), climb = 0.0;
+  for (const auto& s : f.run.log.trajectory) {
+    if (s.t_s < from_t || s.t_s > to_t) continue;
+    if (std::isnan(z0)) z0 = s.position.z();
+    climb = std::max(climb, s.position.z() - z0);
+  }
+  return climb;
+}
+
+TEST(FailsafeScenario, LostLidarUnderTheSoffitHoldsThenReacquires) {
+  const Scene& s = scene("span-under-over.yaml");
+  const auto ff = flyWithFaults(s, oneLegPlan(s.bridge.surfaces, "BOT-B", Routine::BR),
+                                {{FaultKind::kBlankLidar, 5.0, 2.0, Scanner::kVertical}});
+  const Flight& f = ff.flight;
+  const Window w = window(f, ff.faults.first_t_s, ff.faults.last_t_s);
+  const double climb = maxClimb(f, ff.faults.first_t_s, ff.faults.last_t_s + 10.0);
+  print("lost vertical LiDAR 2 s under the soffit", ff, w);
+  std::printf("  climbed %.2f m towards the soffit\n", climb);
+  EXPECT_GE(ff.faults.blanked_scans, 3);
+  const auto* hold = findEvent(f, "hold", ff.faults.first_t_s);
+  ASSERT_NE(hold, nullptr) << describe(f);
+  EXPECT_EQ(hold->state, "lost") << describe(f);
+  EXPECT_LE(hold->t_s, ff.faults.first_t_s + 1.0) << describe(f);
+  EXPECT_LT(w.max_drift_m, 0.6);
+  EXPECT_LT(climb, 0.5);
+  EXPECT_GE(w.min_clearance_m, kMinClearanceM);
+  EXPECT_GE(f.run.result.min_clearance_m, kMinClearanceM);
+  expectSoffitSweepCompleted(f);
+}
+
+TEST(FailsafeScenario, StaleCommandStreamUnderTheSoffitHoldsThenResumes) {
+  const Scene& s = scene("span-under-over.yaml");
+  const auto ff = flyWithFaults(s, oneLegPlan(s.bridge.surfaces, "BOT-B", Routine::BR),
+                                {{FaultKind::kStaleCommands, 5.0, 2.0, Scanner::kBoth}});
+  const Flight& f = ff.flight;
+  const Window w = window(f, ff.faults.first_t_s, ff.faults.last_t_s);
+  const double climb = maxClimb(f, ff.faults.first_t_s, ff.faults.last_t_s + 10.0);
+  print("stale command stream 2 s under the soffit", ff, w);
+  std::printf("  climbed %.2f m towards the soffit\n", climb);
+  EXPECT_GE(ff.faults.withheld_steps, 4);
+  EXPECT_GE(w.holding_samples, 3);
+  const auto* stale = findEvent(f, "hold", ff.faults.first_t_s);
+  ASSERT_NE(stale, nullptr) << describe(f);
+  EXPECT_EQ(stale->state, "stale") << describe(f);
+  EXPECT_LT(w.max_drift_m, 1.2);
+  EXPECT_LT(climb, 0.5);
+  EXPECT_GE(w.min_clearance_m, kMinClearanceM);
+  EXPECT_GE(f.run.result.min_clearance_m, kMinClearanceM);
+  expectSoffitSweepCompleted(f);
 }
 
 }  // namespace
