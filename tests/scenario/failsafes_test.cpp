@@ -185,23 +185,21 @@ void gustTowardsTheGirder(double mean_wind_mps) {
   expectLegCompleted(f);
 }
 
-// DISABLED (bug, autonomy + perception): the gust pushes the drone 1.9 m towards the web; as it
-// leans into the gust the fix is rejected ("t=22.00 hold: reference lost (no_surface)"), the
-// supervisor then commands zero velocity (SupervisorCore::follow() -> kLost) so the standoff
-// loop stops pushing back exactly while the gust blows, and back_away starts only once returns
-// are already inside 2.5 m ("t=23.00 back_away: 29 returns nearer than 2.50 m (nearest
-// 2.44 m)"): closest approach 2.499 m (truth), under the 2.5 m bound. Suspected: the girder
-// expectation's angle tolerance against the vehicle's roll (perception/classifier.cpp
-// choosePrimary), and the lost-reference hold not keeping the last valid standoff correction
-// nor backing away before the bound (autonomy/supervisor_core.cpp follow(), lost(); the
-// clearance check has no margin for the vehicle's momentum).
-TEST(FailsafeScenario, DISABLED_GustOfEightMetresPerSecondTowardsTheGirderStaysClear) {
+// Calm air plus the gust (measured: pushed 1.8 m towards the web, closest approach 2.70 m; it
+// was 2.499 m before ba02083's soft repulsion without a fix).
+TEST(FailsafeScenario, GustOfEightMetresPerSecondTowardsTheGirderStaysClear) {
   gustTowardsTheGirder(0.0);
 }
 
 // The same gust on the 3 m/s mean wind of the issue's missions, also towards the girder.
-// DISABLED (same bug): "t=21.50 hold: reference lost (no_surface)", "t=22.50 back_away: 65
-// returns nearer than 2.50 m (nearest 2.29 m)"; pushed 2.6 m in, closest approach 1.84 m.
+// DISABLED (bug, autonomy + perception): the gust (11.3 m/s at the vehicle) pushes the drone
+// 2.4 m towards the web; as it leans into it the fix is rejected ("t=21.50 hold: reference
+// lost (no_surface)"), and back_away starts only once returns are already inside 2.5 m
+// ("t=23.00 back_away: 149 returns nearer than 2.50 m (nearest 2.08 m)"): closest approach
+// 2.14 m (truth). Suspected: the girder expectation rejecting the web while the vehicle rolls
+// (perception/classifier.cpp choosePrimary), and the lost-reference hold neither keeping the
+// last standoff correction nor backing away before the bound (autonomy/supervisor_core.cpp
+// follow(), lost(); the clearance check has no margin for the vehicle's momentum).
 TEST(FailsafeScenario, DISABLED_GustOfEightMetresPerSecondOnAThreeMetreWindStaysClear) {
   gustTowardsTheGirder(3.0);
 }

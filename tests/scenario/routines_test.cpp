@@ -182,16 +182,17 @@ TEST(RoutineScenario, BottomLeftUnderTheSoffit) {
 // Over the deck nothing stands ahead: the dead-reckoned planned length ends it (the estimate's
 // bias, sigma 0.05 m/s, is worth a few metres over 48 s).
 //
-// DISABLED (bug, autonomy): when the velocity estimate under-reads, the drone reaches the
-// deck's end (x = -1.5 for TL, x = 25.5 for TR) before the dead-reckoned length, loses the deck
-// and aborts 10 s later. TR: "t=52.50 hold: reference lost (no_points)", "t=63.00 abort:
-// reference of TR TOP-B lost for 10.50 s", truth 3.6 m past the exit node. TL: "t=53.00 hold:
-// reference lost (no_points)" at x = -2.3 m, "t=63.50 abort: reference of TL TOP-B lost for
-// 10.50 s". No cue can end a T*/B* sweep but obstacle_ahead, which never fires over a deck.
-// autonomy/supervisor_core.cpp SupervisorCore::lost() / endCue(kObstacleAhead): past
-// min_progress_fraction of the leg, the slab ending under the drone should end the leg. Which
-// of TR/TL shows it depends on the seed's estimator bias (the sim's noise streams changed in
-// 61dd86f: before it, TR passed and only TL failed).
+// DISABLED (bug, autonomy): nothing but dead reckoning on the drifting velocity estimate ends
+// a T* sweep. When the estimate under-reads, the drone reaches the deck's end before the
+// reckoned length, loses the deck and aborts 10 s later. TR: "t=52.50 hold: reference lost
+// (no_points)", "t=63.00 abort: reference of TR TOP-B lost for 10.50 s", truth 3.6 m past the
+// exit node (1.5 m past the deck's end). When it over-reads the sweep ends short: TL "leg_done
+// ... on dead_reckoning: no end cue by 24.03 m of 24.00 m planned" 3.2 m short of its exit node
+// (the deck's last 3 m not flown). No cue can end a T*/B* sweep but obstacle_ahead, which
+// never fires over a deck. autonomy/supervisor_core.cpp SupervisorCore::follow()/lost(),
+// endCue(kObstacleAhead): the slab ending under the drone (the vertical scan's deck line ending
+// ahead) should end the leg, and dead reckoning only bound it. Which routine shows which
+// symptom depends on the seed's estimator bias.
 TEST(RoutineScenario, DISABLED_TopRightOverTheDeck) {
   flyRoutine({Routine::TR, "span-under-over.yaml", "TOP-B", "dead_reckoning", nullptr, -3.0, 3.0,
               0.0, 1});
