@@ -108,8 +108,16 @@ std::optional<double> SupervisorCore::facingYaw(int leg) const {
   const auto routine = routineOf(leg);
   if (!routine) return std::nullopt;
   const RoutineSpec& spec = control::routineSpec(*routine);
-  if (spec.nominal_axis != control::BodyAxis::kY) return std::nullopt;
   const planning::Leg& l = plan_.legs[static_cast<std::size_t>(leg)];
+  if (spec.surface == perception::SurfaceKind::kColumn) {
+    // A column sweep is vertical: its direction says nothing about the face. The plan's nodes
+    // stand off a side face across the bridge axis (world x, docs/conventions.md), so the
+    // drone looks back across the axis.
+    const double y = 0.5 * (l.entry.position.y() + l.exit.position.y());
+    if (std::abs(y) < 0.5) return std::nullopt;
+    return y < 0.0 ? 0.5 * geometry::kPi : -0.5 * geometry::kPi;
+  }
+  if (spec.nominal_axis != control::BodyAxis::kY) return std::nullopt;
   const Vec3 d = l.exit.position - l.entry.position;
   const double horizontal = std::hypot(d.x(), d.y());
   if (horizontal < 0.5) return std::nullopt;
