@@ -97,6 +97,7 @@ Window window(const Flight& f, double from_t, double to_t) {
 }
 
 void print(const char* name, const FaultyFlight& ff, const Window& w) {
+  printIfVerbose(ff.flight);
   const auto& r = ff.flight.run.result;
   std::printf("%s: fault %.1f–%.1f s (follow from %.1f s), %s at %.1f s, window: min clearance "
               "%.2f m, max speed %.2f m/s, drift %.2f m (%.2f m towards +y), %d hold "
@@ -172,6 +173,7 @@ void gustTowardsTheGirder(double mean_wind_mps) {
     }
   }
   const Window w = window(f, gust.start_s, gust.start_s + gust.duration_s);
+  printIfVerbose(f);
   std::printf("gust 8 m/s towards the girder on a %.0f m/s mean wind: wind at the vehicle up to "
               "%.2f m/s, pushed %.2f m towards the girder, window min clearance %.2f m, mission "
               "min clearance %.2f m, standoff RMS %.3f m, %s\n",

@@ -35,6 +35,7 @@ void flyPlannedSpan(const char* bridge_file, std::uint64_t seed, double wind_mps
   setup.simulator.wind.mean_speed_mps = wind_mps;
   const Flight f = fly(s, plan, setup);
   const auto& r = f.run.result;
+  printIfVerbose(f);
   std::printf("%s seed %llu wind %.0f m/s: %s at %.1f s (%.0fx real time), coverage min %.1f%% "
               "mean %.1f%%, standoff RMS %.3f m, girder edge RMS %.3f m, column edge RMS %.3f m, "
               "min clearance %.2f m\n",

@@ -72,6 +72,7 @@ void flyRoutine(const RoutineCase& c) {
   const geometry::Vec3 sweep = (leg.exit.position - leg.entry.position).normalized();
   const geometry::Vec3 end = lastSample(f).position;
   const double along_end = (end - leg.exit.position).dot(sweep);
+  printIfVerbose(f);
   std::printf("%s on %s: %s at %.1f s, cue %s, end %.2f m past the exit node, standoff RMS %.3f "
               "(max %.2f) m, edge RMS %.3f (max %.2f) m over %d samples, min clearance %.2f m\n",
               std::string(bridge::toString(c.routine)).c_str(), c.surface,

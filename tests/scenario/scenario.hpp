@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -139,6 +140,11 @@ inline std::string describe(const Flight& f) {
            sw.cue + "\n";
   }
   return out;
+}
+
+// With BI_SCENARIO_VERBOSE set, every test prints its decisions, passing or not.
+inline void printIfVerbose(const Flight& f) {
+  if (std::getenv("BI_SCENARIO_VERBOSE") != nullptr) std::printf("%s", describe(f).c_str());
 }
 
 // Truth while the autopilot says it follows its leg: the errors the issue bounds.
