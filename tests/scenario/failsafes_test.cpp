@@ -67,7 +67,7 @@ void expectLegCompleted(const Flight& f) {
   EXPECT_TRUE(r.switches.back().cue == "column_below" ||
               r.switches.back().cue == "surface_end_left")
       << describe(f);
-  EXPECT_NEAR(lastSample(f).position.x(), 24.0, 1.5) << describe(f);
+  EXPECT_NEAR(legEndSample(f).position.x(), 24.0, 1.5) << describe(f);
 }
 
 // Truth from the fault's start: clearance over the fault and the 10 s after it (the recovery);
@@ -256,7 +256,7 @@ void expectSoffitSweepCompleted(const Flight& f) {
   EXPECT_TRUE(r.switches.back().cue == "obstacle_ahead" ||
               r.switches.back().cue == "dead_reckoning")
       << describe(f);
-  EXPECT_NEAR(lastSample(f).position.x(), 18.0, 3.0) << describe(f);
+  EXPECT_NEAR(legEndSample(f).position.x(), 18.0, 3.0) << describe(f);
 }
 
 double maxClimb(const Flight& f, double from_t, double to_t) {

@@ -79,9 +79,9 @@ TEST(MissionScenario, PlannedSpanOnNarrowColumnsInThreeMetrePerSecondWind) {
   flyPlannedSpan("span-narrow-columns.yaml", 2, 3.0);
 }
 
-// DISABLED (bug, perception): columns 3 m wide along the bridge, as the paper's, are never
-// fixed (see routines_test.cpp, DISABLED_ColumnUpTheRightFace): the first leg, CU, aborts.
-TEST(MissionScenario, DISABLED_PlannedSpanOnThreeMetreColumnsCompletesInOrder) {
+// Columns 3 m wide as the paper's, 1 m behind the webs: the planner adds hops between the column
+// tops and the girder's ends.
+TEST(MissionScenario, PlannedSpanOnThreeMetreColumnsCompletesInOrder) {
   flyPlannedSpan("span-set-back.yaml", 1, 0.0);
 }
 

@@ -70,7 +70,7 @@ void flyRoutine(const RoutineCase& c) {
                leg_index);
   const planning::Leg& leg = plan.legs.back();
   const geometry::Vec3 sweep = (leg.exit.position - leg.entry.position).normalized();
-  const geometry::Vec3 end = lastSample(f).position;
+  const geometry::Vec3 end = legEndSample(f).position;
   const double along_end = (end - leg.exit.position).dot(sweep);
   printIfVerbose(f);
   std::printf("%s on %s: %s at %.1f s, cue %s, end %.2f m past the exit node, standoff RMS %.3f "
@@ -124,27 +124,20 @@ TEST(RoutineScenario, GirderLeftAlongTheRightFace) {
 
 // Column A up until the horizontal scan (0.1 m above the drone) meets the soffit at z = 12,
 // 1.6 m below the top node; column C down, entered from a GR sweep of girder B (the paper's
-// girder -> column transition), until the ground is within 3 m (the foot node's height on
-// span-narrow-columns.yaml; confirming the cue over two steps adds 0.5 m).
+// girder -> column transition), until the ground is about as near as the foot node (3 m up;
+// mission::autonomySetup adds a small margin, and confirming the cue over two steps 0.5 m).
 //
-// DISABLED (bug, perception): the paper's columns are 3 m wide along the bridge, but the
-// column expectation accepts a cross-section of 1.5–2.5 m only (perception/config.cpp,
-// column.max_extent_m = 2.5): no fix ever, "abort: no valid fix of CU A within 40.00 s
-// (no_surface)". With 2 m wide columns the same scenario completes (CU ends on
-// girder_in_horizontal). CU also starts inside the clearance band: the foot node is
-// column_foot_clearance_m = 2 m above the ground, the ground returns count as structure
-// ("back_away: 100 returns nearer than 2.50 m (nearest 1.98 m)", autonomy/clearance.cpp).
-// CD (entered from GR B): "descend: at the column's centre line", then "abort: no column fix
-// within 20.00 s of descending".
-TEST(RoutineScenario, DISABLED_ColumnUpTheRightFace) {
+// On the paper's 3 m wide columns: perception's column expectation is sized from the bridge
+// (mission::autonomySetup); its defaults (1.5-2.5 m) never fix a 3 m column.
+TEST(RoutineScenario, ColumnUpTheRightFace) {
   flyRoutine({Routine::CU, "span-sides.yaml", "A", "girder_in_horizontal", nullptr, -2.5, 0.5,
               0.0, 1});
 }
-TEST(RoutineScenario, DISABLED_ColumnDownTheRightFace) {
+TEST(RoutineScenario, ColumnDownTheRightFace) {
   flyRoutine({Routine::CD, "span-sides.yaml", "C", "ground_near", nullptr, -2.0, 1.0, 0.0, 1,
               true});
 }
-// CD as a plan's first leg (or after a hop): its entry node is the column's top node, at the
+// CD as a plan's first leg: its entry node is the column's top node, at the
 // girder's sweep altitude, where the horizontal scan (the column's primary) sees the web, not
 // the column.
 // DISABLED (bug, autonomy): acquiring CD there never finds the column ("abort: no valid fix of
@@ -157,8 +150,7 @@ TEST(RoutineScenario, DISABLED_ColumnDownAsTheFirstLeg) {
               0.0, 1});
 }
 
-// The same two routines on columns 2 m wide (bridges/span-narrow-columns.yaml, foot nodes 3 m
-// above the ground), which the default perception accepts: the routine law itself in the sim.
+// The same two routines on columns 2 m wide (bridges/span-narrow-columns.yaml).
 TEST(RoutineScenario, ColumnUpANarrowColumn) {
   flyRoutine({Routine::CU, "span-narrow-columns.yaml", "A", "girder_in_horizontal", nullptr,
               -2.5, 0.5, 0.0, 1});
@@ -194,6 +186,11 @@ TEST(RoutineScenario, BottomLeftUnderTheSoffit) {
 // endCue(kObstacleAhead): the slab ending under the drone (the vertical scan's deck line ending
 // ahead) should end the leg, and dead reckoning only bound it. Which routine shows which
 // symptom depends on the seed's estimator bias.
+// And after the deck sweep the landing (land_at_end, set by mission::autonomySetup) descends
+// straight onto the deck: TL "land: all 1 legs flown: descend at 0.50 m/s until the ground is
+// within 0.60 m (ground below ignored by the clearance check)", then a collision at t = 61.9 s
+// (truth clearance 0.55 m). SupervisorCore::land() takes the deck below for the ground
+// (cues_.ground_near) and the clearance check ignores it.
 TEST(RoutineScenario, DISABLED_TopRightOverTheDeck) {
   flyRoutine({Routine::TR, "span-under-over.yaml", "TOP-B", "dead_reckoning", nullptr, -3.0, 3.0,
               0.0, 1});

@@ -17,13 +17,12 @@
 #include <string>
 #include <vector>
 
-#include "autonomy/supervisor_config.hpp"
 #include "bridge/load.hpp"
+#include "mission/autonomy_setup.hpp"
 #include "mission/autopilot.hpp"
 #include "mission/loop.hpp"
 #include "mission/result.hpp"
 #include "mission/supervisor_autopilot.hpp"
-#include "perception/config.hpp"
 #include "planning/plan.hpp"
 #include "sim/config.hpp"
 #include "sim/world.hpp"
@@ -88,10 +87,11 @@ inline planning::Plan oneLegPlan(const bridge::Surfaces& surfaces, const std::st
 
 // The paper's conditions unless a test says otherwise: calm air, fixed seed; the watchdog
 // at twice the plan plus a minute (a stuck routine fails fast instead of hovering for 5 min).
+// The autonomy is configured as `bridgeinspect simulate` configures it without a mission file
+// (mission::autonomySetup: the defaults, perception sized from the bridge).
 struct FlightSetup {
   sim::SimulatorConfig simulator;
   mission::LoopConfig loop;
-  autonomy::SupervisorConfig supervisor = autonomy::defaultSupervisorConfig();
   FlightSetup() {
     simulator.sim.seed = 1;
     loop.time_limit_margin_s = 60.0;
@@ -107,7 +107,7 @@ struct Flight {
   std::vector<mission::AutopilotEvent> events;  // the supervisor's decisions (== run.log.events)
 };
 
-inline Flight fly(const Scene& s, const planning::Plan& plan, FlightSetup setup,
+inline Flight fly(const Scene& s, const planning::Plan& plan, const FlightSetup& setup,
                   const AutopilotWrapper& wrap = {}) {
   mission::MissionSetup mission;
   mission.world = s.world;
@@ -115,9 +115,12 @@ inline Flight fly(const Scene& s, const planning::Plan& plan, FlightSetup setup,
   mission.plan = &plan;
   mission.simulator = setup.simulator;
   mission.loop = setup.loop;
+  static const mission::MissionSettings kNoMissionFile;
+  mission::AutonomySetup autonomy =
+      mission::autonomySetup(kNoMissionFile, s.bridge.model ? &*s.bridge.model : nullptr);
   // The operator knows which way the drone faces at launch (as flyBridge does).
-  setup.supervisor.initial_yaw_rad = mission::startState(plan, s.bridge.surfaces).yaw;
-  mission::SupervisorAutopilot real(plan, setup.supervisor, perception::defaultPerceptionConfig());
+  autonomy.supervisor.initial_yaw_rad = mission::startState(plan, s.bridge.surfaces).yaw;
+  mission::SupervisorAutopilot real(plan, autonomy.supervisor, autonomy.perception);
   mission::Autopilot& pilot = wrap ? wrap(real) : real;
   Flight flight;
   flight.run = mission::runMission(mission, pilot);
@@ -183,6 +186,17 @@ inline Tracking tracking(const Flight& f,
 
 inline const mission::TrajectorySample& lastSample(const Flight& f) {
   return f.run.log.trajectory.back();
+}
+
+// Truth where the last leg ended (its switch), not where the flight ended: after the last leg
+// the supervisor lands (mission::autonomySetup sets land_at_end).
+inline const mission::TrajectorySample& legEndSample(const Flight& f) {
+  const auto& switches = f.run.result.switches;
+  if (switches.empty()) return lastSample(f);
+  for (const auto& s : f.run.log.trajectory) {
+    if (s.t_s >= switches.back().t_s) return s;
+  }
+  return lastSample(f);
 }
 
 // The first event with this decision at or after t (nullptr: none).

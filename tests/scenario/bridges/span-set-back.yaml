@@ -23,4 +23,4 @@ inspect:
   faces: [right]
   standoff_m: 4.5
   sweep_below_top_m: 2.5
-  column_foot_clearance_m: 2.0
+  column_foot_clearance_m: 3.0

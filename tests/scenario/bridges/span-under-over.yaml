@@ -23,4 +23,4 @@ terrain:
 inspect:
   faces: [bottom, top]
   standoff_m: 4.5
-  column_foot_clearance_m: 2.0
+  column_foot_clearance_m: 3.0
