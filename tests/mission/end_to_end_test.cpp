@@ -77,6 +77,11 @@ TEST(FlyBridge, PaperFiveSpanInTheIssuesWindMeetsItsFigures) {
   EXPECT_LE(r.standoff_rms_m, 0.15);
   EXPECT_LE(r.edge_rms_m, 0.20);
   EXPECT_GT(r.tracking_samples, 100000u);  // the figures stand on most of the flight
+  // Off the ground at K and back on it at A's foot.
+  ASSERT_FALSE(flown.run.log.events.empty());
+  EXPECT_EQ(flown.run.log.events.front().decision, "take_off");
+  EXPECT_EQ(flown.run.log.events.back().decision, "landed");
+  EXPECT_LT(flown.run.log.trajectory.back().position.z(), 1.0);
 }
 
 TEST(FlyBridge, SameSeedSameMission) {
