@@ -90,8 +90,15 @@ void runPopulations(detail::LnsSearch& search, const detail::LnsProblem& problem
                     SolveResult& result) {
   detail::Memetic memetic(search, problem);
   detail::MemeticSettings settings;
-  settings.population = tuning.population > 0 ? tuning.population : std::clamp(problem.m, 40, 200);
-  settings.stall_generations = tuning.stall_generations;
+  // Larger populations keep more diversity and found more optima on the big GTSPLIB instances
+  // (157rat783: 2 of 3 seeds with 320 tours against 0 of 3 with 157), but on mid-size ones
+  // under their time caps fewer generations cost more than diversity gains (65rbg323: 1 of 2
+  // with 130 tours, 2 of 2 with 65): so m^2 / 64, within 40 .. 320.
+  const int grown = problem.m * problem.m / 64;
+  settings.population = tuning.population > 0 ? tuning.population : std::clamp(grown, 40, 320);
+  // Tiny instances converge in a few generations; waiting 25 more wastes their time.
+  settings.stall_generations = tuning.stall_generations > 0 ? tuning.stall_generations
+                                                            : std::clamp(problem.m / 2, 5, 25);
   settings.intensify_steps = tuning.intensify_steps;
   settings.polish_width = tuning.polish_width;
   settings.max_children = tuning.max_iterations;

@@ -65,8 +65,10 @@ struct LnsOptions {
   // Memetic layer (Gutin & Karapetyan 2010) instead of annealed trials: a population of locally
   // optimal tours bred by ordered crossover; max_iterations then counts crossover children.
   bool memetic = true;
-  int population = 0;            // 0 = adaptive: one tour per cluster, within 40 .. 200
-  int stall_generations = 25;    // a population ends after this many generations without a new best
+  int population = 0;            // 0 = adaptive: m^2 / 64 tours, within 40 .. 320
+  // A population ends after this many generations without a new best; 0 = adaptive: half the
+  // cluster count, within 5 .. 25.
+  int stall_generations = 0;
   // Populations after min_restarts: stop after this many in a row without a new best.
   int stall_populations = 3;
   int intensify_steps = 50;      // destroy/repair descent steps on the best after each generation
