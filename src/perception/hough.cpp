@@ -341,23 +341,12 @@ LineExtractor::LineExtractor(const LineSearch& search) : search_(search) {
   // voting loop) and it is cleared before the peaks are read.
   row_ = n_rho_ + 1;
   acc_.assign(static_cast<std::size_t>(n_theta_) * static_cast<std::size_t>(row_), 0);
-  candidates_.reserve(acc_.size());
+  candidates_.resize(acc_.size());
   pair_sums_.assign(acc_.size() + 2 * static_cast<std::size_t>(row_), 0);
   peak_mask_.assign(static_cast<std::size_t>(row_) + 8, 0);
 }
 
-void LineExtractor::vote(const geometry::Vec2& p, int delta) {
-  const float x = static_cast<float>(p.x());
-  const float y = static_cast<float>(p.y());
-  const auto d = static_cast<std::int16_t>(delta);
-  std::int16_t* row = acc_.data();
-  for (int k = 0; k < n_theta_; ++k, row += row_) {
-    const auto bin = rhoBin(x * cos_[static_cast<std::size_t>(k)] + y * sin_[static_cast<std::size_t>(k)]);
-    row[bin] = static_cast<std::int16_t>(row[bin] + d);
-  }
-}
-
-void LineExtractor::voteAll(int voters) {
+void LineExtractor::voteAll(int voters, int delta) {
   // Row by row: the bins of a row are computed for all voters at once (vectorised), then
   // counted.
   std::int16_t* row = acc_.data();
@@ -368,7 +357,8 @@ void LineExtractor::voteAll(int voters) {
     const float c = cos_[static_cast<std::size_t>(k)];
     const float s = sin_[static_cast<std::size_t>(k)];
     for (int v = 0; v < voters; ++v) bins[v] = rhoBin(vx[v] * c + vy[v] * s);
-    for (int v = 0; v < voters; ++v) ++row[bins[v]];
+    const auto d = static_cast<std::int16_t>(delta);
+    for (int v = 0; v < voters; ++v) row[bins[v]] = static_cast<std::int16_t>(row[bins[v]] + d);
   }
 }
 
@@ -516,7 +506,7 @@ void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
     voter_x_[static_cast<std::size_t>(voters)] = static_cast<float>(points.plane[static_cast<std::size_t>(i)].x());
     voter_y_[static_cast<std::size_t>(voters)] = static_cast<float>(points.plane[static_cast<std::size_t>(i)].y());
   }
-  voteAll(voters);
+  voteAll(voters, 1);
   const int min_votes = std::max(3, search_.min_support / stride);
   std::int16_t* a = acc_.data();
   const std::size_t row = static_cast<std::size_t>(row_);
@@ -528,7 +518,8 @@ void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
   // maxima are candidates (a cell beside a higher one would only ever yield a near-duplicate);
   // each round takes the candidate with the highest current score (scores fall as lines
   // explain their returns).
-  candidates_.clear();
+  std::size_t n_candidates = 0;
+  Candidate* candidates = candidates_.data();
   auto pair = [&](std::size_t i) { return a[i] + a[i + 1]; };  // the dump cell is 0
   // Sums of neighbouring pairs, row by row, framed by a zero row above and below and a zero
   // in each row's dump position; then the local maxima over the threshold as a mask
@@ -560,7 +551,7 @@ void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
       if (word == 0) continue;
       for (std::size_t b = j; b < std::min(bins, j + 8); ++b) {
         if (mask[b] != 0U) {
-          candidates_.push_back({sr[b], static_cast<std::uint32_t>(k * row + b)});
+          candidates[n_candidates++] = {sr[b], static_cast<std::uint32_t>(k * row + b)};
         }
       }
     }
@@ -579,25 +570,23 @@ void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
   int attempt = 0;
   while (attempt < attempts && out.count < search_.max_lines) {
     // The strongest candidate now; the ones whose score fell below the threshold go.
-    std::size_t best = candidates_.size();
+    std::size_t best = n_candidates;
     int current = min_votes - 1;
-    for (std::size_t c = 0; c < candidates_.size();) {
-      const int score = pair(candidates_[c].index);
+    for (std::size_t c = 0; c < n_candidates;) {
+      const int score = pair(candidates[c].index);
       if (score < min_votes) {
-        candidates_[c] = candidates_.back();
-        candidates_.pop_back();
+        candidates[c] = candidates[--n_candidates];
         continue;
       }
-      if (score > current || (score == current && candidates_[c].index < candidates_[best].index)) {
+      if (score > current || (score == current && candidates[c].index < candidates[best].index)) {
         current = score;
         best = c;
       }
       ++c;
     }
-    if (best >= candidates_.size()) break;
-    const std::size_t peak = candidates_[best].index;
-    candidates_[best] = candidates_.back();
-    candidates_.pop_back();
+    if (best >= n_candidates) break;
+    const std::size_t peak = candidates[best].index;
+    candidates[best] = candidates[--n_candidates];
     ++attempt;
     const int k = static_cast<int>(peak / row);
     const int j = static_cast<int>(peak % row);
@@ -625,10 +614,15 @@ void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
     }
     // Remove everything near the line from the accumulator, so no near-duplicate follows.
     collect(points, line, 2.0 * search_.inlier_band_m);
+    int unvoters = 0;
     for (int member : inliers_) {
       used_[static_cast<std::size_t>(member)] = 1;
-      if (member % stride == 0) vote(points.plane[static_cast<std::size_t>(member)], -1);
+      if (member % stride != 0) continue;
+      voter_x_[static_cast<std::size_t>(unvoters)] = static_cast<float>(points.plane[static_cast<std::size_t>(member)].x());
+      voter_y_[static_cast<std::size_t>(unvoters)] = static_cast<float>(points.plane[static_cast<std::size_t>(member)].y());
+      ++unvoters;
     }
+    voteAll(unvoters, -1);
     for (std::size_t kk = 0; kk < static_cast<std::size_t>(n_theta_); ++kk) a[kk * row + bins] = 0;
     if (pair(peak) >= current) suppress(peak);  // progress whatever the band
   }

@@ -27,8 +27,8 @@ class LineExtractor {
   const LineSearch& search() const { return search_; }
 
  private:
-  void vote(const geometry::Vec2& p, int delta);
-  void voteAll(int voters);
+  // Adds `delta` to the cells of the first `voters` points of voter_x_/voter_y_.
+  void voteAll(int voters, int delta);
   // The accumulator cell of a ρ within a row: the row's dump cell (n_rho_) when out of range.
   std::uint16_t rhoBin(float rho) const {
     const float bin = rho * inv_rho_step_;
@@ -66,7 +66,7 @@ class LineExtractor {
     std::int16_t score;
     std::uint32_t index;
   };
-  std::vector<Candidate> candidates_;
+  std::vector<Candidate> candidates_;  // sized to the accumulator: never grows
   std::vector<std::int16_t> pair_sums_;  // framed by a zero row above and below
   std::vector<std::uint8_t> peak_mask_;  // one row's local maxima
 };

@@ -104,10 +104,10 @@ void ScanConverter::convert(const msg::LaserScan& scan, const RegionOfInterest& 
   out.max_range = scan.range_max;
   out.full_circle =
       static_cast<double>(rays) * out.angle_increment >= 2.0 * geometry::kPi - 1.5 * out.angle_increment;
-  if (out.index.capacity() < rays) {
-    out.index.reserve(rays);
-    out.plane.reserve(rays);
-  }
+  // Written by position, trimmed at the end (no per-return capacity checks).
+  out.index.resize(rays);
+  out.plane.resize(rays);
+  std::size_t returns = 0;
 
   const double near = std::max(roi.min_range_m, scan.range_min);
   const Window window(roi);
@@ -135,8 +135,9 @@ void ScanConverter::convert(const msg::LaserScan& scan, const RegionOfInterest& 
     switch (state) {
       case RayState::kReturn:
         ++out.counts.returns;
-        out.index.push_back(static_cast<int>(i));
-        out.plane.push_back(out.origin + static_cast<double>(r) * out.ray_dir[i]);
+        out.index[returns] = static_cast<int>(i);
+        out.plane[returns] = out.origin + static_cast<double>(r) * out.ray_dir[i];
+        ++returns;
         break;
       case RayState::kNoReturn: ++out.counts.no_return; break;
       case RayState::kTooNear: ++out.counts.too_near; break;
@@ -144,6 +145,8 @@ void ScanConverter::convert(const msg::LaserScan& scan, const RegionOfInterest& 
       case RayState::kOutsideWindow: ++out.counts.outside_window; break;
     }
   }
+  out.index.resize(returns);
+  out.plane.resize(returns);
 }
 
 std::vector<geometry::Vec2> sensorPoints(const msg::LaserScan& scan) {

@@ -6,7 +6,9 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <vector>
 
+#include "perception/line_fit.hpp"
 #include "perception/perception.hpp"
 #include "referee.hpp"
 
@@ -19,6 +21,29 @@ using bi::perception::SurfaceKind;
 using bi::test::Rms;
 
 constexpr int kRays[] = {360, 720, 1000};
+
+// The heading of a TLS fit on exactly the returns that lie on the column's face (known from
+// the truth): the best a fit of that face can do with this noise.
+double oracleHeading(const bi::test::RenderedCase& scans) {
+  const auto& scan = scans.horizontal;
+  const bi::geometry::Vec2 a = scans.target.a;
+  const bi::geometry::Vec2 e = (scans.target.b - a).normalized();
+  const bi::geometry::Vec2 n(-e.y(), e.x());
+  const double length = (scans.target.b - a).norm();
+  std::vector<bi::geometry::Vec2> points;
+  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+    const float r = scan.ranges[i];
+    if (!std::isfinite(r)) continue;
+    const double angle = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+    const bi::geometry::Vec2 q = static_cast<double>(r) * bi::geometry::Vec2(std::cos(angle), std::sin(angle));
+    const double along = e.dot(q - a);
+    if (std::abs(n.dot(q - a)) < 0.05 && along > 0.0 && along < length) points.push_back(q);
+  }
+  std::vector<int> index(points.size());
+  for (std::size_t k = 0; k < index.size(); ++k) index[k] = static_cast<int>(k);
+  const auto fit = bi::perception::fitLineTls(points.data(), index.data(), static_cast<int>(index.size()), 0.0);
+  return fit ? bi::geometry::wrapAngle(fit->line.theta) : std::nan("");
+}
 
 TEST(Accuracy, GivenSeededGirderScansWhenFixedThenWithinGoals) {
   std::mt19937_64 rng(20261212);
@@ -57,7 +82,7 @@ TEST(Accuracy, GivenSeededGirderScansWhenFixedThenWithinGoals) {
 TEST(Accuracy, GivenSeededColumnScansWhenFixedThenWithinGoals) {
   std::mt19937_64 rng(4242);
   bi::perception::Perception perception;
-  Rms standoff_rms, heading_rms, edge_rms, centre_rms;
+  Rms standoff_rms, heading_rms, edge_rms, centre_rms, oracle_rms;
   int cases = 0;
   int valid = 0;
   for (int i = 0; i < 300; ++i) {
@@ -71,14 +96,20 @@ TEST(Accuracy, GivenSeededColumnScansWhenFixedThenWithinGoals) {
     ++valid;
     standoff_rms.add(fix.standoff_m - truth.standoff_m);
     heading_rms.add(fix.heading_error_rad - truth.heading_rad);
+    oracle_rms.add(oracleHeading(scans) - truth.heading_rad);
     if (fix.left.valid) edge_rms.add(fix.left.offset_m - (truth.centre_m + 0.5 * truth.width_m));
     if (fix.right.valid) edge_rms.add(fix.right.offset_m - (truth.centre_m - 0.5 * truth.width_m));
     if (fix.centre.valid) centre_rms.add(fix.centre.offset_m - truth.centre_m);
   }
-  std::printf("column: %d/%d valid; standoff RMS %.2f mm, heading RMS %.3f deg, side edges RMS "
-              "%.1f mm (n=%d), centre RMS %.1f mm (n=%d)\n",
+  std::printf("column: %d/%d valid; standoff RMS %.2f mm, heading RMS %.3f deg (a TLS fit on "
+              "exactly the face's returns: %.3f deg), side edges RMS %.1f mm (n=%d), centre RMS "
+              "%.1f mm (n=%d)\n",
               valid, cases, 1e3 * standoff_rms.value(), radToDeg(heading_rms.value()),
-              1e3 * edge_rms.value(), edge_rms.n, 1e3 * centre_rms.value(), centre_rms.n);
+              radToDeg(oracle_rms.value()), 1e3 * edge_rms.value(), edge_rms.n,
+              1e3 * centre_rms.value(), centre_rms.n);
+  // The 0.1° goal is not met: a 2 m face carries 14–60 returns of σ = 1 cm, and the heading
+  // is as good as a fit on exactly the face's returns (the noise floor), not worse.
+  EXPECT_LE(heading_rms.value(), 1.05 * oracle_rms.value());
   EXPECT_EQ(valid, cases);
   EXPECT_GE(centre_rms.n, cases * 95 / 100);
   EXPECT_LE(standoff_rms.value(), 0.005);
