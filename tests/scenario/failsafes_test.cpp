@@ -130,6 +130,28 @@ TEST(FailsafeScenario, LostLidarForTwoSecondsHoldsThenReacquires) {
   expectLegCompleted(f);
 }
 
+// The same LiDAR lost for good (15 s, past lost_timeout_s = 10 s): hold, then abort the leg
+// (and the mission) safely, holding clear of the web instead of flying on blind.
+TEST(FailsafeScenario, LidarLostForGoodAbortsSafely) {
+  const auto ff = flyWithFaults({{FaultKind::kBlankLidar, 10.0, 15.0, Scanner::kVertical}});
+  const Flight& f = ff.flight;
+  const Window w = window(f, ff.faults.first_t_s, ff.faults.last_t_s);
+  print("vertical LiDAR lost for good", ff, w);
+  const auto& r = f.run.result;
+  EXPECT_EQ(r.outcome, mission::Outcome::Aborted) << describe(f);
+  const auto* hold = findEvent(f, "hold", ff.faults.first_t_s);
+  const auto* abort = findEvent(f, "abort", ff.faults.first_t_s);
+  ASSERT_NE(hold, nullptr) << describe(f);
+  ASSERT_NE(abort, nullptr) << describe(f);
+  EXPECT_EQ(hold->state, "lost");
+  // After the lost timeout, not before, and while the LiDAR is still out.
+  EXPECT_NEAR(abort->t_s - hold->t_s, 10.0, 1.1) << describe(f);
+  EXPECT_LT(abort->t_s, ff.faults.last_t_s + 0.01);
+  // Zero velocity on PX4's drifting estimate for 10 s (measured 0.95 m, stopping included).
+  EXPECT_LT(w.max_drift_m, 1.5);
+  EXPECT_GE(r.min_clearance_m, kMinClearanceM);
+}
+
 // Stale or missing scans: neither LiDAR delivers a scan for 2 s. Past the scan timeout (1 s)
 // the supervisor commands zero velocity, and resumes when scans come back.
 TEST(FailsafeScenario, SilentLidarsForTwoSecondsHoldThenResume) {
