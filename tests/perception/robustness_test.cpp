@@ -38,7 +38,7 @@ TEST(Robustness, GivenClutteredGirderScansThenNoWrongFixAndValidWhenPlainlyVisib
   }
   report("girder", tally);
   EXPECT_EQ(tally.wrong, 0);
-  // Measured 97.2% (the goal is 98%): a return in front just past the web's lower (convex)
+  // Measured 97.4% (the goal is 98%): a return in front just past the web's lower (convex)
   // edge, ground or a branch, now hides the edge rather than risking a wrong one.
   EXPECT_GE(tally.plain_valid, 0.97 * tally.plain);
   EXPECT_GT(tally.plain, 400);
