@@ -125,6 +125,13 @@ std::optional<double> SupervisorCore::facingYaw(int leg) const {
   return std::atan2(-s * d.x() / horizontal, s * d.y() / horizontal);
 }
 
+bool SupervisorCore::endsNearGround() const {
+  if (plan_.legs.empty()) return false;
+  const int last = static_cast<int>(plan_.legs.size()) - 1;
+  const auto routine = routineOf(last);
+  return (routine && *routine == RoutineId::kCD) || (!routine && takeOffOrLanding(last));
+}
+
 bool SupervisorCore::takeOffOrLanding(int leg) const {
   if (leg < 0 || leg >= static_cast<int>(plan_.legs.size())) return false;
   const planning::Leg& l = plan_.legs[static_cast<std::size_t>(leg)];
@@ -234,16 +241,21 @@ void SupervisorCore::startCurrentLeg(std::string_view why, bool new_leg) {
   if (new_leg) {
     progress_m_ = 0.0;
     edge_waived_ = false;
+    slab_seen_ = false;
   }
   if (leg_ >= static_cast<int>(plan_.legs.size())) {
     const std::string flown = "all " + std::to_string(plan_.legs.size()) + " legs flown";
-    if (config_.land_at_end && !plan_.legs.empty()) {
+    if (config_.land_at_end && endsNearGround()) {
       enter(State::kLand, "land",
             flown + ": descend at " + num(config_.land_speed_mps) +
                 " m/s until the ground is within " + num(config_.land_height_m) +
                 " m (ground below ignored by the clearance check)");
     } else {
-      enter(State::kFinished, "finish", flown);
+      enter(State::kFinished, "finish",
+            flown + (config_.land_at_end ? "; the last leg ends neither at a column's foot nor at "
+                                           "a landing point: hover there (nothing says the "
+                                           "surface below is the ground)"
+                                         : ""));
     }
     return;
   }
@@ -322,10 +334,21 @@ const char* SupervisorCore::endCue(const RoutineSpec& spec, const perception::Cu
                  ? "ground_near"
                  : nullptr;
     case control::EndCue::kObstacleAhead:
-      return clearance_.returnsAhead(nominalDirection(spec), config_.obstacle_ahead_m) >=
-                     config_.min_close_returns
-                 ? "obstacle_ahead"
-                 : nullptr;
+      if (clearance_.returnsAhead(nominalDirection(spec), config_.obstacle_ahead_m) >=
+          config_.min_close_returns) {
+        return "obstacle_ahead";
+      }
+      // Past the slab's end nothing is straight above (soffit) or below (deck) any more — once
+      // the leg has seen it there.
+      if (slab_seen_ && spec.surface == perception::SurfaceKind::kTop &&
+          !cues.deck_below.detected) {
+        return "deck_ended";
+      }
+      if (slab_seen_ && spec.surface == perception::SurfaceKind::kBottom &&
+          !cues.soffit_above.detected) {
+        return "soffit_ended";
+      }
+      return nullptr;
   }
   return nullptr;
 }
@@ -553,6 +576,9 @@ msg::VelocityCommand SupervisorCore::follow(const perception::PerceptionResult&,
   const RoutineSpec& spec = control::routineSpec(*routineOf(leg_));
   const planning::Leg& l = plan_.legs[static_cast<std::size_t>(leg_)];
   progress_m_ += std::max(0.0, deadReckonedVelocity().dot(nominalDirection(spec))) * dt;
+  slab_seen_ = slab_seen_ ||
+               (spec.surface == perception::SurfaceKind::kTop && cues_.deck_below.detected) ||
+               (spec.surface == perception::SurfaceKind::kBottom && cues_.soffit_above.detected);
 
   const bool far_enough = progress_m_ >= config_.min_progress_fraction * l.length_m;
   const char* cue = far_enough ? endCue(spec, cues_) : nullptr;

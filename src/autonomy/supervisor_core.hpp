@@ -62,6 +62,9 @@ class SupervisorCore {
   std::string label(int leg) const;
   // The hop off the launch point or down to the landing point: the ground below is expected.
   bool takeOffOrLanding(int leg) const;
+  // The plan ends low: at a column's foot (CD) or with a hop to the landing point. Only then
+  // is what lies straight below the ground to land on (after a deck sweep it is the deck).
+  bool endsNearGround() const;
   const char* endCue(const control::RoutineSpec& spec, const perception::Cues& cues) const;
   // Velocity along `direction_body` the progress estimate integrates (estimate or own command).
   geometry::Vec3 deadReckonedVelocity() const;
@@ -94,6 +97,7 @@ class SupervisorCore {
   const char* pending_cue_ = nullptr;
   bool edge_waived_ = false;
   bool column_fixed_ = false;  // descending: the column has been fixed
+  bool slab_seen_ = false;     // B*/T*: the soffit or deck straight above or below this leg
   std::optional<control::RoutineId> transition_routine_;
 
   std::vector<geometry::Vec3> hop_points_;
