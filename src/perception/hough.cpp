@@ -181,20 +181,20 @@ void findEdge(const ScanPoints& points, const FastLine& line, const geometry::Ve
     // must be confirmed by a third return on it, so that a branch is not taken for it.
     const int next = neighbourRay(points, j, chosen_step);
     const int third = next >= 0 ? neighbourRay(points, next, chosen_step) : -1;
-    const bool confirmed = [&] {
-      if (corner > 0.0) return true;
-      if (third < 0 || !measured(third) || !measured(next)) return false;
-      const geometry::Vec2 a = hit;
-      const geometry::Vec2 b = hitPoint(third);
-      const geometry::Vec2 e = b - a;
+    const bool collinear = [&] {
+      if (next < 0 || third < 0 || !measured(third) || !measured(next)) return false;
+      const geometry::Vec2 e = hitPoint(third) - hit;
       const double length = e.norm();
       if (length < 1e-9) return false;
       const geometry::Vec2 n(-e.y() / length, e.x() / length);
-      return std::abs(n.dot(hitPoint(next) - a)) <= 0.5 * band;
+      return std::abs(n.dot(hitPoint(next) - hit)) <= 0.5 * band;
     }();
+    const bool confirmed = corner > 0.0 || collinear;
     if (confirmed && next >= 0 && measured(next)) {
       const geometry::Vec2 other = hitPoint(next);
-      const geometry::Vec2 along = other - hit;
+      // Over three returns when they agree: consecutive returns are close and noisy along
+      // their rays, so two alone give a poor direction at grazing incidence.
+      const geometry::Vec2 along = (collinear ? hitPoint(third) : other) - hit;
       const double denom = line.normal.dot(along);
       if (std::abs(denom) > 1e-9 && line.signedDistance(other) < band) {
         const double meet = dir.dot(hit + (-distance / denom) * along);
