@@ -263,6 +263,16 @@ void SupervisorCore::startCurrentLeg(std::string_view why, bool new_leg) {
     startHop();
     return;
   }
+  if (new_leg && *routineOf(leg_) == RoutineId::kCD && !descended_) {
+    // A column's top node is at the girder sweep's height, where the horizontal scan sees the
+    // web, not the column: go down until it is fixed, as from a girder (after a hop, or first).
+    column_fixed_ = false;
+    enter(State::kDescend, "descend",
+          std::string(why) + ": descend at " + num(config_.descend_speed_mps) +
+              " m/s until the horizontal scan fixes the column of " + label(leg_));
+    return;
+  }
+  descended_ = false;
   selectLeg();
   enter(State::kAcquire, "acquire",
         std::string(why) + ": acquire " + label(leg_) + " (standoff " +
@@ -685,6 +695,7 @@ msg::VelocityCommand SupervisorCore::descend(const perception::PerceptionResult&
     // before acquiring, so that drifting while settling cannot lose the column again.
     pass_m_ += std::max(0.0, -deadReckonedVelocity().z()) * dt;
     if (pass_m_ >= config_.descend_past_m) {
+      descended_ = true;
       startCurrentLeg("column fixed in the horizontal scan (" + num(fix_.standoff_m) +
                           " m), then " + num(pass_m_) + " m lower",
                       true);

@@ -97,6 +97,7 @@ class SupervisorCore {
   const char* pending_cue_ = nullptr;
   bool edge_waived_ = false;
   bool column_fixed_ = false;  // descending: the column has been fixed
+  bool descended_ = false;     // the descent to the current CD leg's column is done
   bool slab_seen_ = false;     // B*/T*: the soffit or deck straight above or below this leg
   std::optional<control::RoutineId> transition_routine_;
 
