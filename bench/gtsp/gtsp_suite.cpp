@@ -111,10 +111,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::printf("| instance | m | n | optimum | mean cost | best cost | mean gap %% | worst gap %% | "
-              "mean time s | max time s | mean time to best s | hits | solver |\n");
-  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
+              "mean time s | max time s | mean time to best s | hits | capped | solver |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
   double total_time = 0.0, gap_sum = 0.0, worst_gap = 0.0;
-  int runs = 0, hits_total = 0, instances = 0, all_hit = 0;
+  int runs = 0, hits_total = 0, instances = 0, all_hit = 0, capped_total = 0;
   struct Bucket {
     double time = 0.0, gap = 0.0;
     int runs = 0;
@@ -128,6 +128,7 @@ int main(int argc, char** argv) {
     double cost_sum = 0.0, best = 1e300, time_sum = 0.0, max_time = 0.0, ttb_sum = 0.0, gsum = 0.0,
            gworst = 0.0;
     int hits = 0;
+    int capped = 0;  // runs ended by the time cap rather than by the search's own stop rules
     std::string solver;
     for (int s = 0; s < seeds; ++s) {
       options.seed = static_cast<std::uint64_t>(first_seed + s);
@@ -141,6 +142,7 @@ int main(int argc, char** argv) {
       gsum += gap;
       gworst = std::max(gworst, gap);
       if (result.cost <= row.optimum + 1e-9) ++hits;
+      if (result.stop_reason.rfind("time limit", 0) == 0) ++capped;
       solver = std::string(bi::gtsp::toString(result.solver));
       per_seed_time[static_cast<std::size_t>(s)] += result.time_s;
       const int bucket = row.clusters < 50 ? 0 : row.clusters < 100 ? 50 : row.clusters < 150 ? 100 : 150;
@@ -148,10 +150,10 @@ int main(int argc, char** argv) {
       scaling[bucket].gap += gap;
       scaling[bucket].runs += 1;
     }
-    std::printf("| %s | %d | %d | %.0f | %.1f | %.0f | %.4f | %.4f | %.3f | %.3f | %.3f | %d/%d | %s |\n",
+    std::printf("| %s | %d | %d | %.0f | %.1f | %.0f | %.4f | %.4f | %.3f | %.3f | %.3f | %d/%d | %d | %s |\n",
                 row.name.c_str(), row.clusters, row.nodes, row.optimum, cost_sum / seeds, best,
                 gsum / seeds, gworst, time_sum / seeds, max_time, ttb_sum / seeds, hits, seeds,
-                solver.c_str());
+                capped, solver.c_str());
     std::fflush(stdout);
     total_time += time_sum;
     gap_sum += gsum;
@@ -160,11 +162,13 @@ int main(int argc, char** argv) {
     hits_total += hits;
     ++instances;
     if (hits == seeds) ++all_hit;
+    capped_total += capped;
   }
   std::printf("\n%d instances x %d seeds: mean gap %.5f %%, worst run %.4f %%, optimum in %d/%d runs "
-              "(%.1f %%), %d/%d instances optimal on every seed, total time %.1f s (%.1f s per pass)\n",
+              "(%.1f %%), %d/%d instances optimal on every seed, %d runs ended by the time cap, total time "
+              "%.1f s (%.1f s per pass)\n",
               instances, seeds, runs ? gap_sum / runs : 0.0, worst_gap, hits_total, runs,
-              runs ? 100.0 * hits_total / runs : 0.0, all_hit, instances, total_time,
+              runs ? 100.0 * hits_total / runs : 0.0, all_hit, instances, capped_total, total_time,
               seeds ? total_time / seeds : 0.0);
   std::printf("per-seed pass times (s):");
   for (double t : per_seed_time) std::printf(" %.1f", t);
