@@ -33,15 +33,49 @@ ConeStats CueTracker::cone(const ScanPoints& points, double bearing, double half
   const geometry::Vec2 axis(std::cos(bearing), std::sin(bearing));
   const double cos_limit = std::cos(half_width);
   const std::size_t rays = points.state.size();
-  if (points.ray_dir.size() < rays) return stats;
-  for (std::size_t i = 0; i < rays; ++i) {
-    if (points.ray_dir[i].dot(axis) < cos_limit) continue;
-    ++stats.rays;
-    const float r = points.range[i];
-    if (!std::isfinite(r)) continue;
-    const geometry::Vec2 p = points.origin + static_cast<double>(r) * points.ray_dir[i];
-    if (scratch_.size() < scratch_.capacity()) {
-      scratch_.push_back(p.dot(axis));
+  if (points.ray_dir.size() < rays || points.bearing.size() < rays) return stats;
+  // Only the rays around the cone when the bearings are evenly spaced; else every ray. The
+  // cone's centre is `ahead` steps after ray 0 going the scan's way round, or `ahead` minus a
+  // full turn of steps (before ray 0, for a scan short of a full circle).
+  const long n_rays = static_cast<long>(rays);
+  long windows[2][2] = {{0, n_rays - 1}, {1, 0}};  // [first, last]; an empty second window
+  bool wrap = false;
+  const double step = points.bearing_step;
+  if (n_rays > 0 && std::isfinite(step) && std::isfinite(half_width) && std::isfinite(bearing)) {
+    const long reach = static_cast<long>(std::ceil(half_width / std::abs(step))) + 1;
+    double turn = geometry::wrapAngle(bearing - points.bearing[0]) / step;  // may be < 0
+    const double per_turn = 2.0 * geometry::kPi / std::abs(step);
+    if (turn < 0.0) turn += per_turn;
+    const long ahead = std::lround(turn);
+    const long behind = ahead - std::lround(per_turn);
+    if (points.full_circle && 2 * reach + 1 < n_rays) {
+      windows[0][0] = ahead - reach;
+      windows[0][1] = ahead + reach;
+      wrap = true;
+    } else if (!points.full_circle) {
+      const long a0 = std::max(ahead - reach, 0L);
+      const long a1 = std::min(ahead + reach, n_rays - 1);
+      const long b0 = std::max(behind - reach, 0L);
+      const long b1 = std::min(behind + reach, n_rays - 1);
+      if (a0 > b1 || b0 > a1 || a0 > a1 || b0 > b1) {  // disjoint (or empty): no ray twice
+        windows[0][0] = a0;
+        windows[0][1] = a1;
+        windows[1][0] = b0;
+        windows[1][1] = b1;
+      }
+    }
+  }
+  for (const auto& window : windows) {
+    for (long k = window[0]; k <= window[1]; ++k) {
+      const auto i = static_cast<std::size_t>(wrap ? ((k % n_rays) + n_rays) % n_rays : k);
+      if (points.ray_dir[i].dot(axis) < cos_limit) continue;
+      ++stats.rays;
+      const float r = points.range[i];
+      if (!std::isfinite(r)) continue;
+      const geometry::Vec2 p = points.origin + static_cast<double>(r) * points.ray_dir[i];
+      if (scratch_.size() < scratch_.capacity()) {
+        scratch_.push_back(p.dot(axis));
+      }
     }
   }
   stats.count = static_cast<int>(scratch_.size());

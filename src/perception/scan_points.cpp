@@ -64,6 +64,16 @@ void ScanConverter::rebuildDirections(const msg::LaserScan& scan, ScanPoints& ou
     out.ray_dir[i] = dir;
     out.bearing[i] = std::atan2(dir.y(), dir.x());
   }
+  out.bearing_step = kNaN;
+  if (rays >= 2) {
+    const double step = geometry::wrapAngle(out.bearing[1] - out.bearing[0]);
+    bool linear = std::abs(step) > 1e-9;
+    for (std::size_t i = 2; linear && i < rays; ++i) {
+      const double expected = out.bearing[0] + static_cast<double>(i) * step;
+      linear = std::abs(geometry::wrapAngle(out.bearing[i] - expected)) < 1e-6;
+    }
+    if (linear) out.bearing_step = step;
+  }
   out.table_angle_min = scan.angle_min;
   out.table_increment = scan.angle_increment;
 }

@@ -39,6 +39,9 @@ struct ScanPoints {
   std::vector<int> index;               // per return: ray index
   std::vector<geometry::Vec2> plane;    // per return: plane-frame point (body x–y or x–z)
   std::vector<double> bearing;          // per ray: bearing in the plane frame, (−π, π]
+  // Signed step when bearing[i] = bearing[0] + i·step (wrapped) for every ray, else NaN: lets a
+  // bearing window be visited without scanning every ray.
+  double bearing_step = kNaN;
   bool full_circle = false;             // the rays cover 360°: index wrap-around is continuity
   double angle_increment = 0.0;         // |rad| between rays
   double max_range = 0.0;               // the scan's range_max: silence beyond it proves nothing

@@ -201,3 +201,42 @@ TEST(Perception, GivenBadConfigWhenConstructedThenInputError) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cues, GivenEvenlySpacedBearingsWhenConeThenSameAsVisitingEveryRay) {
+  // The cone visits only the rays around it when the bearings are evenly spaced: it must
+  // find exactly what a pass over every ray finds, across the seam of a full circle too.
+  std::vector<Wall> walls{{{-20.0, -1.7}, {20.0, -1.7}}, {{-20.0, 2.9}, {20.0, 2.9}},
+                          {{-3.0, -20.0}, {-3.0, 20.0}}};
+  bi::perception::ScanConverter converter(bi::perception::ScanRole::kVertical,
+                                          bi::perception::MountPose::vertical());
+  bi::perception::CueTracker cues(bi::perception::CueConfig{});
+  for (const double angle_min : {-M_PI, -1.0, 0.3}) {
+    for (const int rays : {50, 360, 1000}) {
+      std::mt19937_64 rng(static_cast<std::uint64_t>(rays));
+      bi::test::ScanSpec spec;
+      spec.rays = rays;
+      spec.angle_min = angle_min;
+      spec.fov = angle_min == -M_PI ? 2.0 * M_PI : 4.0;
+      const auto scan = bi::test::renderScan(walls, spec, rng);
+      bi::perception::ScanPoints points;
+      converter.convert(scan, bi::perception::RegionOfInterest{}, points);
+      ASSERT_TRUE(std::isfinite(points.bearing_step));
+      bi::perception::ScanPoints every = points;
+      every.bearing_step = std::nan("");
+      for (const double bearing : {-M_PI / 2.0, M_PI / 2.0, M_PI, 0.1}) {
+        const auto a = cues.cone(points, bearing, degToRad(15.0));
+        const auto b = cues.cone(every, bearing, degToRad(15.0));
+        EXPECT_EQ(a.rays, b.rays) << rays << " " << angle_min << " " << bearing;
+        EXPECT_EQ(a.count, b.count);
+        if (b.count > 0) {
+          EXPECT_DOUBLE_EQ(a.median_m, b.median_m);
+          EXPECT_DOUBLE_EQ(a.spread_m, b.spread_m);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
