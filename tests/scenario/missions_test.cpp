@@ -65,6 +65,9 @@ void flyPlannedSpan(const char* bridge_file, std::uint64_t seed, double wind_mps
   EXPECT_LE(r.standoff_rms_m, 0.15);
   EXPECT_LE(r.edge_rms_m, 0.20);
   EXPECT_GE(r.min_clearance_m, kMinClearanceM);
+  // The flight ends landed on the terrain (z = 0), not above it or through it (the simulator
+  // does not count the terrain as a collision).
+  EXPECT_NEAR(lastSample(f).position.z(), 0.5, 0.6) << describe(f);
   // The 95% is for the full mission on the paper's bridge; on this short span the
   // column faces' lowest and highest cells are seen at the incidence limit (measured 92%).
   EXPECT_GE(r.coverage_min_pct, 85.0);
@@ -77,6 +80,20 @@ TEST(MissionScenario, PlannedSpanOnNarrowColumnsCompletesInOrder) {
 
 TEST(MissionScenario, PlannedSpanOnNarrowColumnsInThreeMetrePerSecondWind) {
   flyPlannedSpan("span-narrow-columns.yaml", 2, 3.0);
+}
+
+// The same wind, another seed.
+// DISABLED (bug, autonomy; and sim): the landing after CD A (land_at_end) never lands. At
+// "t=116.50 back_away: 113 returns nearer than 2.50 m (nearest 0.30 m)" and again at t=124.00
+// the ground returns beside the column foot count as too close (the drone is lower than 2.5 m
+// but above ground_ignore_height_m, and tilted in the wind), the back-away pushes it sideways
+// under the bridge, then the descent goes on without the ground cue ever confirming: at the
+// watchdog (t = 240 s, outcome timeout) truth is at (6.80, 1.68, -66.57) m, 66 m through the
+// terrain. autonomy/supervisor_core.cpp land() and the clearance check during kLand
+// (autonomy/clearance.cpp); sim::Simulator::collided() ignores the terrain, so flying into
+// the ground is not reported as a collision (src/sim/simulator.cpp).
+TEST(MissionScenario, DISABLED_PlannedSpanOnNarrowColumnsInWindAnotherSeedLands) {
+  flyPlannedSpan("span-narrow-columns.yaml", 3, 3.0);
 }
 
 // Columns 3 m wide as the paper's, 1 m behind the webs: the planner adds hops between the column

@@ -84,7 +84,9 @@ void flyRoutine(const RoutineCase& c) {
   ASSERT_EQ(r.outcome, mission::Outcome::Completed) << describe(f);
   ASSERT_EQ(r.switches.size(), plan.legs.size()) << describe(f);
   if (c.via_girder) {
-    EXPECT_EQ(r.switches.front().cue, "column_below") << describe(f);
+    // Over the last support the girder ending ahead is as right as the column below it.
+    const std::string& first = r.switches.front().cue;
+    EXPECT_TRUE(first == "column_below" || first == "surface_end_right") << describe(f);
   }
   const std::string cue = r.switches.back().cue;
   EXPECT_TRUE(cue == c.end_cue || (c.other_cue != nullptr && cue == c.other_cue))
@@ -92,8 +94,10 @@ void flyRoutine(const RoutineCase& c) {
   EXPECT_GE(along_end, c.end_min_m) << describe(f);
   EXPECT_LE(along_end, c.end_max_m) << describe(f);
   // Flown along the surface while following, not stuck at its entry: at least 80% of the
-  // distance to where the cue may first fire, at the nominal speed.
-  EXPECT_GT(t.samples, static_cast<int>(0.8 * (leg.length_m + c.end_min_m) /
+  // distance to where the cue may first fire, at the nominal speed. Entered from the girder, CD
+  // follows only from below the soffit (1.5 m under the top node) once the descent fixed it.
+  const double unseen_m = c.via_girder ? 2.0 : 0.0;
+  EXPECT_GT(t.samples, static_cast<int>(0.8 * (leg.length_m - unseen_m + c.end_min_m) /
                                         plan.nominal_speed_mps * setup.loop.log_rate_hz));
   EXPECT_LE(t.standoff_rms_m, 0.15);
   // The issue bounds the girder edge (altitude below the top) at 0.20 m RMS; the column centre

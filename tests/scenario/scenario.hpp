@@ -114,6 +114,10 @@ inline Flight fly(const Scene& s, const planning::Plan& plan, const FlightSetup&
   mission.surfaces = &s.bridge.surfaces;
   mission.plan = &plan;
   mission.simulator = setup.simulator;
+  // BI_SCENARIO_SEED=N reruns every flight with another seed (robustness sweeps by hand).
+  if (const char* seed = std::getenv("BI_SCENARIO_SEED")) {
+    mission.simulator.sim.seed = std::strtoull(seed, nullptr, 10);
+  }
   mission.loop = setup.loop;
   static const mission::MissionSettings kNoMissionFile;
   mission::AutonomySetup autonomy =
@@ -132,7 +136,15 @@ inline Flight fly(const Scene& s, const planning::Plan& plan, const FlightSetup&
 inline std::string describe(const Flight& f) {
   std::string out = "outcome " + std::string(mission::toString(f.run.result.outcome)) +
                     " at t=" + std::to_string(f.run.result.sim_time_s) + " s, min clearance " +
-                    std::to_string(f.run.result.min_clearance_m) + " m\n";
+                    std::to_string(f.run.result.min_clearance_m) + " m";
+  if (!f.run.log.trajectory.empty()) {
+    const auto& end = f.run.log.trajectory.back();
+    char where[128];
+    std::snprintf(where, sizeof where, ", truth at the end (%.2f, %.2f, %.2f) m, phase %s",
+                  end.position.x(), end.position.y(), end.position.z(), end.phase.c_str());
+    out += where;
+  }
+  out += "\n";
   for (const auto& e : f.events) {
     char line[64];
     std::snprintf(line, sizeof line, "  t=%7.2f leg %d ", e.t_s, e.leg);
