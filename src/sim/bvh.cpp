@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -194,15 +195,26 @@ __attribute__((target("avx2"))) double nearestCandidateAvx2(const geometry::Ray&
   return nearestCandidateIn<Lanes4>(ray, k, count, index);
 }
 
+const bool kCpuHasAvx2 = __builtin_cpu_supports("avx2");
+std::atomic<bool> wide_vectors_allowed{true};
+
 // The smallest distance and, in `index`, the first candidate at it.
 double nearestCandidate(const geometry::Ray& ray, const Candidates& k, std::size_t count,
                         std::size_t& index) {
-  static const bool avx2 = __builtin_cpu_supports("avx2");
-  return avx2 ? nearestCandidateAvx2(ray, k, count, index)
-              : nearestCandidateSse2(ray, k, count, index);
+  return kCpuHasAvx2 && wide_vectors_allowed.load(std::memory_order_relaxed)
+             ? nearestCandidateAvx2(ray, k, count, index)
+             : nearestCandidateSse2(ray, k, count, index);
 }
 
 }  // namespace
+
+bool Bvh::wideVectors() {
+  return kCpuHasAvx2 && wide_vectors_allowed.load(std::memory_order_relaxed);
+}
+
+void Bvh::allowWideVectors(bool allowed) {
+  wide_vectors_allowed.store(allowed, std::memory_order_relaxed);
+}
 
 Bvh::Bvh(const geometry::TriangleMesh& mesh) {
   std::vector<std::uint32_t> ids(mesh.triangles.size());

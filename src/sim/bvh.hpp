@@ -36,6 +36,12 @@ class Bvh {
   // Distance from a point to the nearest triangle, when closer than max_distance.
   std::optional<double> nearestDistance(const geometry::Vec3& point, double max_distance) const;
 
+  // Whether batched casts test four candidates per AVX2 register (this CPU has AVX2 and it is
+  // allowed) rather than two per SSE2 register; the same bits either way. The switch lets the
+  // tests check the SSE2 path on a machine with AVX2.
+  static bool wideVectors();
+  static void allowWideVectors(bool allowed);
+
   std::size_t triangleCount() const { return triangles_.size(); }
   std::size_t nodeCount() const { return nodes_.size(); }
   bool empty() const { return triangles_.empty(); }

@@ -92,19 +92,25 @@ void expectSameHits(const geometry::TriangleMesh& mesh, const Bvh& bvh,
 }
 
 TEST(BvhBatch, EqualsSingleRaysOnThousandsOfLidarLikeBatches) {
-  std::mt19937_64 rng(2024);
-  const auto mesh = blockyScene(rng);
-  const Bvh bvh(mesh);
-  std::uniform_int_distribution<int> size(1, 70);  // past one internal chunk
-  int hits = 0;
-  int rays = 0;
-  for (int b = 0; b < 2000; ++b) {
-    const auto batch = lidarBatch(rng, mesh, size(rng));
-    const double max_distance = b % 5 == 0 ? 3.0 : 40.0;
-    expectSameHits(mesh, bvh, batch, max_distance, hits);
-    rays += static_cast<int>(batch.size());
+  // Both vector paths: four candidates per AVX2 register where the CPU has it, two per SSE2.
+  for (const bool wide : {true, false}) {
+    Bvh::allowWideVectors(wide);
+    std::mt19937_64 rng(2024);
+    const auto mesh = blockyScene(rng);
+    const Bvh bvh(mesh);
+    std::uniform_int_distribution<int> size(1, 70);  // past one internal chunk
+    int hits = 0;
+    int rays = 0;
+    for (int b = 0; b < 2000; ++b) {
+      const auto batch = lidarBatch(rng, mesh, size(rng));
+      const double max_distance = b % 5 == 0 ? 3.0 : 40.0;
+      expectSameHits(mesh, bvh, batch, max_distance, hits);
+      rays += static_cast<int>(batch.size());
+    }
+    EXPECT_GT(hits, rays / 2) << wide;  // mostly hits: the test is about them
   }
-  EXPECT_GT(hits, rays / 2);  // mostly hits: the test is about them
+  Bvh::allowWideVectors(true);
+  EXPECT_FALSE(!Bvh::wideVectors() && __builtin_cpu_supports("avx2"));
 }
 
 TEST(BvhBatch, BadRaysInABatchHaveNoHitAndDoNotDisturbTheOthers) {
