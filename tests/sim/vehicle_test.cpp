@@ -232,6 +232,16 @@ TEST(Vehicle, NonFiniteSetpointsAreIgnoredAndPresetsDiffer) {
   EXPECT_EQ(vehiclePreset("iris").mass_kg, 1.5);
   EXPECT_EQ(vehiclePreset("s900").mass_kg, 3.5);
   EXPECT_THROW(vehiclePreset("f450"), InputError);
+  for (const double cutoff : {-1.0, 51.0, std::nan("")}) {
+    VehicleConfig config;
+    config.velocity_d_lowpass_hz = cutoff;
+    try {
+      Vehicle rejected(config, 1);
+      ADD_FAILURE() << "accepted velocity_d_lowpass_hz = " << cutoff;
+    } catch (const InputError& error) {
+      EXPECT_EQ(error.field(), "vehicle.velocity_d_lowpass_hz");
+    }
+  }
 }
 
 }  // namespace
