@@ -92,9 +92,10 @@ void runPopulations(detail::LnsSearch& search, const detail::LnsProblem& problem
   detail::MemeticSettings settings;
   // Larger populations keep more diversity and found more optima on the big GTSPLIB instances
   // (157rat783: 2 of 3 seeds with 320 tours against 0 of 3 with 157), but on mid-size ones
-  // under their time caps fewer generations cost more than diversity gains (65rbg323: 1 of 2
-  // with 130 tours, 2 of 2 with 65): so m^2 / 64, within 40 .. 320.
-  const int grown = problem.m * problem.m / 64;
+  // under their time caps fewer generations cost more than diversity gains (65rbg323: 5 of 5
+  // with 40 tours, 4 of 5 with 66 and 80; 99d493: 3 of 5 with 76, 2 of 5 with 153): so
+  // m^2 / 128, within 40 .. 320.
+  const int grown = problem.m * problem.m / 128;
   settings.population = tuning.population > 0 ? tuning.population : std::clamp(grown, 40, 320);
   // Tiny instances converge in a few generations; waiting 25 more wastes their time.
   settings.stall_generations = tuning.stall_generations > 0 ? tuning.stall_generations

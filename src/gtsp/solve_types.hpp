@@ -65,7 +65,7 @@ struct LnsOptions {
   // Memetic layer (Gutin & Karapetyan 2010) instead of annealed trials: a population of locally
   // optimal tours bred by ordered crossover; max_iterations then counts crossover children.
   bool memetic = true;
-  int population = 0;            // 0 = adaptive: m^2 / 64 tours, within 40 .. 320
+  int population = 0;            // 0 = adaptive: m^2 / 128 tours, within 40 .. 320
   // A population ends after this many generations without a new best; 0 = adaptive: half the
   // cluster count, within 5 .. 25.
   int stall_generations = 0;
