@@ -6,3 +6,6 @@ foreach(module IN LISTS BI_MODULES)
 endforeach()
 add_subdirectory(architecture)
 add_subdirectory(cli)
+# In-simulator scenario tests span several modules (mission, sim, autonomy), so they are not
+# one module's folder.
+add_subdirectory(scenario)
