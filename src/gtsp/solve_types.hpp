@@ -41,9 +41,9 @@ struct ExactLimits {
 
 // Tuning of the LNS. Defaults are the benchmarked settings; a user should not need to touch them.
 struct LnsOptions {
-  int min_restarts = 2;          // independent trials always run (time permitting)
-  int stall_restarts = 5;        // then stop after this many trials without a new best
-  int max_restarts = 50;         // hard cap on trials
+  int min_restarts = 2;          // populations (memetic) or trials (memetic = false) always run, time permitting
+  int stall_restarts = 5;        // memetic = false: then stop after this many trials without a new best
+  int max_restarts = 50;         // hard cap on populations plus trials
   // A trial anneals over this many iterations per cluster, then ends once a quarter of that
   // passes without improving its best.
   double iterations_per_cluster = 20.0;
@@ -54,16 +54,17 @@ struct LnsOptions {
   // Simulated-annealing start temperature as a fraction of the tour's average edge; it cools
   // as a trial stalls.
   double start_temperature = 0.03;
-  // Trials after the first start from the best tour so far (re-heated) instead of from scratch.
+  // Trials (memetic = false) after the first start from the best tour so far (re-heated)
+  // instead of from scratch; with memetic = true the best tour joins each new population.
   bool warm_restarts = false;
   // Each new best of a trial is polished by the exact subset DP on every window of this many
   // consecutive clusters (order and nodes); 0 disables it.
   int polish_width = 8;
-  // Total destroy/repair iterations over all trials; 0 = no cap. With a cap (and no time limit
-  // reached) a run is fully deterministic.
+  // Total work: crossover children, destroy/repair steps and trial iterations; 0 = no cap. With
+  // a cap (and no time limit reached) a run is fully deterministic.
   std::int64_t max_iterations = 0;
-  // Memetic layer (Gutin & Karapetyan 2010) instead of annealed trials: a population of locally
-  // optimal tours bred by ordered crossover; max_iterations then counts crossover children.
+  // Memetic layer (Gutin & Karapetyan 2010) first: populations of locally optimal tours bred by
+  // ordered crossover, then anneal_trials_after warm trials. false: cold annealed trials only.
   bool memetic = true;
   int population = 0;            // 0 = adaptive: m^2 / 128 tours, within 40 .. 320
   // A population ends after this many generations without a new best; 0 = adaptive: half the
