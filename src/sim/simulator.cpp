@@ -20,6 +20,12 @@ std::uint64_t streamSeed(std::uint64_t seed, std::uint64_t stream) {
 }
 
 constexpr double kClearanceSearch = 1000.0;  // m
+// Touching the ground is a landing, not a crash, while closing on it no faster than this
+// (twice the supervisor's default landing speed) ...
+constexpr double kTouchdownSpeed = 0.75;  // m/s
+// ... and while the centre has not sunk deeper than this below the surface: the sim has no
+// ground reaction, so a vehicle resting at the launch drifts down at its velocity bias.
+constexpr double kGroundSink = 0.3;  // m
 
 const SimulatorConfig& validated(const SimulatorConfig& config) {
   validate(config);
@@ -48,7 +54,47 @@ Simulator::Simulator(std::shared_ptr<const World> world, const bridge::Surfaces&
   vertical_.start(0.0);
   frame_.horizontal.ranges.reserve(static_cast<std::size_t>(horizontal_.samplesPerScan()));
   frame_.vertical.ranges.reserve(static_cast<std::size_t>(vertical_.samplesPerScan()));
+  const double grade = world_->maxTerrainGrade();
+  terrain_reach_ = config_.vehicle.radius_m * std::sqrt(1.0 + grade * grade);
   updateClearance();
+  updateTerrainContact();
+}
+
+void Simulator::updateTerrainContact() {
+  const VehicleTruth& truth = vehicle_.truth();
+  if (!world_->hasTerrain() || !truth.position.allFinite()) return;
+  const double grade = world_->maxTerrainGrade();
+  if (std::isfinite(terrain_height_)) {
+    // The height above a piecewise-linear surface changes by at most the climb plus the grade
+    // times the way flown sideways: while even the lowest it can be is out of reach, the step
+    // cannot have touched (margin far beyond rounding).
+    const double moved = (truth.position - terrain_position_).norm();
+    const double lowest = terrain_height_ - moved * (1.0 + grade) -
+                          1e-9 * (1.0 + std::abs(terrain_height_));
+    if (lowest > terrain_reach_) return;
+  }
+  terrain_position_ = truth.position;
+  const auto ground = world_->terrainAt(truth.position.x(), truth.position.y());
+  if (!ground) {
+    terrain_height_ = std::numeric_limits<double>::infinity();
+    return;
+  }
+  terrain_height_ = truth.position.z() - ground->elevation;
+  if (collision_ != CollisionKind::None) return;
+  // Distance to the triangle's plane, the contact test; below the surface it is negative.
+  const double distance = terrain_height_ * ground->normal.z();
+  if (distance >= config_.vehicle.radius_m) return;
+  const double closing = -truth.velocity.dot(ground->normal);
+  if (closing > kTouchdownSpeed || terrain_height_ < -kGroundSink || !std::isfinite(closing)) {
+    collision_ = CollisionKind::Terrain;
+  }
+}
+
+std::optional<double> Simulator::heightAboveTerrain() const {
+  const geometry::Vec3& position = vehicle_.truth().position;
+  const auto ground = world_->terrainAt(position.x(), position.y());
+  if (!ground) return std::nullopt;
+  return position.z() - ground->elevation;
 }
 
 double Simulator::measureClearance(const geometry::Vec3& position) const {
@@ -87,7 +133,9 @@ void Simulator::updateClearance() {
   }
   const double clearance = measureClearance(position);
   min_clearance_ = std::min(min_clearance_, clearance);
-  if (clearance < config_.vehicle.radius_m) collided_ = true;
+  if (clearance < config_.vehicle.radius_m && collision_ == CollisionKind::None) {
+    collision_ = CollisionKind::Structure;
+  }
 }
 
 double Simulator::currentClearance() const {
@@ -119,6 +167,7 @@ void Simulator::step() {
     camera_.capture(*world_, pose1);
   }
   updateClearance();
+  updateTerrainContact();
 }
 
 void Simulator::advanceTo(double t) {

@@ -26,6 +26,9 @@ struct StartState {
   double yaw = 0.0;                                  // rad
 };
 
+// What the vehicle hit first: the structure (clearance below the radius) or the ground.
+enum class CollisionKind : std::uint8_t { None, Structure, Terrain };
+
 class Simulator {
  public:
   // Validates `config` (throws InputError). The world is shared: several simulators (e.g. runs
@@ -57,7 +60,13 @@ class Simulator {
   double minClearance() const { return min_clearance_; }
   // The distance now (an exact query, made here if the steps since could skip it).
   double currentClearance() const;
-  bool collided() const { return collided_; }  // clearance fell below vehicle.radius_m
+  // Clearance fell below vehicle.radius_m, or the vehicle hit the ground (docs/simulator.md:
+  // within the radius of the terrain and closing faster than a touchdown, or sunk below it).
+  bool collided() const { return collision_ != CollisionKind::None; }
+  CollisionKind collisionKind() const { return collision_; }
+  // Height of the vehicle's centre above the terrain surface straight below it (negative when
+  // under it), now; none outside the terrain's footprint or without terrain.
+  std::optional<double> heightAboveTerrain() const;
 
   const World& world() const { return *world_; }
   const Lidar& horizontalLidar() const { return horizontal_; }
@@ -70,6 +79,7 @@ class Simulator {
  private:
   void updateClearance();
   double measureClearance(const geometry::Vec3& position) const;
+  void updateTerrainContact();
 
   std::shared_ptr<const World> world_;
   SimulatorConfig config_;
@@ -91,7 +101,12 @@ class Simulator {
   mutable double measured_clearance_ = std::numeric_limits<double>::infinity();
   mutable geometry::Vec3 measured_position_ = geometry::Vec3::Zero();
   mutable bool clearance_stale_ = false;
-  bool collided_ = false;
+  CollisionKind collision_ = CollisionKind::None;
+  // The last terrain query: the height above terrain there (+inf when none) and where it was
+  // made; steps that cannot have come within reach of the ground skip the query.
+  double terrain_height_ = std::numeric_limits<double>::infinity();
+  geometry::Vec3 terrain_position_ = geometry::Vec3::Zero();
+  double terrain_reach_ = 0.0;  // heights above this cannot touch: radius · sqrt(1 + grade²)
 };
 
 }  // namespace bi::sim
