@@ -39,7 +39,7 @@ double surfaceExtentBound(const LineSegment& segment) {
 
 namespace {
 
-enum class Match : std::uint8_t { kNone, kWhole, kContinued };
+enum class Match : std::uint8_t { kNone, kWhole, kContinued, kOpenStart };
 
 // Where the line really starts when collinear pieces continue it beyond its unseen start (a
 // line broken by dropouts or by something in front of it): the start of the lowest piece.
@@ -81,6 +81,13 @@ Match matchPrimary(const LineSet& lines, const LineSegment& s, const SurfaceExpe
       s.end_edge_m - chainedStart(lines, s, e) >= e.max_extent_m + e.continuation_min_m) {
     return Match::kContinued;
   }
+  // Upper end seen and the scanner beside the surface (not below it, where a column behind
+  // the web ends at the soffit): the extent from the lowest return up is the surface's
+  // or less, since only its lower end is hidden.
+  if (e.allow_hidden_start && !s.start_edge_seen && s.end_edge_seen && s.end_edge_m >= 0.0) {
+    const double extent = s.end_edge_m - chainedStart(lines, s, e);
+    if (extent >= e.min_extent_m && extent <= e.max_extent_m) return Match::kOpenStart;
+  }
   return Match::kNone;
 }
 
@@ -108,6 +115,8 @@ PrimaryChoice choosePrimarySurface(const LineSet& lines, const SurfaceExpectatio
       second_continued = choice.continued;
       choice.index = i;
       choice.continued = continued;
+      choice.open_start = match == Match::kOpenStart;
+      choice.chained_start_m = choice.open_start ? chainedStart(lines, s, expectation) : kNaN;
     } else if (second < 0 || rho < lines.lines[static_cast<std::size_t>(second)].line.rho) {
       second = i;
       second_continued = continued;
@@ -121,6 +130,7 @@ PrimaryChoice choosePrimarySurface(const LineSet& lines, const SurfaceExpectatio
   auto refuse = [&choice](FixStatus status) {
     choice.index = -1;
     choice.continued = false;
+    choice.open_start = false;
     choice.status = status;
     return choice;
   };

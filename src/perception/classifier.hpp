@@ -16,6 +16,12 @@ struct PrimaryChoice {
   FixStatus status = FixStatus::kNoSurface;  // why not, when index < 0
   // The line is the surface plus another flush below it (allow_continuation_below).
   bool continued = false;
+  // The line's start end is hidden (allow_hidden_start): its start edge is not reported and
+  // the other scan must confirm the surface.
+  bool open_start = false;
+  // For an open start: the lowest return of the line and the collinear pieces below it that
+  // dropouts or something in front split off (the surface's extent as seen).
+  double chained_start_m = kNaN;
 };
 
 // The line that is the expected surface in its primary scan.

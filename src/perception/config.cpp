@@ -95,6 +95,7 @@ PerceptionConfig defaultPerceptionConfig() {
   girder.min_extent_m = 3.0;
   girder.max_extent_m = 5.0;
   girder.allow_continuation_below = true;  // a column flush with the web under it
+  girder.allow_hidden_start = true;        // GR/GL hold standoff and the top edge only
   girder.secondary_min_extent_m = 2.0;
 
   SurfaceExpectation& column = config.expectation(SurfaceKind::kColumn);

@@ -76,6 +76,13 @@ struct SurfaceExpectation {
   // Between max_extent_m and max_extent_m + continuation_min_m the line is neither: no fix.
   bool allow_continuation_below = false;
   double continuation_min_m = 1.0;
+  // The start end (−z: the girder web's lower edge) may be hidden when the routine does not
+  // hold it: a line whose upper edge is seen at or above the scanner and that, counting
+  // collinear pieces below it, spans min_extent_m..max_extent_m from its lowest return up to
+  // that edge is the surface (ground or a branch just past the lower edge hides that edge
+  // only). The fix then has no `bottom`, and when both scans are processed the other scan must
+  // see the surface at a consistent standoff.
+  bool allow_hidden_start = false;
   double min_standoff_m = 1.0;
   double max_standoff_m = 12.0;
   int min_support = 5;

@@ -75,6 +75,12 @@ void Perception::classify(SurfaceKind kind, bool use_secondary) {
     fix.status = choice.status;
     if (choice.index >= 0) {
       LineSegment line = primary.lines.lines[static_cast<std::size_t>(choice.index)];
+      if (choice.open_start) {
+        // The pieces below are the same surface (not a column below it): the fix's line
+        // spans them all.
+        line.start_offset_m = choice.chained_start_m;
+        line.start = line.line.foot() + choice.chained_start_m * line.direction;
+      }
       SurfaceFix::Continuation below;
       if (choice.continued) {
         below = splitContinued(
@@ -85,9 +91,11 @@ void Perception::classify(SurfaceKind kind, bool use_secondary) {
         const int second = chooseSecondary(secondary.lines, e, line);
         if (second >= 0) other = &secondary.lines.lines[static_cast<std::size_t>(second)];
       }
-      if (choice.continued && use_secondary && e.use_secondary && other == nullptr) {
-        // A line this long is the surface on top of another only if the other scan sees
-        // the surface where the scanner is; otherwise it could be any tall wall.
+      if ((choice.continued || choice.open_start) && use_secondary && e.use_secondary &&
+          other == nullptr) {
+        // A line this long is the surface on top of another, or a line with a hidden end is
+        // the surface, only if the other scan sees the surface where the scanner is;
+        // otherwise it could be any tall wall.
         fix.status = FixStatus::kAmbiguous;
         result_.fix = fix;
         return;

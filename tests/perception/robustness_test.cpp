@@ -38,9 +38,9 @@ TEST(Robustness, GivenClutteredGirderScansThenNoWrongFixAndValidWhenPlainlyVisib
   }
   report("girder", tally);
   EXPECT_EQ(tally.wrong, 0);
-  // Measured 97.4% (the goal is 98%): a return in front just past the web's lower (convex)
-  // edge, ground or a branch, now hides the edge rather than risking a wrong one.
-  EXPECT_GE(tally.plain_valid, 0.97 * tally.plain);
+  // Measured 100% (544/544): ground or a branch just past the web's lower edge hides that
+  // edge only (allow_hidden_start), not the fix.
+  EXPECT_GE(tally.plain_valid, 0.98 * tally.plain);
   EXPECT_GT(tally.plain, 400);
 }
 
