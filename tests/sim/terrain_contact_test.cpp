@@ -118,10 +118,12 @@ TEST(TerrainContact, FlyingSidewaysIntoTheHillsideIsAGroundCollision) {
 
 TEST(TerrainContact, ASlowDescentTouchesDownAndCountsOnlyOnceSunkIn) {
   Simulator sim(test::makeWorld(flatGround()), {}, exactConfig(), {{0, 0, 2}, 0.0});
-  fly(sim, Vec3(0, 0, -0.4), 1.5 / 0.4 + 0.5);  // down to about 0.3 m: in contact, landed
+  // At the supervisor's default landing speed, down to about 0.4 m: in contact, landed.
+  fly(sim, Vec3(0, 0, -0.5), 3.5);
   EXPECT_FALSE(sim.collided());
   EXPECT_LT(*sim.heightAboveTerrain(), kRadius);
-  fly(sim, Vec3(0, 0, -0.4), 10.0);
+  EXPECT_GT(*sim.heightAboveTerrain(), 0.0);
+  fly(sim, Vec3(0, 0, -0.5), 10.0);
   ASSERT_TRUE(sim.collided());
   EXPECT_EQ(sim.collisionKind(), CollisionKind::Terrain);
   EXPECT_LT(*sim.heightAboveTerrain(), -0.3);
