@@ -129,6 +129,8 @@ void findEdge(const ScanPoints& points, const FastLine& line, const geometry::Ve
         // something in front of it end the silence (then the silence may be dropouts on a
         // surface that goes on behind that thing).
         bool miss = !hits || range <= points.max_range;
+        bool at_corner = false;
+        double corner_edge = last;
         int k = j;
         for (int n = 0; miss && n < kMaxDropoutRun; ++n) {
           k = neighbourRay(points, k, chosen_step);
@@ -138,15 +140,28 @@ void findEdge(const ScanPoints& points, const FastLine& line, const geometry::Ve
             miss = false;
             break;
           }
-          const double behind = line.signedDistance(hitPoint(k));
+          const geometry::Vec2 p = hitPoint(k);
+          const double behind = line.signedDistance(p);
           // In front, close: a surface meeting this one (the overhang), unless it is small.
-          if (behind < -band) miss = -behind <= corner && !occluded(k, last);
+          if (behind < -band) {
+            miss = -behind <= corner && !occluded(k, last);
+            // The surface may go on through the silence (dropouts) up to the corner: the
+            // corner, not the last return, bounds it. The meeting surface's return, moved
+            // onto the line, is where it meets it (to within its slope over `behind`).
+            double meet = 0.0;
+            double meet_range = 0.0;
+            const double projected = dir.dot(p);
+            at_corner = miss;
+            corner_edge = rayHit(points, k, line, dir, meet, meet_range)
+                              ? between(projected, last, meet)
+                              : ((projected - last) * outward > 0.0 ? projected : last);
+          }
           if (std::abs(behind) <= band) miss = false;
           break;
         }
         if (!miss) return;
         seen = true;
-        edge = hits ? 0.5 * (last + offset) : last;
+        edge = at_corner ? corner_edge : (hits ? 0.5 * (last + offset) : last);
         return;
       }
       case RayState::kTooNear: return;  // something at the airframe hides it
@@ -189,7 +204,7 @@ void findEdge(const ScanPoints& points, const FastLine& line, const geometry::Ve
       const geometry::Vec2 n(-e.y() / length, e.x() / length);
       return std::abs(n.dot(hitPoint(next) - hit)) <= 0.5 * band;
     }();
-    const bool confirmed = corner > 0.0 || collinear;
+    const bool confirmed = corner > 0.0;
     if (confirmed && next >= 0 && measured(next)) {
       const geometry::Vec2 other = hitPoint(next);
       // Over three returns when they agree: consecutive returns are close and noisy along

@@ -4,6 +4,8 @@
 // that could be something else (a column behind ending at the soffit, a lone vertical line).
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <random>
 
 #include "perception/perception.hpp"
@@ -91,6 +93,30 @@ TEST(HiddenEdge, GivenLineEndingBelowTheScannerWithHiddenStartThenNoFix) {
   ASSERT_EQ(r.vertical.lines.count, 1);  // the premise: one line, upper end seen, foot hidden
   EXPECT_TRUE(r.vertical.lines.lines[0].end_edge_seen);
   EXPECT_FALSE(r.vertical.lines.lines[0].start_edge_seen);
+}
+
+TEST(HiddenEdge, GivenDropoutsUpToTheOverhangCornerWhenStepThenTopEdgeAtTheCorner) {
+  // The web's upper 0.4 m returns nothing (dropouts), then the overhang's underside: the web
+  // may go on through the silence, so the edge is the corner, not the middle of the silence.
+  std::mt19937_64 rng(41);
+  const auto scene = bi::test::makeGirderScene({}, Clutter{}, rng);  // web top 2 m above
+  auto vertical = render(scene.vertical, 500, 42);
+  int silenced = 0;
+  for (std::size_t i = 0; i < vertical.ranges.size(); ++i) {
+    const double angle = vertical.angle_min + static_cast<double>(i) * vertical.angle_increment;
+    const double z = 4.5 * std::tan(angle);
+    if (std::cos(angle) > 0.0 && z > 1.6 && z < 2.0) {
+      vertical.ranges[i] = std::numeric_limits<float>::quiet_NaN();
+      ++silenced;
+    }
+  }
+  ASSERT_GE(silenced, 4);
+  ASSERT_LE(silenced, 8);  // a dropout run, not the surface's end
+  Perception perception;
+  const auto& r = perception.process(render(scene.horizontal, 720, 43), vertical, SurfaceKind::kGirder);
+  ASSERT_TRUE(r.fix.valid) << bi::perception::toString(r.fix.status);
+  ASSERT_TRUE(r.fix.top.valid);
+  EXPECT_NEAR(r.fix.top.offset_m, 2.0, 0.05);
 }
 
 }  // namespace
