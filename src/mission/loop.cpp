@@ -91,6 +91,7 @@ std::string_view toString(Outcome outcome) {
     case Outcome::Completed: return "completed";
     case Outcome::Aborted: return "aborted";
     case Outcome::Collision: return "collision";
+    case Outcome::GroundCollision: return "ground_collision";
     case Outcome::Timeout: return "timeout";
   }
   return "unknown";
@@ -231,7 +232,8 @@ MissionRun runMission(const MissionSetup& setup, Autopilot& autopilot,
       }
     }
     if (simulator.collided()) {
-      outcome = Outcome::Collision;
+      outcome = simulator.collisionKind() == sim::CollisionKind::Terrain ? Outcome::GroundCollision
+                                                                         : Outcome::Collision;
       stop = true;
     } else if (!stop && t >= limit) {
       outcome = Outcome::Timeout;

@@ -21,6 +21,7 @@ enum class Outcome {
   Completed,  // the autopilot flew every leg
   Aborted,    // the autopilot gave up (safely)
   Collision,  // the vehicle touched the structure
+  GroundCollision,  // the vehicle hit the terrain (a crash, not a touchdown: sim/simulator.hpp)
   Timeout,    // the watchdog's sim-time limit passed first
 };
 std::string_view toString(Outcome outcome);

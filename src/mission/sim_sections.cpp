@@ -74,6 +74,7 @@ void readVehicle(const MapReader& section, sim::VehicleConfig& c) {
       {"vertical_p", &c.vertical_p, Range::between(0.0, 20.0)},
       {"vertical_i", &c.vertical_i, Range::between(0.0, 20.0)},
       {"vertical_d", &c.vertical_d, Range::between(0.0, 5.0)},
+      {"velocity_d_lowpass_hz", &c.velocity_d_lowpass_hz, Range::between(0.0, 50.0)},
       {"hold_position_p", &c.hold_position_p, Range::between(0.0, 10.0)},
       {"attitude_time_constant_s", &c.attitude_time_constant_s, Range::between(0.0, 2.0)},
       {"thrust_time_constant_s", &c.thrust_time_constant_s, Range::between(0.0, 1.0)},

@@ -1,7 +1,7 @@
 #pragma once
 // mission.json: the summary of a flown mission (docs/missions.md lists every key).
 //
-//   {"completed": bool, "outcome": "completed|aborted|collision|timeout",
+//   {"completed": bool, "outcome": "completed|aborted|collision|ground_collision|timeout",
 //    "in_planned_order": bool,
 //    "legs": [{"kind", "surface", "routine", "start_s", "end_s", "coverage_pct"}],
 //    "surfaces": [{"id", "cells", "covered", "coverage_pct"}],

@@ -106,6 +106,18 @@ TEST(MissionLoop, StopsOnCollision) {
   EXPECT_LT(run.result.sim_time_s, 20.0);
 }
 
+TEST(MissionLoop, AGroundCrashIsNamedAsSuch) {
+  const auto scene = test::wallScene(/*with_ground=*/true);
+  WallFollower pilot;
+  pilot.dive = true;
+  const auto run = runMission(test::wallSetup(scene), pilot);
+  EXPECT_FALSE(run.result.completed);
+  EXPECT_EQ(run.result.outcome, Outcome::GroundCollision);
+  EXPECT_EQ(toString(run.result.outcome), "ground_collision");
+  EXPECT_GT(run.result.min_clearance_m, 3.0);  // clearance is to the structure only
+  EXPECT_LT(run.result.sim_time_s, 20.0);
+}
+
 TEST(MissionLoop, StopsOnAbort) {
   const auto scene = test::wallScene();
   WallFollower pilot;

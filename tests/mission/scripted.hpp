@@ -22,11 +22,16 @@ struct WallScene {
   planning::Plan plan;
 };
 
-inline WallScene wallScene() {
+// with_ground: a flat terrain slab whose top is z = 0 under the whole scene.
+inline WallScene wallScene(bool with_ground = false) {
   WallScene scene;
   bridge::Solids solids;
   solids.parts.push_back({bridge::SolidKind::Girder, "wall"});
   geometry::appendBox(solids.mesh, {10.0, -30.0, 0.0}, {11.0, 30.0, 10.0}, 0);
+  if (with_ground) {
+    solids.parts.push_back({bridge::SolidKind::Terrain, "ground"});
+    geometry::appendBox(solids.mesh, {-50.0, -50.0, -2.0}, {50.0, 50.0, 0.0}, 1);
+  }
   scene.world = std::make_shared<const sim::World>(std::move(solids));
 
   bridge::Surface face;
@@ -80,6 +85,7 @@ class WallFollower : public Autopilot {
   double hop_s = 4.0;
   bool never_finish = false;
   bool ram = false;         // fly into the wall
+  bool dive = false;        // descend into the ground at full speed
   double abort_at_s = -1.0;  // give up at this time
   int steps = 0;
 
@@ -95,6 +101,10 @@ class WallFollower : public Autopilot {
     }
     if (ram) {
       command.linear_body.x() = 2.0;
+      return command;
+    }
+    if (dive) {
+      command.linear_body.z() = -3.0;
       return command;
     }
     if (status_.leg < 0) {

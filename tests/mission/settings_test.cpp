@@ -32,7 +32,7 @@ TEST(MissionSettings, DefaultsAreThePapers) {
 TEST(MissionSettings, ReadsEverySection) {
   const MissionSettings s = parse(R"(
 mission: {control_rate_hz: 5, log_rate_hz: 2, time_limit_factor: 1.5, progress_interval_s: 0}
-vehicle: {preset: iris, mass_kg: 1.7}
+vehicle: {preset: iris, mass_kg: 1.7, velocity_d_lowpass_hz: 10}
 lidars:
   horizontal: {rotation_rate_hz: 5, sample_rate_hz: 1000, mount_position_m: [0, 0, 0.2]}
   vertical: {noise_sigma_m: 0.02}
@@ -52,6 +52,7 @@ planning: {nominal_speed_mps: 0.5, solver: exact}
   EXPECT_EQ(s.simulator.vehicle.preset, "iris");
   EXPECT_DOUBLE_EQ(s.simulator.vehicle.mass_kg, 1.7);
   EXPECT_DOUBLE_EQ(s.simulator.vehicle.radius_m, 0.35);  // from the preset
+  EXPECT_DOUBLE_EQ(s.simulator.vehicle.velocity_d_lowpass_hz, 10.0);
   EXPECT_DOUBLE_EQ(s.simulator.horizontal.rotation_rate_hz, 5.0);
   EXPECT_DOUBLE_EQ(s.simulator.horizontal.mount_position_m.z(), 0.2);
   EXPECT_DOUBLE_EQ(s.simulator.vertical.noise_sigma_m, 0.02);
