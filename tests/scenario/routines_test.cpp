@@ -143,13 +143,9 @@ TEST(RoutineScenario, ColumnDownTheRightFace) {
 }
 // CD as a plan's first leg: its entry node is the column's top node, at the
 // girder's sweep altitude, where the horizontal scan (the column's primary) sees the web, not
-// the column.
-// DISABLED (bug, autonomy): acquiring CD there never finds the column ("abort: no valid fix of
-// CD C within 40.00 s (no_surface)", also on 2 m columns). Only the girder -> column
-// transition descends to the column (SupervisorCore::descend()); acquire() for a CD leg should
-// descend the same way (autonomy/supervisor_core.cpp startCurrentLeg() / acquire()), or the
-// planner should put CD's entry below the soffit.
-TEST(RoutineScenario, DISABLED_ColumnDownAsTheFirstLeg) {
+// the column. The leg descends until the column is fixed, as from a girder (7624e52), then
+// follows it down to the foot.
+TEST(RoutineScenario, ColumnDownAsTheFirstLeg) {
   flyRoutine({Routine::CD, "span-narrow-columns.yaml", "C", "ground_near", nullptr, -2.0, 0.5,
               0.0, 1});
 }
