@@ -598,9 +598,12 @@ msg::VelocityCommand SupervisorCore::follow(const perception::PerceptionResult&,
                        num(progress_m_) + " of " + num(l.length_m) + " m (dead reckoned)");
     return msg::VelocityCommand{t_, Vec3::Zero(), 0.0};
   }
-  // No cue can end a B*/T* sweep where nothing stands ahead: the distance does.
-  const double overrun = spec.end_cue == control::EndCue::kObstacleAhead ? 1.0
-                                                                          : config_.overrun_fraction;
+  // A B*/T* sweep whose slab was seen ends where the slab ends (deck_ended / soffit_ended) or
+  // at structure ahead; the drifting dead-reckoned length only bounds it, like every other
+  // routine's cue. Without the slab nothing but the distance can end it.
+  const double overrun =
+      spec.end_cue == control::EndCue::kObstacleAhead && !slab_seen_ ? 1.0
+                                                                     : config_.overrun_fraction;
   if (l.length_m > 0.0 && progress_m_ >= overrun * l.length_m) {
     finishLeg("dead_reckoning", "no end cue by " + num(progress_m_) + " m of " +
                                     num(l.length_m) + " m planned");

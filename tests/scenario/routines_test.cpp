@@ -172,31 +172,16 @@ TEST(RoutineScenario, BottomLeftUnderTheSoffit) {
               -3.0, 1.5, 0.0, 1});
 }
 
-// Over the deck nothing stands ahead: the dead-reckoned planned length ends it (the estimate's
-// bias, sigma 0.05 m/s, is worth a few metres over 48 s).
-//
-// DISABLED (bug, autonomy): nothing but dead reckoning on the drifting velocity estimate ends
-// a T* sweep. When the estimate under-reads, the drone reaches the deck's end before the
-// reckoned length, loses the deck and aborts 10 s later. TR: "t=52.50 hold: reference lost
-// (no_points)", "t=63.00 abort: reference of TR TOP-B lost for 10.50 s", truth 3.6 m past the
-// exit node (1.5 m past the deck's end). When it over-reads the sweep ends short: TL "leg_done
-// ... on dead_reckoning: no end cue by 24.03 m of 24.00 m planned" 3.2 m short of its exit node
-// (the deck's last 3 m not flown). No cue can end a T*/B* sweep but obstacle_ahead, which
-// never fires over a deck. autonomy/supervisor_core.cpp SupervisorCore::follow()/lost(),
-// endCue(kObstacleAhead): the slab ending under the drone (the vertical scan's deck line ending
-// ahead) should end the leg, and dead reckoning only bound it. Which routine shows which
-// symptom depends on the seed's estimator bias.
-// And after the deck sweep the landing (land_at_end, set by mission::autonomySetup) descends
-// straight onto the deck: TL "land: all 1 legs flown: descend at 0.50 m/s until the ground is
-// within 0.60 m (ground below ignored by the clearance check)", then a collision at t = 61.9 s
-// (truth clearance 0.55 m). SupervisorCore::land() takes the deck below for the ground
-// (cues_.ground_near) and the clearance check ignores it.
-TEST(RoutineScenario, DISABLED_TopRightOverTheDeck) {
-  flyRoutine({Routine::TR, "span-under-over.yaml", "TOP-B", "dead_reckoning", nullptr, -3.0, 3.0,
+// Over the deck nothing stands ahead: the deck ending under the drone (deck_ended, once the
+// vertical scan no longer sees it straight below) ends the sweep, about 2 m past the exit node
+// where the slab overhangs it; the dead-reckoned length (its bias, sigma 0.05 m/s, is worth a
+// few metres over 48 s) only bounds it at overrun_fraction, as for every other routine.
+TEST(RoutineScenario, TopRightOverTheDeck) {
+  flyRoutine({Routine::TR, "span-under-over.yaml", "TOP-B", "deck_ended", nullptr, -3.0, 3.0,
               0.0, 1});
 }
-TEST(RoutineScenario, DISABLED_TopLeftOverTheDeck) {
-  flyRoutine({Routine::TL, "span-under-over.yaml", "TOP-B", "dead_reckoning", nullptr, -3.0, 3.0,
+TEST(RoutineScenario, TopLeftOverTheDeck) {
+  flyRoutine({Routine::TL, "span-under-over.yaml", "TOP-B", "deck_ended", nullptr, -3.0, 3.0,
               0.0, 1});
 }
 
