@@ -4,6 +4,8 @@
 // ahead along a body direction, and whether the structure is in view at all. Converts with
 // perception's ScanConverter, so it never allocates once warmed up.
 
+#include <vector>
+
 #include "core/messages.hpp"
 #include "geometry/types.hpp"
 #include "perception/config.hpp"
@@ -24,6 +26,14 @@ struct ClearanceConfig {
   // Flying without a surface fix (hops, descents, landing), returns nearer than this push the
   // drone away gently, before the wind can carry it into the back-away band.
   double soft_clearance_m = 3.5;
+  // Momentum: the structure closing in faster than the floor (m/s; the median range rate,
+  // beam by beam between a scanner's consecutive scans, of the beams within reach of the
+  // widest band) widens the too-close and hysteresis bands by closing speed × reaction time
+  // (s), at most max_lead_m. Beam by beam and the median: structure coming into view or an
+  // edge passing is a jump in a few beams, not the drone moving.
+  double reaction_time_s = 1.5;
+  double closing_speed_floor_mps = 1.0;
+  double max_lead_m = 2.0;
 };
 
 struct Clearance {
@@ -37,6 +47,10 @@ struct Clearance {
   int soft_returns = 0;                   // nearer than soft_clearance_m
   geometry::Vec3 soft_away_body = geometry::Vec3::Zero();  // unit, away from them
   double soft_min_range_m = perception::kNaN;
+  // Range rate of the near structure towards the drone (m/s, 0 without two scans to compare)
+  // and the band widening it earned (m).
+  double closing_speed_mps = 0.0;
+  double lead_m = 0.0;
 };
 
 class ClearanceMonitor {
@@ -56,6 +70,11 @@ class ClearanceMonitor {
   // `level_z`: the z row of the body → level rotation (NaN row: no ground filter).
   void accumulate(const perception::ScanPoints& points, bool vertical, double margin_m,
                   const geometry::Vec3& level_z, geometry::Vec3& sum, geometry::Vec3& soft_sum);
+  // Appends the range rates (m/s, positive closing) of `scan`'s beams within `reach_m` now
+  // and at its previous scan, then remembers this one.
+  // False: not a new scan.
+  bool rangeRates(const msg::LaserScan& scan, double reach_m, std::vector<float>& previous,
+                  double& previous_stamp_s);
 
   ClearanceConfig config_;
   perception::ScanConverter horizontal_;
@@ -64,6 +83,12 @@ class ClearanceMonitor {
   perception::ScanPoints vertical_points_;
   perception::RegionOfInterest roi_;
   Clearance last_;
+  std::vector<float> previous_horizontal_;
+  std::vector<float> previous_vertical_;
+  double previous_horizontal_s_ = perception::kNaN;
+  double previous_vertical_s_ = perception::kNaN;
+  std::vector<double> rates_;
+  double closing_speed_mps_ = 0.0;  // of the last scans compared (held until a new scan)
 };
 
 }  // namespace bi::autonomy

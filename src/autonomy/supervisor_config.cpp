@@ -24,6 +24,7 @@ std::optional<std::string> validate(const SupervisorConfig& c) {
       {"acquire_timeout_s", c.acquire_timeout_s, 600.0},
       {"min_clearance_m", c.min_clearance_m, 20.0},
       {"soft_clearance_m", c.soft_clearance_m, 30.0},
+      {"closing_speed_floor_mps", c.closing_speed_floor_mps, 10.0},
       {"back_away_speed_mps", c.back_away_speed_mps, 3.0},
       {"acquire_standoff_tolerance_m", c.acquire_standoff_tolerance_m, 5.0},
       {"acquire_edge_tolerance_m", c.acquire_edge_tolerance_m, 5.0},
@@ -45,6 +46,7 @@ std::optional<std::string> validate(const SupervisorConfig& c) {
     }
   }
   const Field fractions[] = {{"clearance_margin_m", c.clearance_margin_m, 10.0},
+                             {"reaction_time_s", c.reaction_time_s, 10.0},
                              {"back_away_coherence", c.back_away_coherence, 1.0},
                              {"min_progress_fraction", c.min_progress_fraction, 1.0},
                              {"column_pass_m", c.column_pass_m, 20.0},

@@ -26,6 +26,11 @@ struct SupervisorConfig {
   // away at standoff.kp per metre inside (at most back_away_speed_mps): wind cannot carry it in.
   double soft_clearance_m = 3.5;
   int min_close_returns = 3;         // returns needed under the minimum (one speck is noise)
+  // The structure closing in faster than closing_speed_floor_mps (the nearest return's range
+  // rate between scans, faster than the supervisor's own sweeps) widens the back-away band by
+  // closing speed × reaction_time_s: a gust is stopped before it carries the drone inside.
+  double reaction_time_s = 1.5;
+  double closing_speed_floor_mps = 1.0;
   double back_away_speed_mps = 0.5;
   double back_away_coherence = 0.3;  // |mean direction| of the close returns below this → hold
 

@@ -31,6 +31,8 @@ void readSupervisorConfig(const MapReader& section, SupervisorConfig& c) {
       {"min_clearance_m", &c.min_clearance_m, Range::positive(20.0)},
       {"clearance_margin_m", &c.clearance_margin_m, Range::nonNegative(10.0)},
       {"soft_clearance_m", &c.soft_clearance_m, Range::positive(30.0)},
+      {"reaction_time_s", &c.reaction_time_s, Range::nonNegative(10.0)},
+      {"closing_speed_floor_mps", &c.closing_speed_floor_mps, Range::positive(10.0)},
       {"back_away_speed_mps", &c.back_away_speed_mps, Range::positive(3.0)},
       {"back_away_coherence", &c.back_away_coherence, Range::nonNegative(1.0)},
       {"acquire_standoff_tolerance_m", &c.acquire_standoff_tolerance_m, Range::positive(5.0)},

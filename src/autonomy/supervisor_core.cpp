@@ -44,6 +44,8 @@ ClearanceConfig clearanceConfig(const SupervisorConfig& c) {
   out.min_clearance_m = c.min_clearance_m;
   out.soft_clearance_m = c.soft_clearance_m;
   out.min_close_returns = c.min_close_returns;
+  out.reaction_time_s = c.reaction_time_s;
+  out.closing_speed_floor_mps = c.closing_speed_floor_mps;
   return out;
 }
 
@@ -458,7 +460,11 @@ msg::VelocityCommand SupervisorCore::decide(const msg::SensorFrame& frame,
   Clearance clear = clearance_.update(frame, config_.clearance_margin_m, ground_leg);
   // Standing on (or just over) the ground, everything near is ground and landing gear: the
   // launch and landing points are planned clear of structure.
-  const double height = cues_.ground_near.value;
+  if (std::isfinite(cues_.ground_near.value)) {
+    last_ground_m_ = cues_.ground_near.value;
+    last_ground_t_ = t_;
+  }
+  const double height = groundHeight();
   const bool on_ground =
       ground_leg && ((std::isfinite(height) && height < config_.ground_ignore_height_m) ||
                      (leg_ == 0 && state_ == State::kHop && hop_segment_ == 0 &&
@@ -481,8 +487,9 @@ msg::VelocityCommand SupervisorCore::decide(const msg::SensorFrame& frame,
     follower_.reset();
     enter(State::kBackAway, "back_away",
           std::to_string(clear.close_returns) + " returns nearer than " +
-              num(config_.min_clearance_m) + " m (nearest " + num(clear.min_range_m) +
-              " m): back away before anything else");
+              num(config_.min_clearance_m + clear.lead_m) + " m (nearest " +
+              num(clear.min_range_m) + " m, closing at " + num(clear.closing_speed_mps) +
+              " m/s): back away before anything else");
   }
   if (state_ == State::kBackAway) {
     // Backing away during a hop moves the drone too: count it towards the hop's segment.
@@ -494,7 +501,10 @@ msg::VelocityCommand SupervisorCore::decide(const msg::SensorFrame& frame,
       }
     }
     if (clear.coherence >= config_.back_away_coherence) {
-      hold.linear_body = clear.away_body * config_.back_away_speed_mps;
+      // Closing in fast (a gust), the vehicle must first cancel that speed, then back away.
+      hold.linear_body = clear.away_body * std::min(4.0 * config_.back_away_speed_mps,
+                                                    config_.back_away_speed_mps +
+                                                        clear.closing_speed_mps);
     }  // returns all around (noise, a cage of clutter): moving anywhere is a guess, hover
     return hold;
   }
@@ -775,9 +785,22 @@ msg::VelocityCommand SupervisorCore::hop(double dt) {
   return command;
 }
 
+double SupervisorCore::groundHeight() const {
+  if (std::isfinite(cues_.ground_near.value)) return cues_.ground_near.value;
+  // Just over the ground the downward cone loses its returns (too few left beyond the
+  // LiDAR's minimum range, the rest hitting the gear): a ground seen low a moment ago is still
+  // there, lower.
+  constexpr double kGroundMemory_s = 1.5;
+  if (std::isfinite(last_ground_m_) && t_ - last_ground_t_ <= kGroundMemory_s &&
+      last_ground_m_ < config_.ground_ignore_height_m) {
+    return std::max(0.0, last_ground_m_ - config_.land_speed_mps * (t_ - last_ground_t_));
+  }
+  return perception::kNaN;
+}
+
 msg::VelocityCommand SupervisorCore::land() {
   msg::VelocityCommand command{t_, Vec3::Zero(), 0.0};
-  const double below = cues_.ground_near.value;
+  const double below = groundHeight();
   const bool down = std::isfinite(below) && below < config_.land_height_m;
   cue_count_ = down ? cue_count_ + 1 : 0;
   if (cue_count_ >= config_.cue_confirm_steps) {

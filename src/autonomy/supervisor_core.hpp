@@ -46,6 +46,8 @@ class SupervisorCore {
   msg::VelocityCommand descend(const perception::PerceptionResult& perceived, double dt);
   msg::VelocityCommand hop(double dt);
   msg::VelocityCommand land();
+  // The ground's height below (vertical scan), bridging the last metre where its cue fails.
+  double groundHeight() const;
 
   void enter(State next, std::string_view decision, const std::string& reason);
   void finishLeg(std::string_view cue, const std::string& reason);
@@ -90,6 +92,8 @@ class SupervisorCore {
   double lost_since_t_ = 0.0;
   double yaw_estimate_ = 0.0;
   double progress_m_ = 0.0;
+  double last_ground_m_ = perception::kNaN;  // the last finite ground cue, and when
+  double last_ground_t_ = 0.0;
   double pass_m_ = 0.0;
   int settle_count_ = 0;
   int valid_count_ = 0;

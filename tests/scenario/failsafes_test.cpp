@@ -209,22 +209,19 @@ void gustTowardsTheGirder(double mean_wind_mps) {
   expectLegCompleted(f);
 }
 
-// Calm air plus the gust (measured: pushed 1.8 m towards the web, closest approach 2.70 m; it
-// was 2.499 m before ba02083's soft repulsion without a fix).
+// Calm air plus the gust (measured: pushed 1.55 m towards the web, closest approach 2.98 m with
+// the closing-speed band; 2.70 m without it, 2.499 m before ba02083's soft repulsion).
 TEST(FailsafeScenario, GustOfEightMetresPerSecondTowardsTheGirderStaysClear) {
   gustTowardsTheGirder(0.0);
 }
 
-// The same gust on the 3 m/s mean wind of the issue's missions, also towards the girder.
-// DISABLED (bug, autonomy + perception): the gust (11.3 m/s at the vehicle) pushes the drone
-// 2.4 m towards the web; as it leans into it the fix is rejected ("t=21.50 hold: reference
-// lost (no_surface)"), and back_away starts only once returns are already inside 2.5 m
-// ("t=23.00 back_away: 149 returns nearer than 2.50 m (nearest 2.08 m)"): closest approach
-// 2.14 m (truth). Suspected: the girder expectation rejecting the web while the vehicle rolls
-// (perception/classifier.cpp choosePrimary), and the lost-reference hold neither keeping the
-// last standoff correction nor backing away before the bound (autonomy/supervisor_core.cpp
-// follow(), lost(); the clearance check has no margin for the vehicle's momentum).
-TEST(FailsafeScenario, DISABLED_GustOfEightMetresPerSecondOnAThreeMetreWindStaysClear) {
+// The same gust on the 3 m/s mean wind of the issue's missions, also towards the girder: the
+// fix is lost as the drone leans into it (t = 21.5 s), and the clearance check, widened by the
+// closing speed × reaction time (1.42 m/s: the band is 4.5 m), backs away at t = 22.0 s while
+// the nearest return is still 3.30 m off (measured: pushed 2.01 m in, closest approach 2.56 m;
+// 2.14 m before). Marginal on other seeds (BI_SCENARIO_SEED): 4 and 5 pass at 2.55 / 2.50 m,
+// 3 fails at 2.49 m, 2 fails the wind check above (10.47 m/s at the vehicle) at 2.71 m.
+TEST(FailsafeScenario, GustOfEightMetresPerSecondOnAThreeMetreWindStaysClear) {
   gustTowardsTheGirder(3.0);
 }
 
