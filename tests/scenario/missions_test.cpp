@@ -83,15 +83,15 @@ TEST(MissionScenario, PlannedSpanOnNarrowColumnsInThreeMetrePerSecondWind) {
 }
 
 // The same wind, another seed.
-// DISABLED (bug, autonomy; and sim): the landing after CD A (land_at_end) never lands. At
-// "t=116.50 back_away: 113 returns nearer than 2.50 m (nearest 0.30 m)" and again at t=124.00
-// the ground returns beside the column foot count as too close (the drone is lower than 2.5 m
-// but above ground_ignore_height_m, and tilted in the wind), the back-away pushes it sideways
-// under the bridge, then the descent goes on without the ground cue ever confirming: at the
-// watchdog (t = 240 s, outcome timeout) truth is at (6.80, 1.68, -66.57) m, 66 m through the
-// terrain. autonomy/supervisor_core.cpp land() and the clearance check during kLand
-// (autonomy/clearance.cpp); sim::Simulator::collided() ignores the terrain, so flying into
-// the ground is not reported as a collision (src/sim/simulator.cpp).
+// DISABLED (bug, autonomy): the landing after CD A (land_at_end) hits the ground. Its vertical
+// scan reads the ground 0.62 m below at t = 115.5 s and 0.30 m at 116.0 s (land_height_m 0.6,
+// confirmed over cue_confirm_steps = 2 scans, still descending at 0.5 m/s meanwhile); at 116.5 s
+// the downward cone has lost the ground (no finite ground_near), so the returns beside count as
+// too close: "t=116.50 back_away: 113 returns nearer than 2.50 m (nearest 0.30 m)"; the sim
+// reports the terrain collision at 116.55 s (truth z -0.30 m). Tried (not committed): keeping
+// the last low ground for 1.5 s (no back-away then) and not descending while confirming: still
+// a collision at 116.9 s, and paper-five-span windy's closest approach fell to 1.57 m.
+// autonomy/supervisor_core.cpp land() and on_ground in decide().
 TEST(MissionScenario, DISABLED_PlannedSpanOnNarrowColumnsInWindAnotherSeedLands) {
   flyPlannedSpan("span-narrow-columns.yaml", 3, 3.0);
 }
