@@ -7,13 +7,8 @@ namespace bi::autonomy {
 namespace {
 
 using yaml::MapReader;
+using yaml::NumberField;
 using yaml::Range;
-
-struct NumberField {
-  std::string_view key;
-  double* value;
-  Range range;
-};
 
 struct CountField {
   std::string_view key;
@@ -62,9 +57,7 @@ void readSupervisorConfig(const MapReader& section, SupervisorConfig& c) {
   keys.push_back("dead_reckoning");
   keys.push_back("land_at_end");
   section.allowKeys(keys);
-  for (const auto& f : numbers) {
-    if (section.has(f.key)) *f.value = section.number(f.key, f.range);
-  }
+  yaml::readNumbers(section, numbers);
   for (const auto& f : counts) {
     if (section.has(f.key)) *f.value = static_cast<int>(section.integer(f.key, 1, 1000));
   }

@@ -171,4 +171,19 @@ double toNumber(const YAML::Node& node, const std::string& file, const std::stri
 // "12.5" for 12.5, "1e+12" for 1e12: short, exact enough for messages.
 std::string formatNumber(double value);
 
+// One optional numeric field of a section: its key, where it goes, and its allowed range. A
+// settings reader lists its fields once and reads them with readNumbers.
+struct NumberField {
+  std::string_view key;
+  double* value;
+  Range range;
+};
+
+// Each present field, range-checked, into its target; absent fields keep their defaults.
+inline void readNumbers(const MapReader& section, const std::vector<NumberField>& fields) {
+  for (const auto& field : fields) {
+    if (section.has(field.key)) *field.value = section.number(field.key, field.range);
+  }
+}
+
 }  // namespace bi::yaml

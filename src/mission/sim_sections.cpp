@@ -8,14 +8,9 @@ namespace bi::mission {
 namespace {
 
 using yaml::MapReader;
+using yaml::NumberField;
 using yaml::Range;
-
-// One numeric field of a section: its key, where it goes, and its allowed range.
-struct NumberField {
-  std::string_view key;
-  double* value;
-  Range range;
-};
+using yaml::readNumbers;
 
 struct VectorField {
   std::string_view key;
@@ -23,12 +18,6 @@ struct VectorField {
 };
 
 constexpr double kMaxCoordinate = 1e6;  // m, as sim::validate allows
-
-void readNumbers(const MapReader& section, const std::vector<NumberField>& fields) {
-  for (const auto& field : fields) {
-    if (section.has(field.key)) *field.value = section.number(field.key, field.range);
-  }
-}
 
 void readVectors(const MapReader& section, const std::vector<VectorField>& fields) {
   for (const auto& field : fields) {
