@@ -62,4 +62,13 @@ struct VelocityCommand {
   double yaw_rate = 0.0;                                  // rad/s, counter-clockwise from above
 };
 
+// The inspection camera's gimbal set point, as PX4's gimbal manager takes it
+// (MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW): the routine, not the mission file, knows whether the
+// surface is ahead, above or below. The gimbal keeps the camera level in roll.
+struct GimbalCommand {
+  double stamp_s = 0.0;
+  double pitch_rad = 0.0;  // optical axis above the horizon: +pi/2 straight up, -pi/2 down
+  double yaw_rad = 0.0;    // relative to the body's heading, counter-clockwise from above
+};
+
 }  // namespace bi::msg
