@@ -328,7 +328,8 @@ void describeSegment(const ScanPoints& points, const geometry::Line2& line, cons
            end_corner_distance_m, out.end_edge_seen, out.end_edge_m);
 }
 
-LineExtractor::LineExtractor(const LineSearch& search) : search_(search) {
+LineExtractor::LineExtractor(const LineSearch& search)
+    : search_(search), splitter_(search.inlier_band_m) {
   const double window = std::clamp(search_.window_rad, 0.0, geometry::kPi);
   const double step = std::clamp(search_.theta_step_rad, geometry::degToRad(0.05), 0.5);
   const bool full = window >= geometry::kPi - 1e-9;
@@ -497,29 +498,117 @@ void LineExtractor::addSegments(const ScanPoints& points, const geometry::Line2&
   finishSegment(points, piece_.data(), static_cast<int>(piece_.size()), line.theta, out);
 }
 
+bool LineExtractor::tryLine(const ScanPoints& points, geometry::Line2 line, double first_band,
+                            int passes, LineSet& out) {
+  // Refits on the returns within a band of the previous line: the seed is only a start.
+  double band = first_band;
+  for (int r = 0; r < passes; ++r) {
+    const LineMoments m = moments(points, line, band);
+    const auto fit = m.count >= search_.min_support ? fitLineTls(m, line.theta) : std::nullopt;
+    if (!fit) return false;
+    line = fit->line;
+    band = std::max(r == 0 && passes > 2 ? search_.coarse_band_m : search_.inlier_band_m,
+                    search_.inlier_band_m);
+  }
+  if (collect(points, line, search_.inlier_band_m) < search_.min_support) return false;
+  const int before = out.count;
+  addSegments(points, line, out);
+  if (out.count == before) return false;
+  // Everything near the line is explained, so no near-duplicate follows.
+  collect(points, line, 2.0 * search_.inlier_band_m);
+  for (int member : inliers_) used_[static_cast<std::size_t>(member)] = 1;
+  return true;
+}
+
 void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
   out.count = 0;
   const int n = static_cast<int>(points.plane.size());
   if (n < search_.min_support || search_.max_lines == 0) return;
   if (used_.size() < static_cast<std::size_t>(n)) {
     used_.resize(static_cast<std::size_t>(n));
+    voted_.resize(static_cast<std::size_t>(n));
     voter_x_.resize(static_cast<std::size_t>(n));
     voter_y_.resize(static_cast<std::size_t>(n));
     voter_bin_.resize(static_cast<std::size_t>(n));
+    voters_.reserve(static_cast<std::size_t>(n));
+    seeds_.reserve(static_cast<std::size_t>(n));
+    outside_.reserve(static_cast<std::size_t>(n));
     inliers_.reserve(static_cast<std::size_t>(n));
     order_.reserve(static_cast<std::size_t>(n));
     piece_.reserve(static_cast<std::size_t>(n));
   }
   std::fill(used_.begin(), used_.begin() + n, std::uint8_t{0});
+
+  // Seeds: the straight pieces of consecutive returns with enough support whose line lies in
+  // the θ window (the Hough grid's reach: half a step beyond it), largest first. A piece must
+  // be as straight as a surface's noise (a few returns of vegetation that happen to line up
+  // within the band scatter across it); one that is not joins the Hough search instead.
+  splitter_.split(points);
+  const auto& pieces = splitter_.pieces();
+  const bool full = search_.window_rad >= geometry::kPi - 1e-9;
+  const double reach = search_.window_rad + 0.5 * search_.theta_step_rad;
+  constexpr double kSeedRmsFraction = 0.25;
+  const double max_rms = kSeedRmsFraction * search_.inlier_band_m;
+  seeds_.clear();
+  outside_.assign(pieces.size(), 0);  // within the reserved capacity
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    const ScanPiece& piece = pieces[k];
+    if (piece.count() < search_.min_support) continue;
+    const auto fit = fitLineTls(piece.moments, search_.normal_rad);
+    if (!fit) continue;
+    if (!full && std::abs(geometry::wrapAngle(fit->line.theta - search_.normal_rad)) > reach) {
+      outside_[k] = fit->rms_m <= max_rms ? 1 : 0;
+      continue;
+    }
+    if (fit->rms_m <= max_rms) seeds_.push_back({piece.count(), static_cast<int>(k), fit->line});
+  }
+  std::sort(seeds_.begin(), seeds_.end(), [](const Seed& a, const Seed& b) {
+    return a.support != b.support ? a.support > b.support : a.piece < b.piece;
+  });
+  const int attempts = 3 * search_.max_lines + 2;
+  int attempt = 0;
+  for (const Seed& seed : seeds_) {
+    if (attempt >= attempts || out.count >= search_.max_lines) break;
+    // A piece a line found before already explains is no new seed.
+    const ScanPiece& piece = pieces[static_cast<std::size_t>(seed.piece)];
+    int unused = 0;
+    for (int i = piece.first; i <= piece.last; ++i) unused += used_[static_cast<std::size_t>(i)] == 0U ? 1 : 0;
+    if (unused < search_.min_support) continue;
+    ++attempt;
+    // The piece's line is already within the inlier band of its returns: a coarser first
+    // band would only mix in a parallel surface a little behind it.
+    tryLine(points, seed.line, search_.inlier_band_m, std::max(search_.refinements - 1, 1), out);
+  }
+
+  // The Hough search for what the pieces could not seed: a surface whose returns clutter or
+  // dropouts broke into pieces too small to count. Its voters are the unexplained returns of
+  // every piece but the straight ones outside the window (each is a line of its own there).
+  if (out.count >= search_.max_lines) return;
+  voters_.clear();
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    if (outside_[k] != 0U) continue;
+    for (int i = pieces[k].first; i <= pieces[k].last; ++i) {
+      if (used_[static_cast<std::size_t>(i)] == 0U) voters_.push_back(i);
+    }
+  }
+  if (static_cast<int>(voters_.size()) >= search_.min_support) houghSearch(points, out);
+}
+
+void LineExtractor::houghSearch(const ScanPoints& points, LineSet& out) {
+  const int n = static_cast<int>(points.plane.size());
+  std::fill(voted_.begin(), voted_.begin() + n, std::uint8_t{0});
   std::fill(acc_.begin(), acc_.end(), std::int16_t{0});
-  // Dense scans vote with a subsample (the refit uses every return, so accuracy holds), which
+  // Many voters vote with a subsample (the refit uses every return, so accuracy holds), which
   // also keeps the 16-bit cells far from overflow.
   constexpr int kMaxVoters = 240;
-  const int stride = std::max(1, (n + kMaxVoters - 1) / kMaxVoters);
+  const int n_voters = static_cast<int>(voters_.size());
+  const int stride = std::max(1, (n_voters + kMaxVoters - 1) / kMaxVoters);
   int voters = 0;
-  for (int i = 0; i < n; i += stride, ++voters) {
-    voter_x_[static_cast<std::size_t>(voters)] = static_cast<float>(points.plane[static_cast<std::size_t>(i)].x());
-    voter_y_[static_cast<std::size_t>(voters)] = static_cast<float>(points.plane[static_cast<std::size_t>(i)].y());
+  for (int v = 0; v < n_voters; v += stride, ++voters) {
+    const auto i = static_cast<std::size_t>(voters_[static_cast<std::size_t>(v)]);
+    voted_[i] = 1;
+    voter_x_[static_cast<std::size_t>(voters)] = static_cast<float>(points.plane[i].x());
+    voter_y_[static_cast<std::size_t>(voters)] = static_cast<float>(points.plane[i].y());
   }
   voteAll(voters, 1);
   const int min_votes = std::max(3, search_.min_support / stride);
@@ -608,31 +697,18 @@ void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
     const double theta = theta_lo_ + k * search_.theta_step_rad;
     geometry::Line2 line{(j + 1.0) * search_.rho_step_m, theta};
 
-    // Refits on the returns within a band of the previous line: the grid only seeds it.
-    bool ok = true;
-    double band = search_.coarse_band_m + 0.5 * search_.rho_step_m;
-    for (int r = 0; ok && r < std::max(search_.refinements, 1); ++r) {
-      const LineMoments m = moments(points, line, band);
-      const auto fit = m.count >= search_.min_support ? fitLineTls(m, line.theta) : std::nullopt;
-      ok = fit.has_value();
-      if (ok) line = fit->line;
-      band = std::max(r == 0 ? search_.coarse_band_m : search_.inlier_band_m, search_.inlier_band_m);
-    }
-    if (ok) ok = collect(points, line, search_.inlier_band_m) >= search_.min_support;
-    const int before = out.count;
-    if (ok) addSegments(points, line, out);
-    if (out.count == before) {
+    // The grid only seeds the line: refits on the returns within a band of it.
+    if (!tryLine(points, line, search_.coarse_band_m + 0.5 * search_.rho_step_m,
+                 std::max(search_.refinements, 1), out)) {
       // Too few returns, or no piece long enough: this peak and its neighbours are clutter;
       // leave their returns to other lines.
       suppress(peak);
       continue;
     }
-    // Remove everything near the line from the accumulator, so no near-duplicate follows.
-    collect(points, line, 2.0 * search_.inlier_band_m);
+    // The returns it explains leave the accumulator, so no near-duplicate follows.
     int unvoters = 0;
     for (int member : inliers_) {
-      used_[static_cast<std::size_t>(member)] = 1;
-      if (member % stride != 0) continue;
+      if (voted_[static_cast<std::size_t>(member)] == 0U) continue;
       voter_x_[static_cast<std::size_t>(unvoters)] = static_cast<float>(points.plane[static_cast<std::size_t>(member)].x());
       voter_y_[static_cast<std::size_t>(unvoters)] = static_cast<float>(points.plane[static_cast<std::size_t>(member)].y());
       ++unvoters;

@@ -1,17 +1,21 @@
 #pragma once
-// Line extraction: a Hough transform over the returns of one scan (ρ ≥ 0, a θ window about
-// the expected direction), peaks taken one at a time with their inliers removed from the
-// accumulator (so a near-duplicate of a found line has no votes left), a total-least-squares
-// refit on each line's inliers, and the inliers split into segments at gaps. Segments are
-// ordered along the line, not by ray index, so a 360° scan's wrap-around never cuts a surface.
-// All buffers are sized at construction or on the first larger scan; extract() then never
-// allocates.
+// Line extraction over the returns of one scan, lines with ρ ≥ 0 in a θ window about the
+// expected direction. Seeds come first from the straight pieces of consecutive returns
+// (pieces.hpp), largest first; then a Hough transform votes with the returns that no piece
+// of enough support holds and no line explains (a surface broken up by clutter into small
+// pieces), its peaks taken one at a time with their inliers removed from the accumulator (so a
+// near-duplicate of a found line has no votes left). Every seed is refitted by total least
+// squares on the returns of the whole scan within a band of it, and those inliers are split
+// into segments at gaps. Segments are ordered along the line, not by ray index, so a 360°
+// scan's wrap-around never cuts a surface. All buffers are sized at construction or on the
+// first larger scan; extract() then never allocates.
 
 #include <cstdint>
 #include <vector>
 
 #include "perception/config.hpp"
 #include "perception/line_fit.hpp"
+#include "perception/pieces.hpp"
 #include "perception/scan_points.hpp"
 #include "perception/types.hpp"
 
@@ -29,6 +33,12 @@ class LineExtractor {
  private:
   // Adds `delta` to the cells of the first `voters` points of voter_x_/voter_y_.
   void voteAll(int voters, int delta);
+  // Refits `line` (`passes` TLS refits, the first on the returns within `first_band`), then
+  // adds its segments; true when a segment was added, and then its returns are explained.
+  bool tryLine(const ScanPoints& points, geometry::Line2 line, double first_band, int passes,
+               LineSet& out);
+  // The Hough search over the returns listed in voters_ (unexplained, in no seed piece).
+  void houghSearch(const ScanPoints& points, LineSet& out);
   // The accumulator cell of a ρ within a row: the row's dump cell (n_rho_) when out of range.
   std::uint16_t rhoBin(float rho) const {
     const float bin = rho * inv_rho_step_;
@@ -54,6 +64,16 @@ class LineExtractor {
   std::vector<float> voter_x_;  // the returns that vote (a subsample of dense scans)
   std::vector<float> voter_y_;
   std::vector<std::uint16_t> voter_bin_;
+  PieceSplitter splitter_;
+  struct Seed {
+    int support;
+    int piece;
+    geometry::Line2 line;
+  };
+  std::vector<Seed> seeds_;
+  std::vector<std::uint8_t> outside_;  // per piece: a straight one outside the θ window
+  std::vector<int> voters_;          // return indices that vote in the Hough search
+  std::vector<std::uint8_t> voted_;  // per return: it voted (so it un-votes when explained)
   std::vector<std::uint8_t> used_;   // per return: already explained by a line
   std::vector<int> inliers_;         // return indices
   struct Ordered {

@@ -1,0 +1,93 @@
+#include "perception/pieces.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace bi::perception {
+namespace {
+
+// The shallowest angle between a ray and a surface at which consecutive returns still count
+// as one surface (Borges & Aldon's λ). Shallower, the returns are too far apart to be told
+// from a jump to another surface; the line search still joins such pieces when they align.
+constexpr double kBreakpointIncidence = 10.0 * geometry::kPi / 180.0;
+
+}  // namespace
+
+void PieceSplitter::split(const ScanPoints& points) {
+  const int n = static_cast<int>(points.plane.size());
+  if (pieces_.capacity() < static_cast<std::size_t>(n)) {
+    pieces_.reserve(static_cast<std::size_t>(n));
+    stack_.reserve(static_cast<std::size_t>(n) + 1);
+  }
+  pieces_.clear();
+  if (n == 0) return;
+  // The largest step between two returns Δφ apart on a surface seen no shallower than λ is
+  // r·sin Δφ / sin(λ − Δφ); the factor for 1..kCached rays, the rest computed when met.
+  constexpr int kCached = 8;
+  std::array<double, kCached + 1> factor{};
+  auto stepFactor = [&](int rays) {
+    const double dphi = static_cast<double>(rays) * points.angle_increment;
+    const double s = std::sin(kBreakpointIncidence - dphi);
+    return s > 1e-6 ? std::sin(dphi) / s : -1.0;  // negative: always a break
+  };
+  for (int r = 1; r <= kCached; ++r) factor[static_cast<std::size_t>(r)] = stepFactor(r);
+  int first = 0;
+  for (int k = 1; k <= n; ++k) {
+    bool jump = k == n;
+    if (!jump) {
+      const auto& p = points.plane[static_cast<std::size_t>(k - 1)];
+      const auto& q = points.plane[static_cast<std::size_t>(k)];
+      const int ray = points.index[static_cast<std::size_t>(k - 1)];
+      const int rays = points.index[static_cast<std::size_t>(k)] - ray;
+      const double f = rays >= 1 && rays <= kCached ? factor[static_cast<std::size_t>(rays)]
+                                                    : stepFactor(rays);
+      const double limit = static_cast<double>(points.range[static_cast<std::size_t>(ray)]) * f + band_m_;
+      jump = f < 0.0 || (q - p).squaredNorm() > limit * limit;
+    }
+    if (jump) {
+      splitRun(points, first, k - 1);
+      first = k;
+    }
+  }
+}
+
+void PieceSplitter::splitRun(const ScanPoints& points, int first, int last) {
+  const geometry::Vec2* p = points.plane.data();
+  stack_.clear();
+  stack_.push_back({first, last});
+  while (!stack_.empty()) {
+    const Range r = stack_.back();
+    stack_.pop_back();
+    // The return farthest from the chord; a piece of two returns is straight.
+    int worst = -1;
+    if (r.last - r.first >= 2) {
+      const geometry::Vec2 chord = p[r.last] - p[r.first];
+      const double length2 = chord.squaredNorm();
+      const geometry::Vec2 normal(-chord.y(), chord.x());
+      double worst_distance = band_m_ * band_m_ * length2;  // compared squared, unnormalised
+      for (int i = r.first + 1; i < r.last; ++i) {
+        const double d = normal.dot(p[i] - p[r.first]);
+        if (d * d > worst_distance) {
+          worst_distance = d * d;
+          worst = i;
+        }
+      }
+      if (length2 <= 1e-18) worst = -1;
+    }
+    if (worst >= 0) {
+      // The farther end first on the stack: pieces come out in scan order.
+      stack_.push_back({worst + 1, r.last});
+      stack_.push_back({r.first, worst});
+      continue;
+    }
+    ScanPiece piece;
+    piece.first = r.first;
+    piece.last = r.last;
+    piece.moments.origin = p[r.first];
+    for (int i = r.first; i <= r.last; ++i) piece.moments.add(p[i]);
+    pieces_.push_back(piece);
+  }
+}
+
+}  // namespace bi::perception
