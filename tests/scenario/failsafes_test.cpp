@@ -8,10 +8,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "faulty_autopilot.hpp"
 #include "scenario.hpp"
@@ -36,29 +38,6 @@ planning::Plan midSpanGirderRight(const bridge::Surfaces& surfaces) {
   return plan;
 }
 
-struct FaultyFlight {
-  Flight flight;
-  FaultLog faults;
-};
-
-FaultyFlight flyWithFaults(const Scene& s, const planning::Plan& plan,
-                           const std::vector<Fault>& schedule, const FlightSetup& setup = {},
-                           std::uint64_t fault_seed = 99) {
-  std::unique_ptr<FaultyAutopilot> faulty;
-  FaultyFlight out;
-  out.flight = fly(s, plan, setup, [&](mission::Autopilot& real) -> mission::Autopilot& {
-    faulty = std::make_unique<FaultyAutopilot>(real, schedule, fault_seed);
-    return *faulty;
-  });
-  out.faults = faulty->log();
-  return out;
-}
-
-FaultyFlight flyWithFaults(const std::vector<Fault>& schedule) {
-  const Scene& s = scene(kBridge);
-  return flyWithFaults(s, midSpanGirderRight(s.bridge.surfaces), schedule);
-}
-
 // The leg still ends on its cue over the far column (x = 24).
 void expectLegCompleted(const Flight& f) {
   const auto& r = f.run.result;
@@ -70,14 +49,15 @@ void expectLegCompleted(const Flight& f) {
   EXPECT_NEAR(legEndSample(f).position.x(), 24.0, 1.5) << describe(f);
 }
 
-// Truth from the fault's start: clearance over the fault and the 10 s after it (the recovery);
-// drift and PX4's hold over the fault itself plus one control period.
+// Truth from the fault's start: clearance and climb over the fault and the 10 s after it (the
+// recovery); drift and PX4's hold over the fault itself plus one control period.
 struct Window {
   double min_clearance_m = 1e9;
   double max_speed_mps = 0.0;
   double max_drift_m = 0.0;     // from where the vehicle was when the fault began
   double max_approach_m = 0.0;  // of that, towards +y (the right girder face)
   int holding_samples = 0;      // PX4 in hold (no fresh setpoint)
+  double max_climb_m = 0.0;     // above where the fault began (towards a soffit overhead)
 };
 
 Window window(const Flight& f, double from_t, double to_t) {
@@ -87,6 +67,7 @@ Window window(const Flight& f, double from_t, double to_t) {
     if (s.t_s < from_t || s.t_s > to_t + 10.0) continue;
     if (start == nullptr) start = &s.position;
     w.min_clearance_m = std::min(w.min_clearance_m, s.clearance_m);
+    w.max_climb_m = std::max(w.max_climb_m, s.position.z() - start->z());
     if (s.t_s > to_t + 0.5) continue;
     w.max_speed_mps = std::max(w.max_speed_mps, s.velocity.norm());
     w.max_drift_m = std::max(w.max_drift_m, (s.position - *start).norm());
@@ -96,57 +77,103 @@ Window window(const Flight& f, double from_t, double to_t) {
   return w;
 }
 
-void print(const char* name, const FaultyFlight& ff, const Window& w) {
+// The vehicle never came within the minimum clearance (truth), over the fault's window nor
+// anywhere else in the mission.
+void expectStayedClear(const Flight& f, const Window& w) {
+  EXPECT_GE(w.min_clearance_m, kMinClearanceM) << describe(f);
+  EXPECT_GE(f.run.result.min_clearance_m, kMinClearanceM);
+}
+
+// The supervisor's first hold from the fault's start, for `state` ("lost": its reference is
+// gone; "stale": no fresh frame) and within `within_s` of that start (no bound by default).
+// The hold, or nullptr (the test failed) when it never held.
+const mission::AutopilotEvent* expectHeld(
+    const Flight& f, const FaultLog& faults, const char* state,
+    double within_s = std::numeric_limits<double>::infinity()) {
+  const auto* hold = findEvent(f, "hold", faults.first_t_s);
+  EXPECT_NE(hold, nullptr) << "the supervisor never held\n" << describe(f);
+  if (hold == nullptr) return nullptr;
+  EXPECT_EQ(hold->state, state) << describe(f);
+  EXPECT_LE(hold->t_s, faults.first_t_s + within_s) << describe(f);
+  return hold;
+}
+
+// A flight with one fault injected: what the injector did, and the window around the fault.
+struct FaultedFlight {
+  Flight flight;
+  FaultLog faults;
+  Window window;
+};
+
+void print(const char* label, const FaultedFlight& ff) {
   printIfVerbose(ff.flight);
   const auto& r = ff.flight.run.result;
+  const Window& w = ff.window;
   std::printf("%s: fault %.1f–%.1f s (follow from %.1f s), %s at %.1f s, window: min clearance "
               "%.2f m, max speed %.2f m/s, drift %.2f m (%.2f m towards +y), %d hold "
               "samples; "
               "mission min clearance %.2f m, standoff RMS %.3f m\n",
-              name, ff.faults.first_t_s, ff.faults.last_t_s, ff.faults.follow_t_s,
+              label, ff.faults.first_t_s, ff.faults.last_t_s, ff.faults.follow_t_s,
               std::string(mission::toString(r.outcome)).c_str(), r.sim_time_s, w.min_clearance_m,
               w.max_speed_mps, w.max_drift_m, w.max_approach_m, w.holding_samples,
               r.min_clearance_m,
               r.standoff_rms_m);
 }
 
+// Seeds the injector's spurious returns (the other faults draw nothing).
+constexpr std::uint64_t kFaultSeed = 99;
+
+// Flies `plan` with `fault` injected between the mission loop and the autopilot, measures the
+// window around the fault and prints the figures under `label`: where every fault test starts.
+FaultedFlight flyWithFault(const Scene& s, const planning::Plan& plan, const char* label,
+                           const Fault& fault) {
+  std::unique_ptr<FaultyAutopilot> faulty;
+  FaultedFlight out;
+  out.flight = fly(s, plan, FlightSetup{}, [&](mission::Autopilot& real) -> mission::Autopilot& {
+    faulty = std::make_unique<FaultyAutopilot>(real, std::vector<Fault>{fault}, kFaultSeed);
+    return *faulty;
+  });
+  out.faults = faulty->log();
+  out.window = window(out.flight, out.faults.first_t_s, out.faults.last_t_s);
+  print(label, out);
+  return out;
+}
+
+// The same on the mid-span GR sweep of the right girder face of kBridge.
+FaultedFlight flyMidSpanSweepWithFault(const char* label, const Fault& fault) {
+  const Scene& s = scene(kBridge);
+  return flyWithFault(s, midSpanGirderRight(s.bridge.surfaces), label, fault);
+}
+
 // Lost LiDAR: the vertical scanner (the web's cross-section: GR's standoff and top edge)
 // returns nothing for 2 s. The supervisor must hold (reference lost), re-acquire when it comes
 // back, and go on.
 TEST(FailsafeScenario, LostLidarForTwoSecondsHoldsThenReacquires) {
-  const auto ff = flyWithFaults({{FaultKind::kBlankLidar, 10.0, 2.0, Scanner::kVertical}});
-  const Flight& f = ff.flight;
-  const Window w = window(f, ff.faults.first_t_s, ff.faults.last_t_s);
-  print("lost vertical LiDAR 2 s", ff, w);
-  EXPECT_GE(ff.faults.blanked_scans, 3);  // 2 s at 2 Hz
-  const auto* hold = findEvent(f, "hold", ff.faults.first_t_s);
-  ASSERT_NE(hold, nullptr) << describe(f);
-  EXPECT_LE(hold->t_s, ff.faults.first_t_s + 1.0) << describe(f);
-  EXPECT_EQ(hold->state, "lost") << describe(f);
+  const auto [f, faults, w] = flyMidSpanSweepWithFault(
+      "lost vertical LiDAR 2 s", {FaultKind::kBlankLidar, 10.0, 2.0, Scanner::kVertical});
+  EXPECT_GE(faults.blanked_scans, 3);  // 2 s at 2 Hz
+  const auto* hold = expectHeld(f, faults, "lost", 1.0);
+  ASSERT_NE(hold, nullptr);
   EXPECT_NE(findEvent(f, "acquire", hold->t_s), nullptr) << describe(f);  // re-acquired
   EXPECT_LT(w.max_drift_m, 0.6);  // held, did not wander
-  EXPECT_GE(w.min_clearance_m, kMinClearanceM);
-  EXPECT_GE(f.run.result.min_clearance_m, kMinClearanceM);
+  expectStayedClear(f, w);
   expectLegCompleted(f);
 }
 
 // The same LiDAR lost for good (15 s, past lost_timeout_s = 10 s): hold, then abort the leg
 // (and the mission) safely, holding clear of the web instead of flying on blind.
 TEST(FailsafeScenario, LidarLostForGoodAbortsSafely) {
-  const auto ff = flyWithFaults({{FaultKind::kBlankLidar, 10.0, 15.0, Scanner::kVertical}});
-  const Flight& f = ff.flight;
-  const Window w = window(f, ff.faults.first_t_s, ff.faults.last_t_s);
-  print("vertical LiDAR lost for good", ff, w);
+  const auto [f, faults, w] = flyMidSpanSweepWithFault(
+      "vertical LiDAR lost for good", {FaultKind::kBlankLidar, 10.0, 15.0, Scanner::kVertical});
   const auto& r = f.run.result;
   EXPECT_EQ(r.outcome, mission::Outcome::Aborted) << describe(f);
-  const auto* hold = findEvent(f, "hold", ff.faults.first_t_s);
-  const auto* abort = findEvent(f, "abort", ff.faults.first_t_s);
-  ASSERT_NE(hold, nullptr) << describe(f);
+  const auto* hold = expectHeld(f, faults, "lost");
+  const auto* abort = findEvent(f, "abort", faults.first_t_s);
+  ASSERT_NE(hold, nullptr);
   ASSERT_NE(abort, nullptr) << describe(f);
-  EXPECT_EQ(hold->state, "lost");
   // After the lost timeout, not before, and while the LiDAR is still out.
   EXPECT_NEAR(abort->t_s - hold->t_s, 10.0, 1.1) << describe(f);
-  EXPECT_LT(abort->t_s, ff.faults.last_t_s + 0.01);
+  EXPECT_LT(abort->t_s, faults.last_t_s + 0.01);
   // Zero velocity on PX4's drifting estimate for 10 s (measured 0.95 m, stopping included).
   EXPECT_LT(w.max_drift_m, 1.5);
   EXPECT_GE(r.min_clearance_m, kMinClearanceM);
@@ -155,18 +182,12 @@ TEST(FailsafeScenario, LidarLostForGoodAbortsSafely) {
 // Stale or missing scans: neither LiDAR delivers a scan for 2 s. Past the scan timeout (1 s)
 // the supervisor commands zero velocity, and resumes when scans come back.
 TEST(FailsafeScenario, SilentLidarsForTwoSecondsHoldThenResume) {
-  const auto ff = flyWithFaults({{FaultKind::kSilentLidar, 10.0, 2.0, Scanner::kBoth}});
-  const Flight& f = ff.flight;
-  const Window w = window(f, ff.faults.first_t_s, ff.faults.last_t_s);
-  print("both LiDARs silent 2 s", ff, w);
-  EXPECT_GE(ff.faults.silenced_scans, 6);
-  const auto* hold = findEvent(f, "hold", ff.faults.first_t_s);
-  ASSERT_NE(hold, nullptr) << describe(f);
-  EXPECT_EQ(hold->state, "stale") << describe(f);
-  EXPECT_LE(hold->t_s, ff.faults.first_t_s + 1.6) << describe(f);
+  const auto [f, faults, w] = flyMidSpanSweepWithFault(
+      "both LiDARs silent 2 s", {FaultKind::kSilentLidar, 10.0, 2.0, Scanner::kBoth});
+  EXPECT_GE(faults.silenced_scans, 6);
+  expectHeld(f, faults, "stale", 1.6);
   EXPECT_LT(w.max_drift_m, 1.2);
-  EXPECT_GE(w.min_clearance_m, kMinClearanceM);
-  EXPECT_GE(f.run.result.min_clearance_m, kMinClearanceM);
+  expectStayedClear(f, w);
   expectLegCompleted(f);
 }
 
@@ -204,8 +225,7 @@ void gustTowardsTheGirder(double mean_wind_mps) {
               std::string(mission::toString(f.run.result.outcome)).c_str());
   EXPECT_TRUE(following_at_gust) << describe(f);
   EXPECT_GT(max_wind_y, mean_wind_mps + 7.5);
-  EXPECT_GE(w.min_clearance_m, kMinClearanceM) << describe(f);
-  EXPECT_GE(f.run.result.min_clearance_m, kMinClearanceM);
+  expectStayedClear(f, w);
   expectLegCompleted(f);
 }
 
@@ -230,18 +250,16 @@ TEST(FailsafeScenario, GustOfEightMetresPerSecondOnAThreeMetreWindStaysClear) {
 // backing away has no direction; the supervisor must not fly into the girder on it, and must
 // go on once the scans are clean again.
 TEST(FailsafeScenario, ScanFullOfSpuriousReturnsStaysClear) {
-  const auto ff = flyWithFaults({{FaultKind::kSpuriousReturns, 10.0, 0.5, Scanner::kBoth}});
-  const Flight& f = ff.flight;
-  const Window w = window(f, ff.faults.first_t_s, ff.faults.last_t_s);
-  print("spurious returns, one scan of each LiDAR", ff, w);
-  EXPECT_GE(ff.faults.spurious_scans, 2);
-  const auto* reaction = findEvent(f, "back_away", ff.faults.first_t_s);
-  if (reaction == nullptr) reaction = findEvent(f, "hold", ff.faults.first_t_s);
+  const auto [f, faults, w] =
+      flyMidSpanSweepWithFault("spurious returns, one scan of each LiDAR",
+                               {FaultKind::kSpuriousReturns, 10.0, 0.5, Scanner::kBoth});
+  EXPECT_GE(faults.spurious_scans, 2);
+  const auto* reaction = findEvent(f, "back_away", faults.first_t_s);
+  if (reaction == nullptr) reaction = findEvent(f, "hold", faults.first_t_s);
   ASSERT_NE(reaction, nullptr) << "the supervisor ignored the close returns\n" << describe(f);
-  EXPECT_LE(reaction->t_s, ff.faults.last_t_s + 0.6) << describe(f);
+  EXPECT_LE(reaction->t_s, faults.last_t_s + 0.6) << describe(f);
   EXPECT_LT(w.max_drift_m, 1.0);
-  EXPECT_GE(w.min_clearance_m, kMinClearanceM);
-  EXPECT_GE(f.run.result.min_clearance_m, kMinClearanceM);
+  expectStayedClear(f, w);
   expectLegCompleted(f);
 }
 
@@ -249,19 +267,14 @@ TEST(FailsafeScenario, ScanFullOfSpuriousReturnsStaysClear) {
 // stalls). PX4's offboard timeout (1 s) puts the vehicle in hold; when the stream comes back the
 // supervisor sees a 2 s gap between frames, holds once, and resumes the sweep.
 TEST(FailsafeScenario, StaleCommandStreamHoldsThenResumes) {
-  const auto ff = flyWithFaults({{FaultKind::kStaleCommands, 10.0, 2.0, Scanner::kBoth}});
-  const Flight& f = ff.flight;
-  const Window w = window(f, ff.faults.first_t_s, ff.faults.last_t_s);
-  print("stale command stream 2 s", ff, w);
-  EXPECT_GE(ff.faults.withheld_steps, 4);  // 2 s at 2 Hz
+  const auto [f, faults, w] = flyMidSpanSweepWithFault(
+      "stale command stream 2 s", {FaultKind::kStaleCommands, 10.0, 2.0, Scanner::kBoth});
+  EXPECT_GE(faults.withheld_steps, 4);  // 2 s at 2 Hz
   // PX4 held: the vehicle was in hold for at least the second half of the outage.
   EXPECT_GE(w.holding_samples, 3);
-  const auto* stale = findEvent(f, "hold", ff.faults.first_t_s);
-  ASSERT_NE(stale, nullptr) << describe(f);
-  EXPECT_EQ(stale->state, "stale") << describe(f);
+  expectHeld(f, faults, "stale");
   EXPECT_LT(w.max_drift_m, 1.2);
-  EXPECT_GE(w.min_clearance_m, kMinClearanceM);
-  EXPECT_GE(f.run.result.min_clearance_m, kMinClearanceM);
+  expectStayedClear(f, w);
   expectLegCompleted(f);
 }
 
@@ -278,55 +291,37 @@ void expectSoffitSweepCompleted(const Flight& f) {
   EXPECT_NEAR(legEndSample(f).position.x(), 18.0, 3.0) << describe(f);
 }
 
-double maxClimb(const Flight& f, double from_t, double to_t) {
-  double z0 = std::numeric_limits<double>::quiet_NaN(), climb = 0.0;
-  for (const auto& s : f.run.log.trajectory) {
-    if (s.t_s < from_t || s.t_s > to_t) continue;
-    if (std::isnan(z0)) z0 = s.position.z();
-    climb = std::max(climb, s.position.z() - z0);
-  }
-  return climb;
+// BR along BOT-B with `fault` injected; also says how far the drone climbed towards the slab.
+FaultedFlight flyUnderTheSoffitWithFault(const char* label, const Fault& fault) {
+  const Scene& s = scene("span-under-over.yaml");
+  FaultedFlight out =
+      flyWithFault(s, oneLegPlan(s.bridge.surfaces, "BOT-B", Routine::BR), label, fault);
+  std::printf("  climbed %.2f m towards the soffit\n", out.window.max_climb_m);
+  return out;
 }
 
 TEST(FailsafeScenario, LostLidarUnderTheSoffitHoldsThenReacquires) {
-  const Scene& s = scene("span-under-over.yaml");
-  const auto ff = flyWithFaults(s, oneLegPlan(s.bridge.surfaces, "BOT-B", Routine::BR),
-                                {{FaultKind::kBlankLidar, 5.0, 2.0, Scanner::kVertical}});
-  const Flight& f = ff.flight;
-  const Window w = window(f, ff.faults.first_t_s, ff.faults.last_t_s);
-  const double climb = maxClimb(f, ff.faults.first_t_s, ff.faults.last_t_s + 10.0);
-  print("lost vertical LiDAR 2 s under the soffit", ff, w);
-  std::printf("  climbed %.2f m towards the soffit\n", climb);
-  EXPECT_GE(ff.faults.blanked_scans, 3);
-  const auto* hold = findEvent(f, "hold", ff.faults.first_t_s);
-  ASSERT_NE(hold, nullptr) << describe(f);
-  EXPECT_EQ(hold->state, "lost") << describe(f);
-  EXPECT_LE(hold->t_s, ff.faults.first_t_s + 1.0) << describe(f);
+  const auto [f, faults, w] = flyUnderTheSoffitWithFault(
+      "lost vertical LiDAR 2 s under the soffit",
+      {FaultKind::kBlankLidar, 5.0, 2.0, Scanner::kVertical});
+  EXPECT_GE(faults.blanked_scans, 3);
+  expectHeld(f, faults, "lost", 1.0);
   EXPECT_LT(w.max_drift_m, 0.6);
-  EXPECT_LT(climb, 0.5);
-  EXPECT_GE(w.min_clearance_m, kMinClearanceM);
-  EXPECT_GE(f.run.result.min_clearance_m, kMinClearanceM);
+  EXPECT_LT(w.max_climb_m, 0.5);
+  expectStayedClear(f, w);
   expectSoffitSweepCompleted(f);
 }
 
 TEST(FailsafeScenario, StaleCommandStreamUnderTheSoffitHoldsThenResumes) {
-  const Scene& s = scene("span-under-over.yaml");
-  const auto ff = flyWithFaults(s, oneLegPlan(s.bridge.surfaces, "BOT-B", Routine::BR),
-                                {{FaultKind::kStaleCommands, 5.0, 2.0, Scanner::kBoth}});
-  const Flight& f = ff.flight;
-  const Window w = window(f, ff.faults.first_t_s, ff.faults.last_t_s);
-  const double climb = maxClimb(f, ff.faults.first_t_s, ff.faults.last_t_s + 10.0);
-  print("stale command stream 2 s under the soffit", ff, w);
-  std::printf("  climbed %.2f m towards the soffit\n", climb);
-  EXPECT_GE(ff.faults.withheld_steps, 4);
+  const auto [f, faults, w] = flyUnderTheSoffitWithFault(
+      "stale command stream 2 s under the soffit",
+      {FaultKind::kStaleCommands, 5.0, 2.0, Scanner::kBoth});
+  EXPECT_GE(faults.withheld_steps, 4);
   EXPECT_GE(w.holding_samples, 3);
-  const auto* stale = findEvent(f, "hold", ff.faults.first_t_s);
-  ASSERT_NE(stale, nullptr) << describe(f);
-  EXPECT_EQ(stale->state, "stale") << describe(f);
+  expectHeld(f, faults, "stale");
   EXPECT_LT(w.max_drift_m, 1.2);
-  EXPECT_LT(climb, 0.5);
-  EXPECT_GE(w.min_clearance_m, kMinClearanceM);
-  EXPECT_GE(f.run.result.min_clearance_m, kMinClearanceM);
+  EXPECT_LT(w.max_climb_m, 0.5);
+  expectStayedClear(f, w);
   expectSoffitSweepCompleted(f);
 }
 
