@@ -113,6 +113,10 @@ void readCamera(const MapReader& section, sim::CameraConfig& c) {
       {"max_gsd_mm", &c.max_gsd_mm, Range::between(0.01, 1000.0)},
       {"max_incidence_deg", &c.max_incidence_deg, Range::between(0.0, 89.0)},
       {"cell_size_m", &c.cell_size_m, Range::between(0.05, 100.0)},
+      {"gimbal_pitch_min_deg", &c.gimbal_pitch_min_deg, Range::between(-90.0, 90.0)},
+      {"gimbal_pitch_max_deg", &c.gimbal_pitch_max_deg, Range::between(-90.0, 90.0)},
+      {"gimbal_yaw_max_deg", &c.gimbal_yaw_max_deg, Range::between(0.0, 180.0)},
+      {"gimbal_rate_deg_s", &c.gimbal_rate_deg_s, Range::between(1.0, 3600.0)},
   };
   const std::vector<VectorField> vectors = {{"mount_position_m", &c.mount_position_m}};
   section.allowKeys(keysOf(numbers, vectors, {"width_px", "height_px", "gimbal"}));
@@ -123,10 +127,16 @@ void readCamera(const MapReader& section, sim::CameraConfig& c) {
     c.height_px = static_cast<int>(section.integer("height_px", 16, 20000));
   }
   if (section.has("gimbal")) {
-    const auto mode = section.choice("gimbal", {"forward", "up", "down"});
-    c.gimbal = mode == "up"     ? sim::GimbalMode::Up
-               : mode == "down" ? sim::GimbalMode::Down
-                                : sim::GimbalMode::Forward;
+    const auto mode = section.choice("gimbal", {"commanded", "forward", "up", "down"});
+    c.gimbal = mode == "up"        ? sim::GimbalMode::Up
+               : mode == "down"    ? sim::GimbalMode::Down
+               : mode == "forward" ? sim::GimbalMode::Forward
+                                   : sim::GimbalMode::Commanded;
+  }
+  if (c.gimbal_pitch_max_deg < c.gimbal_pitch_min_deg) {
+    // Crossed limits: point at the one set here (the defaults alone are consistent).
+    const bool max_set = section.has("gimbal_pitch_max_deg");
+    sim::validate(c, section.locationOf(max_set ? "gimbal_pitch_max_deg" : "gimbal_pitch_min_deg"));
   }
   validateAt(section, c);
 }

@@ -18,14 +18,53 @@ constexpr double kVisibilitySlack = 0.05;
 
 }  // namespace
 
-CameraFrame cameraFrame(const CameraConfig& config, const geometry::Isometry3& body_pose) {
-  const double yaw = std::atan2(body_pose.linear()(1, 0), body_pose.linear()(0, 0));
+Gimbal::Gimbal(const CameraConfig& config)
+    : commanded_(config.gimbal == GimbalMode::Commanded),
+      pitch_min_(geometry::degToRad(config.gimbal_pitch_min_deg)),
+      pitch_max_(geometry::degToRad(config.gimbal_pitch_max_deg)),
+      yaw_max_(geometry::degToRad(config.gimbal_yaw_max_deg)),
+      rate_(geometry::degToRad(config.gimbal_rate_deg_s)) {
+  validate(config);  // the clamps below need pitch_min <= pitch_max
+  // The fixed modes' angles, so a log shows where the camera looks whichever the mode.
+  if (config.gimbal == GimbalMode::Up) state_.pitch_rad = 0.5 * geometry::kPi;
+  if (config.gimbal == GimbalMode::Down) state_.pitch_rad = -0.5 * geometry::kPi;
+  if (commanded_) {
+    // Forward is the rest position, unless the limits exclude it.
+    state_.pitch_rad = std::clamp(0.0, pitch_min_, pitch_max_);
+  }
+  set_point_ = state_;
+}
+
+void Gimbal::command(const msg::GimbalCommand& command) {
+  if (!commanded_ || !std::isfinite(command.pitch_rad) || !std::isfinite(command.yaw_rad)) return;
+  set_point_.pitch_rad = std::clamp(command.pitch_rad, pitch_min_, pitch_max_);
+  set_point_.yaw_rad = std::clamp(geometry::wrapAngle(command.yaw_rad), -yaw_max_, yaw_max_);
+}
+
+void Gimbal::step(double dt) {
+  if (!commanded_ || !(dt > 0.0) || !std::isfinite(dt)) return;
+  // Each axis has its own motor: both slew at the rate, independently. The yaw travels
+  // within its stops (no wrap through the back), as a gimbal without a slip ring must.
+  const double reach = rate_ * dt;
+  state_.pitch_rad += std::clamp(set_point_.pitch_rad - state_.pitch_rad, -reach, reach);
+  state_.yaw_rad += std::clamp(set_point_.yaw_rad - state_.yaw_rad, -reach, reach);
+}
+
+CameraFrame cameraFrame(const CameraConfig& config, const geometry::Isometry3& body_pose,
+                        const GimbalState& gimbal) {
+  const double body_yaw = std::atan2(body_pose.linear()(1, 0), body_pose.linear()(0, 0));
+  // The fixed modes keep their frames to the bit: no gimbal angle enters their arithmetic.
+  const double yaw = config.gimbal == GimbalMode::Commanded ? body_yaw + gimbal.yaw_rad : body_yaw;
   const Vec3 heading(std::cos(yaw), std::sin(yaw), 0.0);
   const Vec3 right(std::sin(yaw), -std::cos(yaw), 0.0);
   CameraFrame frame;
   frame.position = body_pose * config.mount_position_m;
   frame.right = right;
   switch (config.gimbal) {
+    case GimbalMode::Commanded:
+      frame.forward =
+          std::cos(gimbal.pitch_rad) * heading + std::sin(gimbal.pitch_rad) * Vec3::UnitZ();
+      break;
     case GimbalMode::Forward:
       frame.forward = heading;
       break;
@@ -110,8 +149,10 @@ CameraCoverage::CameraCoverage(const CameraConfig& config, const bridge::Surface
   }
 }
 
-std::size_t CameraCoverage::capture(const World& world, const geometry::Isometry3& body_pose) {
-  const CameraFrame frame = cameraFrame(config_, body_pose);
+std::size_t CameraCoverage::capture(const World& world, const geometry::Isometry3& body_pose,
+                                    const GimbalState& gimbal) {
+  const CameraFrame frame = cameraFrame(config_, body_pose, gimbal);
+  if (!frame.forward.allFinite()) return 0;
   if (!frame.position.allFinite()) return 0;
   const double cell = config_.cell_size_m;
   std::size_t newly = 0;

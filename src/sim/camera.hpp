@@ -1,13 +1,15 @@
 #pragma once
 // Camera coverage: every inspection surface carries a grid of cells; a cell becomes covered when
 // a frame images it inside the frustum, unoccluded (ray cast), within the incidence limit and
-// finer than the required ground sample distance.
+// finer than the required ground sample distance. The camera hangs in a gimbal (Gimbal) that
+// the autonomy points, or that holds one of the fixed modes.
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "bridge/surfaces.hpp"
+#include "core/messages.hpp"
 #include "geometry/types.hpp"
 #include "sim/config.hpp"
 #include "sim/world.hpp"
@@ -21,23 +23,60 @@ struct SurfaceCoverage {
   double coverage_pct = 0.0;  // 100 · covered / cells; 0 for a surface without cells
 };
 
-// The camera's optical frame in the world: the gimbal keeps it level (no roll or pitch), its
-// heading follows the body's yaw, and it looks forward, straight up or straight down.
+// Where the gimbal points the optical axis, rad: pitch above the horizon (+pi/2 straight up),
+// yaw relative to the body's heading, counter-clockwise seen from above.
+struct GimbalState {
+  double pitch_rad = 0.0;
+  double yaw_rad = 0.0;
+};
+
+// The gimbal's mechanics: a command sets the set point (clamped to the limits, yaw wrapped to
+// (-pi, pi] first), each axis slews towards it at the rate limit. In a fixed mode the state is
+// that mode's and commands are ignored; a command with a non-finite angle is ignored whole (a
+// corrupt message must not steer the camera), so the last set point stands.
+class Gimbal {
+ public:
+  explicit Gimbal(const CameraConfig& config);
+
+  void command(const msg::GimbalCommand& command);
+  // Moves the state towards the set point for dt seconds; no-op for dt <= 0 or non-finite.
+  void step(double dt);
+
+  const GimbalState& state() const { return state_; }
+  const GimbalState& setPoint() const { return set_point_; }
+
+ private:
+  bool commanded_ = true;
+  double pitch_min_ = 0.0;
+  double pitch_max_ = 0.0;
+  double yaw_max_ = 0.0;
+  double rate_ = 0.0;  // rad/s
+  GimbalState state_;
+  GimbalState set_point_;
+};
+
+// The camera's optical frame in the world: the gimbal keeps it level in roll and holds its
+// pitch and heading in the world whatever the body's roll and pitch. A fixed mode looks
+// forward along the body's heading, straight up or straight down (and ignores `gimbal`);
+// commanded, the optical axis is cos(p)·(cos h, sin h, 0) + sin(p)·z with h the body's yaw plus
+// the gimbal's, and the image x axis (sin h, −cos h, 0) is level.
 struct CameraFrame {
   geometry::Vec3 position = geometry::Vec3::Zero();
   geometry::Vec3 forward = geometry::Vec3::UnitX();  // optical axis
   geometry::Vec3 right = -geometry::Vec3::UnitY();   // image x
   geometry::Vec3 down = -geometry::Vec3::UnitZ();    // image y
 };
-CameraFrame cameraFrame(const CameraConfig& config, const geometry::Isometry3& body_pose);
+CameraFrame cameraFrame(const CameraConfig& config, const geometry::Isometry3& body_pose,
+                        const GimbalState& gimbal = {});
 
 class CameraCoverage {
  public:
   // Validates the config; throws InputError when the grids would exceed 20 million cells.
   CameraCoverage(const CameraConfig& config, const bridge::Surfaces& surfaces);
 
-  // One frame from the body pose; returns how many cells it newly covered.
-  std::size_t capture(const World& world, const geometry::Isometry3& body_pose);
+  // One frame from the body pose and gimbal state; returns how many cells it newly covered.
+  std::size_t capture(const World& world, const geometry::Isometry3& body_pose,
+                      const GimbalState& gimbal = {});
 
   std::vector<SurfaceCoverage> coverage() const;
   std::size_t totalCells() const;

@@ -127,6 +127,16 @@ void validate(const CameraConfig& c, const SourceLocation& w) {
   requireRange(c.max_gsd_mm, 0.01, 1000.0, "camera.max_gsd_mm", w);
   requireRange(c.max_incidence_deg, 0.0, 89.0, "camera.max_incidence_deg", w);
   requireRange(c.cell_size_m, 0.05, 100.0, "camera.cell_size_m", w);
+  requireRange(c.gimbal_pitch_min_deg, -90.0, 90.0, "camera.gimbal_pitch_min_deg", w);
+  requireRange(c.gimbal_pitch_max_deg, -90.0, 90.0, "camera.gimbal_pitch_max_deg", w);
+  if (c.gimbal_pitch_max_deg < c.gimbal_pitch_min_deg) {
+    throw InputError(w, "camera.gimbal_pitch_max_deg",
+                     "camera.gimbal_pitch_max_deg = " + shortNumber(c.gimbal_pitch_max_deg) +
+                         " is below camera.gimbal_pitch_min_deg = " +
+                         shortNumber(c.gimbal_pitch_min_deg));
+  }
+  requireRange(c.gimbal_yaw_max_deg, 0.0, 180.0, "camera.gimbal_yaw_max_deg", w);
+  requireRange(c.gimbal_rate_deg_s, 1.0, 3600.0, "camera.gimbal_rate_deg_s", w);
 }
 
 void validate(const WindConfig& c, const SourceLocation& w) {

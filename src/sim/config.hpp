@@ -75,7 +75,9 @@ struct LidarConfig {
 LidarConfig horizontalLidarDefaults();  // scans the body x–y plane
 LidarConfig verticalLidarDefaults();    // scans the body x–z plane (roll +90°)
 
-enum class GimbalMode { Forward, Up, Down };
+// Commanded: the autonomy points the camera (Simulator::setGimbal) within the gimbal's limits.
+// Forward, up and down hold the camera fixed for the whole mission and ignore commands.
+enum class GimbalMode { Commanded, Forward, Up, Down };
 
 // The inspection camera. Defaults: GoPro Hero7 Black, 4K 16:9, linear field of view.
 struct CameraConfig {
@@ -83,7 +85,13 @@ struct CameraConfig {
   int height_px = 2160;
   double horizontal_fov_deg = 85.8;  // the vertical FOV follows from the aspect ratio
   double frame_rate_hz = 2.0;        // how often coverage is evaluated
-  GimbalMode gimbal = GimbalMode::Forward;  // roll/pitch stabilised; yaw follows the body
+  GimbalMode gimbal = GimbalMode::Commanded;  // roll stabilised; yaw relative to the body
+  // A three-axis inspection gimbal that can look up as well as down (mechanical limits, each
+  // axis slewing at the rate); pitch is the optical axis above the horizon.
+  double gimbal_pitch_min_deg = -90.0;
+  double gimbal_pitch_max_deg = 90.0;
+  double gimbal_yaw_max_deg = 180.0;  // symmetric, either side of the body's heading
+  double gimbal_rate_deg_s = 90.0;
   geometry::Vec3 mount_position_m = geometry::Vec3(0.15, 0.0, -0.1);
   double max_gsd_mm = 3.0;          // a cell counts only when imaged finer than this
   double max_incidence_deg = 45.0;  // between the view ray and the surface normal

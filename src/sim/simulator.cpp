@@ -43,7 +43,8 @@ Simulator::Simulator(std::shared_ptr<const World> world, const bridge::Surfaces&
       wind_(config_.wind, streamSeed(config_.sim.seed, 1)),
       horizontal_(config_.horizontal, streamSeed(config_.sim.seed, 2)),
       vertical_(config_.vertical, streamSeed(config_.sim.seed, 3)),
-      camera_(config_.camera, surfaces) {
+      camera_(config_.camera, surfaces),
+      gimbal_(config_.camera) {
   if (!world_) throw std::invalid_argument("Simulator: no world");
   if (!start.position.allFinite() || !std::isfinite(start.yaw)) {
     throw InputError({}, "start", "start pose must be finite");
@@ -160,11 +161,12 @@ void Simulator::step() {
   horizontal_.advanceBetween(*world_, t1, t0, pose0, t1, pose1);
   vertical_.advanceBetween(*world_, t1, t0, pose0, t1, pose1);
 
-  // Camera frames at their own rate, from the pose at the end of the step.
+  // Camera frames at their own rate, from the pose and gimbal at the end of the step.
+  gimbal_.step(dt_);
   const double frame_period = 1.0 / config_.camera.frame_rate_hz;
   if (static_cast<double>(frames_taken_) * frame_period < t1) {
     ++frames_taken_;
-    camera_.capture(*world_, pose1);
+    camera_.capture(*world_, pose1, gimbal_.state());
   }
   updateClearance();
   updateTerrainContact();

@@ -1,8 +1,8 @@
 #pragma once
 // The whole simulated world, stepped at a fixed rate: the vehicle in the wind, the two LiDARs
 // sampling along the vehicle's motion, the IMU and velocity estimate, and the camera coverage.
-// The mission loop drives it with setCommand() and reads sensorFrame(); ground truth (truth(),
-// coverage(), minClearance()) is for logging and the report only.
+// The mission loop drives it with setCommand() and setGimbal() and reads sensorFrame(); ground
+// truth (truth(), coverage(), minClearance()) is for logging and the report only.
 
 #include <cstdint>
 #include <limits>
@@ -45,6 +45,11 @@ class Simulator {
   void advanceTo(double t);
 
   void setCommand(const msg::VelocityCommand& command) { vehicle_.setCommand(command); }
+  // The camera gimbal's set point (camera.gimbal: commanded; the fixed modes ignore it). The
+  // gimbal slews towards it in step(); a non-finite command is ignored.
+  void setGimbal(const msg::GimbalCommand& command) { gimbal_.command(command); }
+  // Where the camera points now (for a fixed mode, that mode's angles).
+  const GimbalState& gimbalState() const { return gimbal_.state(); }
   void setWind(const WindConfig& wind) { wind_.setConfig(wind); }
 
   // The latest scans, IMU and velocity estimate; the fresh flags say which scans arrived since
@@ -91,6 +96,7 @@ class Simulator {
   Lidar horizontal_;
   Lidar vertical_;
   CameraCoverage camera_;
+  Gimbal gimbal_;
   std::uint64_t frames_taken_ = 0;
   std::uint64_t horizontal_seen_ = 0;
   std::uint64_t vertical_seen_ = 0;

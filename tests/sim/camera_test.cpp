@@ -113,16 +113,8 @@ TEST(CameraCoverage, NothingIsCoveredFacingAwayOrFromBehindTheSurface) {
 
 TEST(CameraCoverage, TheGimbalKeepsTheCameraLevelAndCanLookUp) {
   // A soffit 4 m above the camera, facing down.
-  bridge::Solids solids;
-  solids.parts.push_back({bridge::SolidKind::Deck, "deck"});
-  geometry::appendBox(solids.mesh, {-2, -2, 14}, {2, 2, 15}, 0);
-  bridge::Surfaces surfaces;
-  bridge::Surface soffit;
-  soffit.id = "S";
-  soffit.kind = bridge::SurfaceKind::Bottom;
-  soffit.outward_normal = -Vec3::UnitZ();
-  soffit.polygon.vertices = {{-2, -2, 14}, {-2, 2, 14}, {2, 2, 14}, {2, -2, 14}};
-  surfaces.surfaces.push_back(soffit);
+  const auto solids = test::slabSolids(-2, 2, -2, 2, 14);
+  const auto surfaces = test::soffitFace(-2, 2, -2, 2, 14);
   CameraConfig up;
   up.gimbal = GimbalMode::Up;
   // Pitched 20° nose-down: the stabilised camera still looks straight up.

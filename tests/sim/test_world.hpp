@@ -37,6 +37,29 @@ inline bridge::Surfaces wallFace(double x0, double y_min, double y_max, double z
   return surfaces;
 }
 
+// A slab occupying x in [x_min, x_max], y in [y_min, y_max], z in [z, z + 1], and its soffit
+// (the face at z, seen from below) as an inspection surface.
+inline bridge::Solids slabSolids(double x_min, double x_max, double y_min, double y_max, double z) {
+  bridge::Solids solids;
+  solids.parts.push_back({bridge::SolidKind::Deck, "deck"});
+  geometry::appendBox(solids.mesh, {x_min, y_min, z}, {x_max, y_max, z + 1.0}, 0);
+  return solids;
+}
+
+inline bridge::Surfaces soffitFace(double x_min, double x_max, double y_min, double y_max,
+                                   double z) {
+  bridge::Surfaces surfaces;
+  bridge::Surface soffit;
+  soffit.id = "S";
+  soffit.kind = bridge::SurfaceKind::Bottom;
+  soffit.outward_normal = -geometry::Vec3::UnitZ();
+  // Counter-clockwise seen from below.
+  soffit.polygon.vertices = {{x_min, y_min, z}, {x_min, y_max, z}, {x_max, y_max, z},
+                             {x_max, y_min, z}};
+  surfaces.surfaces.push_back(soffit);
+  return surfaces;
+}
+
 // A LiDAR without noise, quantisation or dropouts, for exact geometry checks.
 inline LidarConfig exactLidar(LidarConfig config) {
   config.noise_sigma_m = 0.0;
