@@ -8,7 +8,7 @@
 namespace bi::perception {
 namespace {
 
-double angleOff(double theta, double expected) { return std::abs(geometry::wrapAngle(theta - expected)); }
+double angleOff(double theta, double expected) { return std::abs(wrapTurn(theta - expected)); }
 
 const LineSearch& searchFor(const SurfaceExpectation& expectation, ScanRole role) {
   return role == expectation.primary ? expectation.primary_search : expectation.secondary_search;

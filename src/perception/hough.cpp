@@ -412,20 +412,28 @@ LineMoments LineExtractor::moments(const ScanPoints& points, const geometry::Lin
   return m;
 }
 
-int LineExtractor::collect(const ScanPoints& points, const geometry::Line2& line, double band) {
+int LineExtractor::collect(const ScanPoints& points, const geometry::Line2& line, double band,
+                           double near_band) {
   const geometry::Vec2 normal = line.normal();
   const int n = static_cast<int>(points.plane.size());
-  inliers_.resize(static_cast<std::size_t>(n));  // within the reserved capacity
-  int* out = inliers_.data();
+  near_.resize(static_cast<std::size_t>(n));  // within the reserved capacity
+  int* out = near_.data();
   int count = 0;
+  const double wide = std::max(band, near_band);
   for (int i = 0; i < n; ++i) {
     out[count] = i;
     const bool in = used_[static_cast<std::size_t>(i)] == 0U &&
-                    std::abs(normal.dot(points.plane[static_cast<std::size_t>(i)]) - line.rho) <= band;
+                    std::abs(normal.dot(points.plane[static_cast<std::size_t>(i)]) - line.rho) <= wide;
     count += in ? 1 : 0;
   }
-  inliers_.resize(static_cast<std::size_t>(count));
-  return count;
+  near_.resize(static_cast<std::size_t>(count));
+  inliers_.clear();
+  for (int member : near_) {
+    if (std::abs(normal.dot(points.plane[static_cast<std::size_t>(member)]) - line.rho) <= band) {
+      inliers_.push_back(member);  // within the reserved capacity
+    }
+  }
+  return static_cast<int>(inliers_.size());
 }
 
 void LineExtractor::finishSegment(const ScanPoints& points, const int* members, int count,
@@ -445,7 +453,7 @@ void LineExtractor::finishSegment(const ScanPoints& points, const int* members, 
   for (int i = 0; i < out.count; ++i) {
     const LineSegment& other = out.lines[static_cast<std::size_t>(i)];
     const bool parallel =
-        std::abs(geometry::wrapAngle(other.line.theta - segment.line.theta)) < 2.0 * search_.theta_step_rad;
+        std::abs(wrapTurn(other.line.theta - segment.line.theta)) < 2.0 * search_.theta_step_rad;
     const bool close = std::abs(other.line.rho - segment.line.rho) < 2.0 * search_.inlier_band_m;
     const double a = other.direction.dot(segment.direction) >= 0.0 ? 1.0 : -1.0;
     const double lo = std::min(a * other.start_offset_m, a * other.end_offset_m);
@@ -464,8 +472,13 @@ void LineExtractor::addSegments(const ScanPoints& points, const geometry::Line2&
   for (int member : inliers_) {
     order_.push_back({dir.dot(points.plane[static_cast<std::size_t>(member)]), member});
   }
-  std::sort(order_.begin(), order_.end(),
-            [](const Ordered& a, const Ordered& b) { return a.offset < b.offset; });
+  // Returns on a line come in scan order, which runs along it one way or the other (a full
+  // circle's seam aside): sort only when they are not already ordered.
+  auto before = [](const Ordered& a, const Ordered& b) { return a.offset < b.offset; };
+  if (!std::is_sorted(order_.begin(), order_.end(), before)) {
+    std::reverse(order_.begin(), order_.end());
+    if (!std::is_sorted(order_.begin(), order_.end(), before)) std::sort(order_.begin(), order_.end(), before);
+  }
   piece_.clear();
   for (std::size_t k = 0; k < order_.size(); ++k) {
     if (!piece_.empty()) {
@@ -510,13 +523,15 @@ bool LineExtractor::tryLine(const ScanPoints& points, geometry::Line2 line, doub
     band = std::max(r == 0 && passes > 2 ? search_.coarse_band_m : search_.inlier_band_m,
                     search_.inlier_band_m);
   }
-  if (collect(points, line, search_.inlier_band_m) < search_.min_support) return false;
+  // The inliers, and the returns within twice the band: explained once the line is taken, so
+  // that no near-duplicate follows.
+  if (collect(points, line, search_.inlier_band_m, 2.0 * search_.inlier_band_m) < search_.min_support) {
+    return false;
+  }
   const int before = out.count;
   addSegments(points, line, out);
   if (out.count == before) return false;
-  // Everything near the line is explained, so no near-duplicate follows.
-  collect(points, line, 2.0 * search_.inlier_band_m);
-  for (int member : inliers_) used_[static_cast<std::size_t>(member)] = 1;
+  for (int member : near_) used_[static_cast<std::size_t>(member)] = 1;
   return true;
 }
 
@@ -534,6 +549,7 @@ void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
     seeds_.reserve(static_cast<std::size_t>(n));
     outside_.reserve(static_cast<std::size_t>(n));
     inliers_.reserve(static_cast<std::size_t>(n));
+    near_.reserve(static_cast<std::size_t>(n));
     order_.reserve(static_cast<std::size_t>(n));
     piece_.reserve(static_cast<std::size_t>(n));
   }
@@ -556,7 +572,7 @@ void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
     if (piece.count() < search_.min_support) continue;
     const auto fit = fitLineTls(piece.moments, search_.normal_rad);
     if (!fit) continue;
-    if (!full && std::abs(geometry::wrapAngle(fit->line.theta - search_.normal_rad)) > reach) {
+    if (!full && std::abs(wrapTurn(fit->line.theta - search_.normal_rad)) > reach) {
       outside_[k] = fit->rms_m <= max_rms ? 1 : 0;
       continue;
     }
@@ -575,9 +591,10 @@ void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
     for (int i = piece.first; i <= piece.last; ++i) unused += used_[static_cast<std::size_t>(i)] == 0U ? 1 : 0;
     if (unused < search_.min_support) continue;
     ++attempt;
-    // The piece's line is already within the inlier band of its returns: a coarser first
-    // band would only mix in a parallel surface a little behind it.
-    tryLine(points, seed.line, search_.inlier_band_m, std::max(search_.refinements - 1, 1), out);
+    // The piece's line is already within the inlier band of its returns, as good as a Hough
+    // seed after two refits: a coarser first band would only mix in a parallel surface a
+    // little behind it.
+    tryLine(points, seed.line, search_.inlier_band_m, std::max(search_.refinements - 2, 1), out);
   }
 
   // The Hough search for what the pieces could not seed: a surface whose returns clutter or
@@ -707,7 +724,7 @@ void LineExtractor::houghSearch(const ScanPoints& points, LineSet& out) {
     }
     // The returns it explains leave the accumulator, so no near-duplicate follows.
     int unvoters = 0;
-    for (int member : inliers_) {
+    for (int member : near_) {
       if (voted_[static_cast<std::size_t>(member)] == 0U) continue;
       voter_x_[static_cast<std::size_t>(unvoters)] = static_cast<float>(points.plane[static_cast<std::size_t>(member)].x());
       voter_y_[static_cast<std::size_t>(unvoters)] = static_cast<float>(points.plane[static_cast<std::size_t>(member)].y());

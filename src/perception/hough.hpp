@@ -47,7 +47,8 @@ class LineExtractor {
   }
   // Sums of the unexplained returns within `band` of the line.
   LineMoments moments(const ScanPoints& points, const geometry::Line2& line, double band) const;
-  int collect(const ScanPoints& points, const geometry::Line2& line, double band);
+  // The unexplained returns within `band` of the line (inliers_) and within `near_band` (near_).
+  int collect(const ScanPoints& points, const geometry::Line2& line, double band, double near_band);
   void addSegments(const ScanPoints& points, const geometry::Line2& line, LineSet& out);
   void finishSegment(const ScanPoints& points, const int* members, int count,
                      double hint_theta, LineSet& out) const;
@@ -76,6 +77,7 @@ class LineExtractor {
   std::vector<std::uint8_t> voted_;  // per return: it voted (so it un-votes when explained)
   std::vector<std::uint8_t> used_;   // per return: already explained by a line
   std::vector<int> inliers_;         // return indices
+  std::vector<int> near_;
   struct Ordered {
     double offset;
     int member;

@@ -10,7 +10,7 @@ geometry::Line2 normalised(double rho, double theta) {
     rho = -rho;
     theta += geometry::kPi;
   }
-  return {rho, geometry::wrapAngle(theta)};
+  return {rho, wrapTurn(theta)};
 }
 
 namespace {

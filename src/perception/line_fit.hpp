@@ -44,4 +44,15 @@ std::optional<LineFit> fitLineTls(const LineMoments& moments, double hint_theta)
 // The line with rho ≥ 0: flips the normal when rho is negative; theta wrapped to (−π, π].
 geometry::Line2 normalised(double rho, double theta);
 
+// geometry::wrapAngle for an angle within a turn or so of (−π, π] (sums and differences of
+// wrapped angles) without its std::remainder, which the line fits would otherwise pay per call.
+inline double wrapTurn(double radians) {
+  if (radians > geometry::kPi) {
+    radians -= 2.0 * geometry::kPi;
+  } else if (radians <= -geometry::kPi) {
+    radians += 2.0 * geometry::kPi;
+  }
+  return radians > geometry::kPi || radians <= -geometry::kPi ? geometry::wrapAngle(radians) : radians;
+}
+
 }  // namespace bi::perception

@@ -1,7 +1,6 @@
 #include "perception/pieces.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 
 namespace bi::perception {
@@ -23,15 +22,19 @@ void PieceSplitter::split(const ScanPoints& points) {
   pieces_.clear();
   if (n == 0) return;
   // The largest step between two returns Δφ apart on a surface seen no shallower than λ is
-  // r·sin Δφ / sin(λ − Δφ); the factor for 1..kCached rays, the rest computed when met.
-  constexpr int kCached = 8;
-  std::array<double, kCached + 1> factor{};
+  // r·sin Δφ / sin(λ − Δφ); the factors for 1..kCachedRays rays are kept per scan geometry,
+  // the rest computed when met.
   auto stepFactor = [&](int rays) {
     const double dphi = static_cast<double>(rays) * points.angle_increment;
     const double s = std::sin(kBreakpointIncidence - dphi);
     return s > 1e-6 ? std::sin(dphi) / s : -1.0;  // negative: always a break
   };
-  for (int r = 1; r <= kCached; ++r) factor[static_cast<std::size_t>(r)] = stepFactor(r);
+  if (points.angle_increment != factor_increment_) {
+    factor_increment_ = points.angle_increment;
+    for (int r = 1; r <= kCachedRays; ++r) factor_[static_cast<std::size_t>(r)] = stepFactor(r);
+  }
+  const auto& factor = factor_;
+  constexpr int kCached = kCachedRays;
   int first = 0;
   for (int k = 1; k <= n; ++k) {
     bool jump = k == n;

@@ -7,6 +7,7 @@
 // occluder gives several pieces, and the search's refits over the whole scan join them again.
 // Buffers are sized on the first larger scan; split() then never allocates.
 
+#include <array>
 #include <vector>
 
 #include "perception/line_fit.hpp"
@@ -35,6 +36,9 @@ class PieceSplitter {
   void splitRun(const ScanPoints& points, int first, int last);
 
   double band_m_;
+  static constexpr int kCachedRays = 8;
+  double factor_increment_ = -1.0;
+  std::array<double, kCachedRays + 1> factor_{};
   std::vector<ScanPiece> pieces_;
   struct Range {
     int first;
