@@ -11,8 +11,9 @@
 #
 # This file asks for every face: both sides, the soffit and the deck top. Surfaces (ids as in
 # docs/bridge-format.md): right face A..I (span, pier, span, ... -- the abutments carry no
-# inspection surface), left face L-A..L-I, soffits BOT-A BOT-C BOT-E BOT-G BOT-I, deck tops
-# TOP-A .. TOP-I: 9 + 9 + 5 + 5 = 28 surfaces.
+# inspection surface), left face L-A..L-I, soffits BOT-A BOT-C BOT-E BOT-G BOT-I, deck tops in
+# two 7 m lanes per span (the 14 m deck is wider than slab_lane_width_m) TOP-A.1 TOP-A.2 ..
+# TOP-I.1 TOP-I.2: 9 + 9 + 5 + 10 = 33 surfaces.
 format: model
 name: vtti-smart-road
 
@@ -69,6 +70,9 @@ inspect:
     top: 5.0      # a little higher over the deck, clear of traffic and lamp posts (assumed)
   sweep_below_top_m: 2.5        # as in the paper
   column_foot_clearance_m: 3.0
+  # The default: the camera's usable swath at these standoffs. The 14 m deck is swept in two
+  # lanes, the soffit (6.5 m at its widest) in one.
+  slab_lane_width_m: 7.0
 
 # Take-off beside the fourth pier's right face, on the ground (z = terrain at x = 509).
 launch: {x_m: 509, y_m: -8.5, z_m: 22.6}

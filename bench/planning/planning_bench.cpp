@@ -4,7 +4,8 @@
 //     reports 1.92 s with GLNS);
 //   * the same bridge as the planner flies it: open tour from the launch point (13 clusters);
 //   * the whole pipeline surfaces → plan (pruning, reference graph, solve, expansion);
-//   * the VTTI Smart Road bridge, all faces (28 surfaces), solver auto (LNS at that size).
+//   * the VTTI Smart Road bridge, all faces (33 surfaces: the 14 m deck in two lanes per
+//     span), solver auto (LNS at that size).
 
 #include <benchmark/benchmark.h>
 
@@ -59,9 +60,8 @@ void reportStatus(benchmark::State& state, const bi::gtsp::SolveResult& result, 
                  std::to_string(result.cost) + " m, " + std::to_string(clusters) + " clusters");
 }
 
-// The paper's instance, solve only: 11 clusters, closed tour, exact.
-void BM_PaperInstanceExactSolve(benchmark::State& state) {
-  const auto problem = problemOf(exampleBridge("paper-five-span.yaml"), paperClosed());
+// Solve only: the problem is built once, outside the timed loop.
+void timeSolve(benchmark::State& state, const CoverageProblem& problem) {
   const auto options = problem.solveOptions();
   bi::gtsp::SolveResult result;
   for (auto _ : state) {
@@ -70,19 +70,17 @@ void BM_PaperInstanceExactSolve(benchmark::State& state) {
   }
   reportStatus(state, result, problem.instance().clusterCount());
 }
+
+// The paper's instance, solve only: 11 clusters, closed tour, exact.
+void BM_PaperInstanceExactSolve(benchmark::State& state) {
+  timeSolve(state, problemOf(exampleBridge("paper-five-span.yaml"), paperClosed()));
+}
 BENCHMARK(BM_PaperInstanceExactSolve)->Unit(benchmark::kMicrosecond);
 
 // The paper's bridge as flown: open tour from the launch at the foot of K, exact.
 void BM_PaperFromLaunchExactSolve(benchmark::State& state) {
   const auto& bridge = exampleBridge("paper-five-span.yaml");
-  const auto problem = problemOf(bridge, fromLaunch(bridge, bi::gtsp::Solver::kExact));
-  const auto options = problem.solveOptions();
-  bi::gtsp::SolveResult result;
-  for (auto _ : state) {
-    result = bi::gtsp::solve(problem.instance(), options);
-    keep(result.cost);
-  }
-  reportStatus(state, result, problem.instance().clusterCount());
+  timeSolve(state, problemOf(bridge, fromLaunch(bridge, bi::gtsp::Solver::kExact)));
 }
 BENCHMARK(BM_PaperFromLaunchExactSolve)->Unit(benchmark::kMicrosecond);
 
@@ -108,7 +106,7 @@ void BM_PaperWholePlan(benchmark::State& state) {
 }
 BENCHMARK(BM_PaperWholePlan)->Unit(benchmark::kMicrosecond);
 
-// VTTI, all faces (28 surfaces), default solver (auto → LNS at this size), seed 1.
+// VTTI, all faces (33 surfaces), default solver (auto → LNS at this size), seed 1.
 void BM_VttiAllFacesWholePlan(benchmark::State& state) {
   const auto& bridge = exampleBridge("vtti-smart-road.yaml");
   const auto options = fromLaunch(bridge, bi::gtsp::Solver::kAuto);

@@ -1,5 +1,6 @@
 // Model → inspection surfaces (docs/bridge-format.md, "How surfaces are derived").
 
+#include <algorithm>
 #include <cmath>
 
 #include "bridge/model.hpp"
@@ -124,32 +125,62 @@ Surface columnFace(const Model& model, std::size_t index, Face face, const std::
   return surface;
 }
 
-// Soffit (bottom) or deck top of one span.
+// Half-width of a soffit (the bottom flange, narrower where the girder is deeper) or of the
+// deck top at x.
+double slabHalfWidth(const Model& model, Face face, double x) {
+  return face == Face::Bottom ? model.bottomHalfWidth(x) : 0.5 * model.girder.deck_width_m;
+}
+
+// Where boundary `i` of `lanes` lies across a slab, as a fraction of its local half-width:
+// -1 at the -y edge, +1 at the +y edge. Neighbouring lanes evaluate the same expression for
+// their shared boundary, so they tile the slab without gap or overlap.
+double laneBoundary(int i, int lanes) {
+  return -1.0 + 2.0 * static_cast<double>(i) / static_cast<double>(lanes);
+}
+
+// The mean of the slab's half-width over [x0, x1]: the deck's is constant, the soffit's is
+// integrated with trapezoids at the girder's stations.
+double meanHalfWidth(const Model& model, Face face, double x0, double x1) {
+  if (face == Face::Top || !(x1 > x0)) return slabHalfWidth(model, face, x0);  // constant
+  const auto stations = stationsBetween(model, x0, x1);
+  double integral = 0.0;
+  for (std::size_t i = 1; i < stations.size(); ++i) {
+    integral += 0.5 * (stations[i] - stations[i - 1]) *
+                (slabHalfWidth(model, face, stations[i - 1]) + slabHalfWidth(model, face, stations[i]));
+  }
+  return integral / (x1 - x0);
+}
+
+// Soffit (bottom) or deck top of one span: lane `lane` (0 is the -y one) of `lanes` equal
+// lanes across it, the whole span when `lanes` is 1.
 Surface horizontalFace(const Model& model, std::size_t span, Face face,
-                       const std::string& letters) {
+                       const std::string& letters, int lane, int lanes) {
   const SpanExtent extent = spanExtent(model, span);
   const bool bottom = face == Face::Bottom;
   Surface surface;
-  surface.id = surfaceId(face, letters);
+  surface.id = laneSurfaceId(surfaceId(face, letters), lane, lanes);
   surface.kind = bottom ? SurfaceKind::Bottom : SurfaceKind::Top;
   surface.face = face;
   surface.standoff_m = model.inspection.standoff.of(surface.kind);
   surface.index_along_bridge = static_cast<int>(span);
   const auto stations = polygonStations(model, extent);
-  auto edge = [&](double x, double sign) {
-    if (bottom) return Vec3(x, sign * model.bottomHalfWidth(x), model.girderBottomZ(x));
-    return Vec3(x, sign * 0.5 * model.girder.deck_width_m, model.deckTopZ(x));
+  // Lane boundaries at fixed fractions of the local width: soffit lanes narrow with the soffit.
+  const double low = laneBoundary(lane, lanes);
+  const double high = laneBoundary(lane + 1, lanes);
+  const double centre = -1.0 + static_cast<double>(2 * lane + 1) / static_cast<double>(lanes);
+  auto slabZ = [&](double x) { return bottom ? model.girderBottomZ(x) : model.deckTopZ(x); };
+  auto edge = [&](double x, double fraction) {
+    return Vec3(x, fraction * slabHalfWidth(model, face, x), slabZ(x));
   };
   auto& ring = surface.polygon.vertices;
-  for (const double x : stations) ring.push_back(edge(x, -1.0));
-  for (auto it = stations.rbegin(); it != stations.rend(); ++it) ring.push_back(edge(*it, 1.0));
+  for (const double x : stations) ring.push_back(edge(x, low));
+  for (auto it = stations.rbegin(); it != stations.rend(); ++it) ring.push_back(edge(*it, high));
   const Vec3 outward_hint(0.0, 0.0, bottom ? -1.0 : 1.0);
   orientOutward(surface.polygon, outward_hint);
   surface.outward_normal = surface.polygon.normal();
   if (surface.outward_normal.dot(outward_hint) <= 0.0) surface.outward_normal = outward_hint;
   auto node = [&](double x) {
-    const Vec3 on_axis(x, 0.0, bottom ? model.girderBottomZ(x) : model.deckTopZ(x));
-    return Node{0, on_axis + surface.standoff_m * surface.outward_normal};
+    return Node{0, edge(x, centre) + surface.standoff_m * surface.outward_normal};
   };
   double x0 = extent.node_x0;
   double x1 = extent.node_x1;
@@ -165,10 +196,26 @@ Surface horizontalFace(const Model& model, std::size_t span, Face face,
   surface.nodes = {node(x0), node(x1)};
   surface.routines = bottom ? std::array{Routine::BR, Routine::BL}
                             : std::array{Routine::TR, Routine::TL};
+  // The sweep line sits at the fraction `centre` of the local half-width h(x), so it is
+  // (1 - centre) h from the +y edge and (1 + centre) h from the -y edge.
+  const double mean_half_width = meanHalfWidth(model, face, x0, x1);
+  surface.slab_edges = SlabEdges{(1.0 - centre) * mean_half_width, (1.0 + centre) * mean_half_width};
   return surface;
 }
 
 }  // namespace
+
+int slabLaneCount(const Model& model, std::size_t span, Face face) {
+  if (span >= model.spanCount() || (face != Face::Bottom && face != Face::Top)) return 1;
+  double widest = 0.0;
+  for (const double x : polygonStations(model, spanExtent(model, span))) {
+    widest = std::max(widest, 2.0 * slabHalfWidth(model, face, x));
+  }
+  const double lane_width = model.inspection.slab_lane_width_m;
+  if (!(lane_width > 0.0) || !(widest > lane_width)) return 1;
+  // Capped only so that the count fits an int; the reader refuses more than kMaxSlabLanes.
+  return static_cast<int>(std::min(std::ceil(widest / lane_width), 1e6));
+}
 
 Surfaces buildSurfaces(const Model& model) {
   Surfaces out;
@@ -194,7 +241,11 @@ Surfaces buildSurfaces(const Model& model) {
   for (const Face face : {Face::Bottom, Face::Top}) {
     if (!model.inspection.inspects(face)) continue;
     for (std::size_t span = 0; span < model.spanCount(); ++span) {
-      out.surfaces.push_back(horizontalFace(model, span, face, span_letters[span]));
+      // A hand-built Model is not checked by the reader: cap its lanes here.
+      const int lanes = std::min(slabLaneCount(model, span, face), ModelLimits::kMaxSlabLanes);
+      for (int lane = 0; lane < lanes; ++lane) {
+        out.surfaces.push_back(horizontalFace(model, span, face, span_letters[span], lane, lanes));
+      }
     }
   }
   numberNodes(out);

@@ -22,6 +22,9 @@ struct ModelLimits {
   static constexpr double kMaxElevation_m = 10000.0;   // |z|
   static constexpr double kMaxDimension_m = 1000.0;    // widths, depths, lengths of parts
   static constexpr double kMaxStandoff_m = 100.0;
+  // Lanes one soffit or deck span may be split into: a real deck needs a handful, and each
+  // lane is a surface with its own polygon and a cluster in the planner's GTSP.
+  static constexpr int kMaxSlabLanes = 32;
 };
 
 enum class SupportKind { Column, Abutment };
@@ -88,6 +91,10 @@ struct Inspection {
   double sweep_below_top_m = 2.5;
   // Column foot nodes are this far above the ground at the column.
   double column_foot_clearance_m = 3.0;
+  // A soffit or deck span wider than this is split across the bridge into equal lanes, one
+  // surface each: the default camera's usable swath (3 mm/px, 45 deg incidence) at the default
+  // standoffs is about 3.5 m to each side of the sweep line (docs/bridge-format.md).
+  double slab_lane_width_m = 7.0;
   bool inspects(Face face) const;
 };
 
@@ -151,5 +158,10 @@ Solids buildSolids(const Model& model);
 // Stations along [x0, x1] at which the girder's cross-section is sampled: just the two ends
 // for a prismatic stretch (constant depth, straight grade), every <= 2 m otherwise.
 std::vector<double> stationsBetween(const Model& model, double x0, double x1);
+
+// Into how many lanes span `span`'s soffit (`Face::Bottom`) or deck top (`Face::Top`) is split:
+// ceil(widest / slab_lane_width_m), at least 1 (docs/bridge-format.md). buildSurfaces uses at
+// most ModelLimits::kMaxSlabLanes; the reader refuses a description that needs more.
+int slabLaneCount(const Model& model, std::size_t span, Face face);
 
 }  // namespace bi::bridge

@@ -9,7 +9,8 @@ Inspection readInspection(const yaml::MapReader& root, bool allow_horizontal) {
   Inspection inspection;
   const auto block = root.optionalMap("inspect");
   if (!block) return inspection;
-  block->allowKeys({"faces", "standoff_m", "sweep_below_top_m", "column_foot_clearance_m"});
+  block->allowKeys({"faces", "standoff_m", "sweep_below_top_m", "column_foot_clearance_m",
+                    "slab_lane_width_m"});
   const auto standoff_range = yaml::Range::positive(ModelLimits::kMaxStandoff_m);
   if (const auto faces = block->optionalSequence("faces", 1, 4)) {
     inspection.right = false;
@@ -59,6 +60,13 @@ Inspection readInspection(const yaml::MapReader& root, bool allow_horizontal) {
   inspection.column_foot_clearance_m =
       block->number("column_foot_clearance_m", inspection.column_foot_clearance_m,
                     yaml::Range::nonNegative(ModelLimits::kMaxDimension_m));
+  if (block->has("slab_lane_width_m") && !allow_horizontal) {
+    block->fail("slab_lane_width_m", "has no effect in the photo form, which has no soffit or "
+                                     "deck surfaces: remove it");
+  }
+  inspection.slab_lane_width_m =
+      block->number("slab_lane_width_m", inspection.slab_lane_width_m,
+                    yaml::Range{0.5, ModelLimits::kMaxDimension_m, true});
   return inspection;
 }
 

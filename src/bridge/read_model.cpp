@@ -227,6 +227,41 @@ void checkGeometry(const MapReader& root, const Model& model) {
   }
 }
 
+// A slab split into more lanes than the planner should be asked to order.
+void checkSlabLanes(const MapReader& root, const Model& model) {
+  for (const Face face : {Face::Bottom, Face::Top}) {
+    if (!model.inspection.inspects(face)) continue;
+    for (std::size_t span = 0; span < model.spanCount(); ++span) {
+      const int lanes = slabLaneCount(model, span, face);
+      if (lanes <= ModelLimits::kMaxSlabLanes) continue;
+      const std::string slab = std::string(face == Face::Bottom ? "soffit" : "deck top") +
+                               " of span " + std::to_string(span + 1) + " (supports[" +
+                               std::to_string(span) + "] to supports[" +
+                               std::to_string(span + 1) + "])";
+      const std::string limit =
+          "; the limit is " + std::to_string(ModelLimits::kMaxSlabLanes) + " per span";
+      const auto inspect = root.optionalMap("inspect");
+      if (inspect && inspect->has("slab_lane_width_m")) {
+        inspect->fail("slab_lane_width_m", "= " + metres(model.inspection.slab_lane_width_m) +
+                                               " splits the " + slab + " into " +
+                                               std::to_string(lanes) + " lanes" + limit +
+                                               ": use wider lanes");
+      }
+      // The default lane width: the slab's own width is what asks for the lanes.
+      const MapReader girder = root.map("girder");
+      const char* width_key = face == Face::Bottom ? "bottom_width_m" : "deck_width_m";
+      const std::string problem = "splits the " + slab + " into " + std::to_string(lanes) +
+                                  " lanes of the default inspect.slab_lane_width_m (" +
+                                  metres(model.inspection.slab_lane_width_m) + ")" + limit +
+                                  ": set a wider inspect.slab_lane_width_m";
+      if (girder.has(width_key)) {
+        girder.fail(width_key, "= " + metres(girder.number(width_key, kDimension)) + " " + problem);
+      }
+      girder.failHere("(its box's top width) " + problem);
+    }
+  }
+}
+
 }  // namespace
 
 void checkNodesClear(const Model& model, const Surfaces& surfaces, const MapReader& root) {
@@ -271,6 +306,7 @@ Model readModel(const MapReader& root) {
   model.inspection = readInspection(root, true);
   model.launch = readLaunch(root);
   checkGeometry(root, model);
+  checkSlabLanes(root, model);
   return model;
 }
 

@@ -25,6 +25,11 @@ std::string surfaceId(Face face, const std::string& letters) {
   return letters;
 }
 
+std::string laneSurfaceId(const std::string& id, int lane, int lanes) {
+  if (lanes <= 1) return id;
+  return id + "." + std::to_string(lane + 1);
+}
+
 void numberNodes(Surfaces& surfaces) {
   const int count = static_cast<int>(surfaces.surfaces.size());
   for (int k = 0; k < count; ++k) {

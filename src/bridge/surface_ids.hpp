@@ -15,6 +15,11 @@ std::string positionLetters(std::size_t index);
 // (the paper's A..K), the others are prefixed: "L-C", "BOT-B", "TOP-B".
 std::string surfaceId(Face face, const std::string& letters);
 
+// A soffit or deck lane's id: `id` itself when the span is one lane (so plans of narrow slabs
+// keep "TOP-B"), else `id` + "." + the lane's 1-based number counted from the -y (right) edge:
+// "TOP-B.1" ... "TOP-B.<lanes>".
+std::string laneSurfaceId(const std::string& id, int lane, int lanes);
+
 // Numbers the nodes as the paper does: with N surfaces, surface k (0-based, in order) has nodes
 // k + 1 (nodes[0]) and k + 1 + N (nodes[1]).
 void numberNodes(Surfaces& surfaces);

@@ -43,8 +43,16 @@ struct Node {
   geometry::Vec3 position = geometry::Vec3::Zero();  // world frame, metres; or scaled pixels
 };
 
+// Horizontal distances from a slab sweep's line to the slab's own two edges (the soffit's or
+// the deck's, the edges the vertical LiDAR sees; not a lane's), averaged over the sweep's
+// length. The soffit and deck routines hold their lateral distance from one of these.
+struct SlabEdges {
+  double left_m = 0.0;   // to the +y edge
+  double right_m = 0.0;  // to the -y edge
+};
+
 struct Surface {
-  std::string id;  // "A", "B", ... (see docs/bridge-format.md for multi-face naming)
+  std::string id;  // "A", "B", "TOP-B.2", ... (docs/bridge-format.md, "Surface ids")
   SurfaceKind kind = SurfaceKind::Girder;
   Face face = Face::Right;
   geometry::Polygon3 polygon;  // the surface itself, vertices counter-clockwise seen from outside
@@ -56,6 +64,9 @@ struct Surface {
   std::array<Routine, 2> routines{Routine::GR, Routine::GL};
   // Index along the bridge: the support index for a column, the span index for the others.
   int index_along_bridge = 0;
+  // Soffit and deck surfaces of the model form (a whole span or one lane of it); none for
+  // girders, columns and the photo form.
+  std::optional<SlabEdges> slab_edges;
 };
 
 struct Surfaces {

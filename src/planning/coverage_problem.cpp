@@ -291,6 +291,7 @@ void CoverageProblem::appendTransition(int from, int to, std::vector<Leg>& legs)
       leg.kind = LegKind::Transit;
       leg.surface = surface.id;
       leg.standoff_m = surface.standoff_m;
+      leg.slab_edges = surface.slab_edges;
       leg.routine = surface.routines[static_cast<std::size_t>(a.end)];
     } else {
       leg.kind = LegKind::Hop;
@@ -327,6 +328,7 @@ Plan CoverageProblem::toPlan(const gtsp::SolveResult& result) const {
     leg.kind = LegKind::Inspect;
     leg.surface = surface.id;
     leg.standoff_m = surface.standoff_m;
+    leg.slab_edges = surface.slab_edges;
     leg.routine = surface.routines[end];
     leg.entry = {surface.nodes[end].id, surface.nodes[end].position};
     leg.exit = {surface.nodes[1 - end].id, surface.nodes[1 - end].position};

@@ -42,6 +42,12 @@ struct Leg {
   // Inspect/Transit: the distance the routine holds from the surface (the bridge description's
   // standoff for the surface); 0 for a hop.
   double standoff_m = 0.0;
+  // Inspect/Transit over a soffit or deck (a whole span or one lane of it): the horizontal
+  // distances from the sweep line to the slab's two edges, left = +y, right = -y (the slab's
+  // edges, which the vertical LiDAR sees, not the lane's), averaged over the sweep, from the
+  // bridge description. The B*/T* routines hold their lateral distance from one of them. None
+  // for girders, columns, hops, and surfaces from a photo.
+  std::optional<bridge::SlabEdges> slab_edges;
   // Corners a hop turns at, in order (empty: a straight line from entry to exit).
   std::vector<geometry::Vec3> waypoints;
   double length_m = 0.0;

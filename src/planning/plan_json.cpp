@@ -132,6 +132,23 @@ Leg legFromJson(const Reader& in, const json& value, const std::string& field) {
     leg.standoff_m = in.number(*found, field + ".standoff_m");
     if (leg.standoff_m < 0.0) in.fail(field + ".standoff_m", "negative");
   }
+  // Optional: plans written before slabs carried their edges have no such field.
+  if (const auto found = value.find("slab_edges_m"); found != value.end() && !found->is_null()) {
+    const std::string edges_field = field + ".slab_edges_m";
+    if (!found->is_object()) in.fail(edges_field, "expected {\"left\": m, \"right\": m} or null");
+    if (leg.kind == LegKind::Hop) in.fail(edges_field, "a hop leg sweeps no slab: use null");
+    for (auto it = found->begin(); it != found->end(); ++it) {
+      if (it.key() != "left" && it.key() != "right") {
+        in.fail(edges_field + "." + it.key(), "unknown key (left, right)");
+      }
+    }
+    bridge::SlabEdges edges;
+    edges.left_m = in.number(in.member(*found, "left", edges_field), edges_field + ".left");
+    edges.right_m = in.number(in.member(*found, "right", edges_field), edges_field + ".right");
+    if (edges.left_m < 0.0) in.fail(edges_field + ".left", "negative");
+    if (edges.right_m < 0.0) in.fail(edges_field + ".right", "negative");
+    leg.slab_edges = edges;
+  }
   leg.length_m = in.number(in.member(value, "length_m", field), field + ".length_m");
   leg.duration_s = in.number(in.member(value, "duration_s", field), field + ".duration_s");
   if (leg.length_m < 0.0) in.fail(field + ".length_m", "negative");
@@ -154,6 +171,9 @@ json planToJson(const Plan& plan) {
         {"entry", nodeToJson(leg.entry)},
         {"exit", nodeToJson(leg.exit)},
         {"standoff_m", leg.standoff_m},
+        {"slab_edges_m", leg.slab_edges ? json{{"left", leg.slab_edges->left_m},
+                                               {"right", leg.slab_edges->right_m}}
+                                        : json(nullptr)},
         {"waypoints", waypoints},
         {"length_m", leg.length_m},
         {"duration_s", leg.duration_s},

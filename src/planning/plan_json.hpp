@@ -6,8 +6,9 @@
 //    "nominal_speed_mps": 0.5,
 //    "legs": [{"kind": "inspect"|"transit"|"hop", "inspect": bool, "surface": "K",
 //              "routine": "CU" | null, "entry": {"id": 1, "position": [x,y,z]},
-//              "exit": {...}, "standoff_m": 4.5, "waypoints": [[x,y,z], ...], "length_m": ..,
-//              "duration_s": ..}],
+//              "exit": {...}, "standoff_m": 4.5,
+//              "slab_edges_m": {"left": .., "right": ..} | null (optional: absent = null),
+//              "waypoints": [[x,y,z], ...], "length_m": .., "duration_s": ..}],
 //    "tour": [...], "nodes": [...], "cost": .., "length_m": .., "duration_s": ..,
 //    "status": "optimal"|"feasible", "solver": "exact", "solve_time_s": ..}
 

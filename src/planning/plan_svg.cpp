@@ -104,8 +104,20 @@ void drawView(std::string& svg, const View& view, const bridge::Surfaces& surfac
                                                          "stroke-dasharray=\"6,4\""
                                                        : "stroke=\"#555\" stroke-width=\"1\" "
                                                          "stroke-dasharray=\"2,3\"";
-    svg += fmt::format("<polyline points=\"{}\" fill=\"none\" {} marker-end=\"url(#arrow)\"/>\n",
-                       polyline(view, points), style);
+    // The details a reader needs when a plan is dense (many lanes): a hover title per leg.
+    std::string hover = fmt::format("{} {}{}, {:.1f} m", toString(leg.kind),
+                                    leg.surface.empty() ? std::string("-") : leg.surface,
+                                    leg.routine ? fmt::format(" {}", bridge::toString(*leg.routine))
+                                                : std::string(),
+                                    leg.length_m);
+    if (leg.slab_edges) {
+      hover += fmt::format(", slab edges left {:.2f} m, right {:.2f} m", leg.slab_edges->left_m,
+                           leg.slab_edges->right_m);
+    }
+    svg += fmt::format(
+        "<polyline points=\"{}\" fill=\"none\" {} marker-end=\"url(#arrow)\"><title>{}</title>"
+        "</polyline>\n",
+        polyline(view, points), style, escape(hover));
     if (leg.inspect()) {
       const Vec2 mid = 0.5 * (view.page(leg.entry.position) + view.page(leg.exit.position));
       svg += fmt::format(

@@ -3,6 +3,7 @@ bi_add_test(bridge_tests
     test_support.cpp
     model_test.cpp
     surfaces_test.cpp
+    slab_lanes_test.cpp
     solids_test.cpp
     photo_test.cpp
     bad_input_test.cpp

@@ -51,9 +51,9 @@ TEST(CliSurfaces, JsonListsElevenSurfacesAToKOnThePaperBridge) {
 TEST(CliSurfaces, TableHasOneRowPerSurface) {
   const auto result = runCli("surfaces " + example("vtti-smart-road.yaml"));
   ASSERT_EQ(result.exit_code, 0) << result.err;
-  EXPECT_THAT(result.out, HasSubstr("28 surfaces"));
+  EXPECT_THAT(result.out, HasSubstr("33 surfaces"));
   EXPECT_THAT(result.out, HasSubstr("BOT-C"));
-  EXPECT_THAT(result.out, HasSubstr("TOP-I"));
+  EXPECT_THAT(result.out, HasSubstr("TOP-I.2"));
   EXPECT_THAT(result.out, HasSubstr("L-F"));
 }
 

@@ -77,24 +77,25 @@ TEST(PaperFiveSpan, ColumnTopNodesMeetTheNeighbouringGirderEndNodes) {
   EXPECT_EQ(i.routines[1], Routine::CD);
 }
 
-TEST(Vtti, AllFacesTwentyEightSurfaces) {
+TEST(Vtti, AllFacesThirtyThreeSurfacesTheDeckInTwoLanes) {
   const auto bridge = loadExample("vtti-smart-road.yaml");
   const auto& surfaces = bridge.surfaces.surfaces;
-  ASSERT_EQ(surfaces.size(), 28u);
+  ASSERT_EQ(surfaces.size(), 33u);
   std::vector<std::string> ids;
   for (const auto& s : surfaces) ids.push_back(s.id);
   const std::vector<std::string> expected{
       "A",     "B",     "C",     "D",     "E",     "F",     "G",     "H",     "I",    "L-A",
       "L-B",   "L-C",   "L-D",   "L-E",   "L-F",   "L-G",   "L-H",   "L-I",   "BOT-A", "BOT-C",
-      "BOT-E", "BOT-G", "BOT-I", "TOP-A", "TOP-C", "TOP-E", "TOP-G", "TOP-I"};
+      "BOT-E", "BOT-G", "BOT-I", "TOP-A.1", "TOP-A.2", "TOP-C.1", "TOP-C.2", "TOP-E.1",
+      "TOP-E.2", "TOP-G.1", "TOP-G.2", "TOP-I.1", "TOP-I.2"};
   EXPECT_EQ(ids, expected);
   int counts[4] = {0, 0, 0, 0};
   for (const auto& s : surfaces) ++counts[static_cast<int>(s.kind)];
   EXPECT_EQ(counts[static_cast<int>(SurfaceKind::Girder)], 10);
   EXPECT_EQ(counts[static_cast<int>(SurfaceKind::Column)], 8);
   EXPECT_EQ(counts[static_cast<int>(SurfaceKind::Bottom)], 5);
-  EXPECT_EQ(counts[static_cast<int>(SurfaceKind::Top)], 5);
-  EXPECT_DOUBLE_EQ(bridge.surfaces.find("TOP-C")->standoff_m, 5.0);
+  EXPECT_EQ(counts[static_cast<int>(SurfaceKind::Top)], 10);
+  EXPECT_DOUBLE_EQ(bridge.surfaces.find("TOP-C.1")->standoff_m, 5.0);
 }
 
 TEST(Vtti, RoutineDirectionsFollowTheConventions) {

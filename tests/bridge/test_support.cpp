@@ -1,5 +1,8 @@
 #include "bridge/test_support.hpp"
 
+#include <fstream>
+#include <sstream>
+
 namespace bi::test {
 
 std::string examplePath(const std::string& name) {
@@ -8,6 +11,13 @@ std::string examplePath(const std::string& name) {
 
 bridge::LoadedBridge loadExample(const std::string& name) {
   return bridge::loadBridge(examplePath(name));
+}
+
+std::string readExampleText(const std::string& name) {
+  std::ifstream in(examplePath(name), std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
 }
 
 std::string smallModelText() {

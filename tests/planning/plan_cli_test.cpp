@@ -74,7 +74,23 @@ TEST(PlanCli, VttiAllFacesIsPlannedWithinASecond) {
   std::set<std::string> faces_seen;
   const auto surfaces = inspected(plan, "surface");
   EXPECT_EQ(std::set<std::string>(surfaces.begin(), surfaces.end()).size(), surfaces.size());
-  EXPECT_EQ(surfaces.size(), 28U);
+  // 28 surfaces but the 14 m deck in two 7 m lanes per span: 5 more.
+  EXPECT_EQ(surfaces.size(), 33U);
+  EXPECT_EQ(plan.at("tour").size(), 33U);
+  int lanes = 0;
+  for (const auto& leg : plan.at("legs")) {
+    const std::string surface = leg.at("surface").get<std::string>();
+    const bool slab = leg.at("kind") != "hop" && (surface.rfind("TOP-", 0) == 0 ||
+                                                  surface.rfind("BOT-", 0) == 0);
+    ASSERT_EQ(leg.at("slab_edges_m").is_object(), slab) << surface;
+    if (!slab || surface.rfind("TOP-", 0) != 0) continue;
+    // Lane .1 is the right (-y) one: 3.5 m from the right deck edge, 10.5 m from the left.
+    const bool right_lane = surface.back() == '1';
+    EXPECT_NEAR(leg.at("slab_edges_m").at("right").get<double>(), right_lane ? 3.5 : 10.5, 1e-9);
+    EXPECT_NEAR(leg.at("slab_edges_m").at("left").get<double>(), right_lane ? 10.5 : 3.5, 1e-9);
+    lanes += leg.at("inspect").get<bool>() ? 1 : 0;
+  }
+  EXPECT_EQ(lanes, 10);
 }
 
 TEST(PlanCli, BadInputIsExitTwoWithAClearMessage) {

@@ -42,6 +42,11 @@ void expectSame(const Plan& a, const Plan& b) {
     EXPECT_EQ(x.exit.position, y.exit.position);
     EXPECT_EQ(x.waypoints, y.waypoints);
     EXPECT_EQ(x.standoff_m, y.standoff_m);
+    ASSERT_EQ(x.slab_edges.has_value(), y.slab_edges.has_value());
+    if (x.slab_edges) {
+      EXPECT_EQ(x.slab_edges->left_m, y.slab_edges->left_m);
+      EXPECT_EQ(x.slab_edges->right_m, y.slab_edges->right_m);
+    }
     EXPECT_EQ(x.length_m, y.length_m);
     EXPECT_EQ(x.duration_s, y.duration_s);
   }
@@ -68,7 +73,7 @@ TEST(PlanJson, LegsCarryTheDocumentedFields) {
   EXPECT_EQ(leg.at("standoff_m"), 0.0);  // the first leg is the hop from the launch point
   EXPECT_EQ(json.at("legs").at(1).at("standoff_m"), 4.5);
   for (const char* key : {"kind", "inspect", "surface", "routine", "entry", "exit", "length_m",
-                          "duration_s", "waypoints"}) {
+                          "duration_s", "waypoints", "slab_edges_m"}) {
     EXPECT_TRUE(leg.contains(key)) << key;
   }
   EXPECT_EQ(json.at("status"), "optimal");
