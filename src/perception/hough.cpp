@@ -415,23 +415,29 @@ LineMoments LineExtractor::moments(const ScanPoints& points, const geometry::Lin
 int LineExtractor::collect(const ScanPoints& points, const geometry::Line2& line, double band,
                            double near_band) {
   const geometry::Vec2 normal = line.normal();
-  const int n = static_cast<int>(points.plane.size());
-  near_.resize(static_cast<std::size_t>(n));  // within the reserved capacity
+  const geometry::Vec2* p = points.plane.data();
+  const std::uint8_t* used = used_.data();
+  near_.resize(points.plane.size());  // within the reserved capacity
   int* out = near_.data();
   int count = 0;
   const double wide = std::max(band, near_band);
-  for (int i = 0; i < n; ++i) {
-    out[count] = i;
-    const bool in = used_[static_cast<std::size_t>(i)] == 0U &&
-                    std::abs(normal.dot(points.plane[static_cast<std::size_t>(i)]) - line.rho) <= wide;
-    count += in ? 1 : 0;
+  // A piece's returns lie within the splitter's band of its chord, so a piece whose ends are
+  // both farther than that beyond the band on one side has none near the line.
+  const double slack = wide + splitter_.band();
+  for (const ScanPiece& piece : splitter_.pieces()) {
+    const double da = normal.dot(p[piece.first]) - line.rho;
+    const double db = normal.dot(p[piece.last]) - line.rho;
+    if (std::min(da, db) > slack || std::max(da, db) < -slack) continue;
+    for (int i = piece.first; i <= piece.last; ++i) {
+      out[count] = i;
+      const bool in = used[i] == 0U && std::abs(normal.dot(p[i]) - line.rho) <= wide;
+      count += in ? 1 : 0;
+    }
   }
   near_.resize(static_cast<std::size_t>(count));
   inliers_.clear();
   for (int member : near_) {
-    if (std::abs(normal.dot(points.plane[static_cast<std::size_t>(member)]) - line.rho) <= band) {
-      inliers_.push_back(member);  // within the reserved capacity
-    }
+    if (std::abs(normal.dot(p[member]) - line.rho) <= band) inliers_.push_back(member);  // reserved
   }
   return static_cast<int>(inliers_.size());
 }
@@ -591,10 +597,10 @@ void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
     for (int i = piece.first; i <= piece.last; ++i) unused += used_[static_cast<std::size_t>(i)] == 0U ? 1 : 0;
     if (unused < search_.min_support) continue;
     ++attempt;
-    // The piece's line is already within the inlier band of its returns, as good as a Hough
-    // seed after two refits: a coarser first band would only mix in a parallel surface a
-    // little behind it.
-    tryLine(points, seed.line, search_.inlier_band_m, std::max(search_.refinements - 2, 1), out);
+    // The piece's TLS line is as good as a Hough seed after its refits (its returns lie within
+    // the inlier band of their chord): it collects the inliers directly. A coarser band would
+    // only mix in a parallel surface a little behind it.
+    tryLine(points, seed.line, search_.inlier_band_m, std::max(search_.refinements - 3, 0), out);
   }
 
   // The Hough search for what the pieces could not seed: a surface whose returns clutter or

@@ -62,21 +62,31 @@ void PieceSplitter::splitRun(const ScanPoints& points, int first, int last) {
   while (!stack_.empty()) {
     const Range r = stack_.back();
     stack_.pop_back();
-    // The return farthest from the chord; a piece of two returns is straight.
+    // The return farthest from the chord (from the first return when the chord is a point);
+    // a piece of two returns is straight. The largest distance first (a reduction the
+    // compiler vectorises), its position only when the range is split.
     int worst = -1;
     if (r.last - r.first >= 2) {
-      const geometry::Vec2 chord = p[r.last] - p[r.first];
+      const geometry::Vec2 a = p[r.first];
+      const geometry::Vec2 chord = p[r.last] - a;
       const double length2 = chord.squaredNorm();
-      const geometry::Vec2 normal(-chord.y(), chord.x());
-      double worst_distance = band_m_ * band_m_ * length2;  // compared squared, unnormalised
-      for (int i = r.first + 1; i < r.last; ++i) {
-        const double d = normal.dot(p[i] - p[r.first]);
-        if (d * d > worst_distance) {
-          worst_distance = d * d;
-          worst = i;
+      const bool point = length2 <= 1e-18;
+      // Unnormalised normal: distances compared squared against band²·|chord|².
+      const double nx = -chord.y();
+      const double ny = chord.x();
+      auto distance2 = [&](int i) {
+        const double dx = p[i].x() - a.x();
+        const double dy = p[i].y() - a.y();
+        const double d = nx * dx + ny * dy;
+        return point ? dx * dx + dy * dy : d * d;
+      };
+      double largest = 0.0;
+      for (int i = r.first + 1; i < r.last; ++i) largest = std::max(largest, distance2(i));
+      if (largest > band_m_ * band_m_ * (point ? 1.0 : length2)) {
+        for (int i = r.first + 1; i < r.last && worst < 0; ++i) {
+          if (distance2(i) >= largest * (1.0 - 1e-12)) worst = i;  // robust to reassociation
         }
       }
-      if (length2 <= 1e-18) worst = -1;
     }
     if (worst >= 0) {
       // The farther end first on the stack: pieces come out in scan order.

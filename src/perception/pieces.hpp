@@ -31,6 +31,8 @@ class PieceSplitter {
   void split(const ScanPoints& points);
 
   const std::vector<ScanPiece>& pieces() const { return pieces_; }
+  // Every return of a piece lies within this of the chord between its first and last returns.
+  double band() const { return band_m_; }
 
  private:
   void splitRun(const ScanPoints& points, int first, int last);
