@@ -19,6 +19,7 @@ using bi::perception::FixStatus;
 using bi::perception::Perception;
 using bi::perception::SurfaceKind;
 using bi::test::Clutter;
+using bi::test::render;
 using bi::test::Wall;
 
 // Flush (to within ±2 cm: real columns are rarely exactly flush), ground far enough below that
@@ -31,13 +32,6 @@ Clutter flushClutter(std::mt19937_64& rng, const bi::test::GirderTruth& truth) {
   clutter.ground_depth_m = std::uniform_real_distribution<double>(min_depth, min_depth + 8.0)(rng);
   clutter.second_girder = false;  // its web would stand where the column is
   return clutter;
-}
-
-bi::msg::LaserScan render(const std::vector<Wall>& walls, int rays, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  bi::test::ScanSpec spec;
-  spec.rays = rays;
-  return bi::test::renderScan(walls, spec, rng);
 }
 
 TEST(FlushColumn, GivenSeededFlushScenesWhenFlyingAlongThenWebFixValidAndColumnBelow) {

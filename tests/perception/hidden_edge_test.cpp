@@ -17,14 +17,8 @@ using bi::perception::FixStatus;
 using bi::perception::Perception;
 using bi::perception::SurfaceKind;
 using bi::test::Clutter;
+using bi::test::render;
 using bi::test::Wall;
-
-bi::msg::LaserScan render(const std::vector<Wall>& walls, int rays, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  bi::test::ScanSpec spec;
-  spec.rays = rays;
-  return bi::test::renderScan(walls, spec, rng);
-}
 
 // The default girder (web 4.5 m away, top 2 m above, lower edge 1.5 m below) with a branch
 // in front of the web right past its lower edge: the rays that would show the edge hit it.

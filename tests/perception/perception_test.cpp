@@ -14,14 +14,8 @@ using bi::perception::FixStatus;
 using bi::perception::Perception;
 using bi::perception::SurfaceKind;
 using bi::test::Clutter;
+using bi::test::render;
 using bi::test::Wall;
-
-bi::msg::LaserScan render(const std::vector<Wall>& walls, int rays, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  bi::test::ScanSpec spec;
-  spec.rays = rays;
-  return bi::test::renderScan(walls, spec, rng);
-}
 
 TEST(Perception, GivenGirderBesideWhenStepThenStandoffHeadingAndTopEdge) {
   std::mt19937_64 rng(1);

@@ -74,6 +74,15 @@ inline msg::LaserScan renderScan(const std::vector<Wall>& walls, const ScanSpec&
   return scan;
 }
 
+// A full-circle scan of `walls` with `rays` rays and the default noise from its own seed (the
+// hand-built scenes of the unit tests).
+inline msg::LaserScan render(const std::vector<Wall>& walls, int rays, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  ScanSpec spec;
+  spec.rays = rays;
+  return renderScan(walls, spec, rng);
+}
+
 // Small randomly oriented bits (leaves, branches) filling a box: vegetation clutter.
 inline void addVegetation(std::vector<Wall>& walls, const Vec2& lo, const Vec2& hi, int count,
                           std::mt19937_64& rng) {
