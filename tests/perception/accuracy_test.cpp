@@ -45,6 +45,33 @@ double oracleHeading(const bi::test::RenderedCase& scans) {
   return fit ? bi::geometry::wrapAngle(fit->line.theta) : std::nan("");
 }
 
+// The Cramér–Rao bound on the heading of the column's face from one scan: the Fisher
+// information of (ρ, θ) of the face's line from the ranges r = ρ / cos(α − θ) of the rays α
+// that meet it, each with the noise and the quantisation's variance (σ² + q²/12, treated as
+// Gaussian). No unbiased estimator from that one scan has a smaller heading variance.
+double headingBoundVariance(const bi::test::RenderedCase& scans) {
+  const auto& scan = scans.horizontal;
+  const bi::geometry::Vec2 e = (scans.target.b - scans.target.a).normalized();
+  const bi::geometry::Vec2 normal(-e.y(), e.x());
+  const double rho = std::abs(normal.dot(scans.target.a));
+  const double theta = std::atan2(normal.y(), normal.x()) + (normal.dot(scans.target.a) < 0.0 ? M_PI : 0.0);
+  const double variance = scans.spec.sigma_m * scans.spec.sigma_m +
+                          scans.spec.quantum_m * scans.spec.quantum_m / 12.0;
+  double jrr = 0.0, jrt = 0.0, jtt = 0.0;
+  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+    const double angle = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+    if (!std::isfinite(bi::test::castRay({scans.target}, {std::cos(angle), std::sin(angle)}))) continue;
+    const double c = std::cos(angle - theta);
+    const double dr = 1.0 / c;                                  // ∂r/∂ρ
+    const double dt = rho * std::sin(angle - theta) / (c * c);  // ∂r/∂θ
+    jrr += dr * dr / variance;
+    jrt += dr * dt / variance;
+    jtt += dt * dt / variance;
+  }
+  const double det = jrr * jtt - jrt * jrt;
+  return det > 0.0 ? jrr / det : std::nan("");
+}
+
 TEST(Accuracy, GivenSeededGirderScansWhenFixedThenWithinGoals) {
   std::mt19937_64 rng(20261212);
   bi::perception::Perception perception;
@@ -83,6 +110,9 @@ TEST(Accuracy, GivenSeededColumnScansWhenFixedThenWithinGoals) {
   std::mt19937_64 rng(4242);
   bi::perception::Perception perception;
   Rms standoff_rms, heading_rms, edge_rms, centre_rms, oracle_rms;
+  double bound_sum = 0.0;  // Cramér–Rao variances of the heading
+  int bound_n = 0;
+  int faces_seen = 0;      // frames where a side face of the column is in view too
   int cases = 0;
   int valid = 0;
   for (int i = 0; i < 300; ++i) {
@@ -97,6 +127,11 @@ TEST(Accuracy, GivenSeededColumnScansWhenFixedThenWithinGoals) {
     standoff_rms.add(fix.standoff_m - truth.standoff_m);
     heading_rms.add(fix.heading_error_rad - truth.heading_rad);
     oracle_rms.add(oracleHeading(scans) - truth.heading_rad);
+    bound_sum += headingBoundVariance(scans);
+    ++bound_n;
+    // A side face (at centre ± width/2, 1.5 m deep) faces the scanner only when the scanner
+    // is beyond it along the face: |centre| > width / 2.
+    faces_seen += std::abs(truth.centre_m) > 0.5 * truth.width_m ? 1 : 0;
     if (fix.left.valid) edge_rms.add(fix.left.offset_m - (truth.centre_m + 0.5 * truth.width_m));
     if (fix.right.valid) edge_rms.add(fix.right.offset_m - (truth.centre_m - 0.5 * truth.width_m));
     if (fix.centre.valid) centre_rms.add(fix.centre.offset_m - truth.centre_m);
@@ -107,9 +142,16 @@ TEST(Accuracy, GivenSeededColumnScansWhenFixedThenWithinGoals) {
               valid, cases, 1e3 * standoff_rms.value(), radToDeg(heading_rms.value()),
               radToDeg(oracle_rms.value()), 1e3 * edge_rms.value(), edge_rms.n,
               1e3 * centre_rms.value(), centre_rms.n);
+  const double bound_rms = std::sqrt(bound_sum / bound_n);
+  std::printf("column heading: Cramer-Rao bound %.3f deg RMS (one scan, sigma^2 + q^2/12); a "
+              "side face in view in %d of %d frames\n",
+              radToDeg(bound_rms), faces_seen, cases);
   // The 0.1° goal is not met: a 2 m face carries 14–60 returns of σ = 1 cm, and the heading
-  // is as good as a fit on exactly the face's returns (the noise floor), not worse.
+  // is as good as a fit on exactly the face's returns (the noise floor), not worse; both sit
+  // at the Cramér–Rao bound of one scan of the face.
   EXPECT_LE(heading_rms.value(), 1.05 * oracle_rms.value());
+  EXPECT_LE(heading_rms.value(), 1.15 * bound_rms);
+  EXPECT_GE(oracle_rms.value(), 0.85 * bound_rms);  // the bound is computed right
   EXPECT_EQ(valid, cases);
   EXPECT_GE(centre_rms.n, cases * 95 / 100);
   EXPECT_LE(standoff_rms.value(), 0.005);
