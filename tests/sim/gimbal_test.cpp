@@ -251,6 +251,17 @@ TEST(GimbalMechanics, CommandsAreClampedToTheLimitsAndYawIsWrappedFirst) {
   EXPECT_NEAR(s.yaw_rad, degToRad(20.0), 1e-9);
   EXPECT_NEAR(gimbal.setPoint().yaw_rad, degToRad(20.0), 1e-9);
 
+  // Stops, not a slip ring: from +170° to −170° the yaw turns back through 0, the long way.
+  Gimbal turning{CameraConfig{}};
+  turning.command(command(0, 170));
+  for (int k = 0; k < 200; ++k) turning.step(0.01);
+  EXPECT_NEAR(turning.state().yaw_rad, degToRad(170.0), 1e-12);
+  turning.command(command(0, -170));
+  turning.step(0.5);
+  EXPECT_NEAR(turning.state().yaw_rad, degToRad(125.0), 1e-12);
+  turning.step(2.0);
+  EXPECT_NEAR(turning.state().yaw_rad, degToRad(-55.0), 1e-12);
+
   // Limits that exclude forward: the gimbal rests at the nearest.
   CameraConfig up_only;
   up_only.gimbal_pitch_min_deg = 20.0;
