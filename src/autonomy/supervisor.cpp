@@ -22,6 +22,7 @@ bool Supervisor::aborted() const { return core_->state() == State::kAborted; }
 State Supervisor::state() const { return core_->state(); }
 int Supervisor::currentLeg() const { return core_->currentLeg(); }
 const SupervisorStatus& Supervisor::status() const { return core_->status(); }
+const msg::GimbalCommand& Supervisor::gimbal() const { return core_->gimbal(); }
 const std::vector<SupervisorEvent>& Supervisor::events() const { return core_->events(); }
 const std::vector<RoutineSwitch>& Supervisor::switches() const { return core_->switches(); }
 const planning::Plan& Supervisor::plan() const { return core_->plan(); }

@@ -54,6 +54,8 @@ class Supervisor {
   // Index into Plan::legs of the leg being flown (== legs.size() once finished).
   int currentLeg() const;
   const SupervisorStatus& status() const;
+  // The camera gimbal's set point for this step (see SupervisorCore::aimGimbal).
+  const msg::GimbalCommand& gimbal() const;
   const std::vector<SupervisorEvent>& events() const;
   const std::vector<RoutineSwitch>& switches() const;
   const planning::Plan& plan() const;

@@ -69,8 +69,12 @@ struct SupervisorConfig {
 
   // The drone's yaw in the world frame at the first step (operators know which way it faces
   // at launch: towards +y on the right face). Only hops use it; it is then carried by the IMU's
-  // yaw rate and re-anchored at the end of every horizontal sweep.
+  // yaw rate and re-anchored on girder and column faces.
   double initial_yaw_rad = 0.5 * geometry::kPi;
+  // Per control step while following a girder or column face, this fraction of the gap between
+  // the yaw estimate and the face's LiDAR-measured heading is closed (0: gyro only; 1: trust
+  // each scan). A girder sweep's end also sets it outright.
+  double yaw_anchor_gain = 0.2;
   double max_dt_s = 1.0;              // a longer gap between frames is a stale stream
 };
 

@@ -127,6 +127,43 @@ std::optional<double> SupervisorCore::facingYaw(int leg) const {
   return std::atan2(-s * d.x() / horizontal, s * d.y() / horizontal);
 }
 
+// Without a compass the yaw estimate is the integrated gyro, which drifts (a few degrees a
+// minute on a MEMS IMU): after a long mission a 100 m hop flown on it misses its surface by
+// metres. A face whose world orientation the plan knows (a girder web along the axis, a
+// column's side face across it) and whose heading error the LiDAR measures pins it down again;
+// `gain` blends the measurement in so that one noisy scan cannot jerk it.
+// Far enough along for the leg's end cue to count (before that it is most likely the
+// previous surface's). Sweeps that continue one another along one line (the deck over its
+// piers) count as one: after a few hundred metres, dead reckoning may be 10 % short, more
+// than half of the last span.
+bool SupervisorCore::farEnough() const {
+  const planning::Leg& l = plan_.legs[static_cast<std::size_t>(leg_)];
+  return chain_done_m_ + progress_m_ >=
+         config_.min_progress_fraction * (chain_done_m_ + l.length_m);
+}
+
+bool SupervisorCore::continuesOnto(int next) const {
+  if (next <= 0 || next >= static_cast<int>(plan_.legs.size())) return false;
+  const planning::Leg& a = plan_.legs[static_cast<std::size_t>(next - 1)];
+  const planning::Leg& b = plan_.legs[static_cast<std::size_t>(next)];
+  constexpr double kSameNode_m = 1.0;
+  return a.routine && b.routine && *a.routine == *b.routine &&
+         b.kind != planning::LegKind::Hop && (b.entry.position - a.exit.position).norm() < kSameNode_m;
+}
+
+void SupervisorCore::anchorYaw(double gain) {
+  if (!fix_.valid || !fix_.heading_valid || !std::isfinite(fix_.heading_error_rad) ||
+      std::abs(fix_.heading_error_rad) >= geometry::degToRad(3.0)) {
+    return;
+  }
+  const auto facing = facingYaw(leg_);
+  if (!facing) return;
+  const double measured = geometry::wrapAngle(*facing - fix_.heading_error_rad);
+  const double g = std::clamp(gain, 0.0, 1.0);
+  yaw_estimate_ = geometry::wrapAngle(yaw_estimate_ +
+                                      g * geometry::wrapAngle(measured - yaw_estimate_));
+}
+
 bool SupervisorCore::endsNearGround() const {
   if (plan_.legs.empty()) return false;
   const int last = static_cast<int>(plan_.legs.size()) - 1;
@@ -241,6 +278,13 @@ void SupervisorCore::startHop() {
 
 void SupervisorCore::startCurrentLeg(std::string_view why, bool new_leg) {
   if (new_leg) {
+    // Only slab sweeps run on without a cue between them; a girder's next span starts with
+    // the column below that ended the last one still in view.
+    const auto routine = routineOf(leg_);
+    const bool slab = routine && control::routineSpec(*routine).end_cue == control::EndCue::kObstacleAhead;
+    chain_done_m_ = slab && continuesOnto(leg_)
+                        ? chain_done_m_ + plan_.legs[static_cast<std::size_t>(leg_ - 1)].length_m
+                        : 0.0;
     progress_m_ = 0.0;
     edge_waived_ = false;
     slab_seen_ = false;
@@ -285,12 +329,7 @@ void SupervisorCore::finishLeg(std::string_view cue, const std::string& reason) 
   const std::optional<RoutineId> current =
       state_ == State::kPassColumn ? transition_routine_ : routineOf(leg_);
   // Re-anchor the yaw estimate: a converged girder sweep faces its surface.
-  if (current && isGirder(*current) && fix_.valid && fix_.heading_valid &&
-      std::abs(fix_.heading_error_rad) < geometry::degToRad(3.0)) {
-    if (const auto facing = facingYaw(leg_)) {
-      yaw_estimate_ = geometry::wrapAngle(*facing - fix_.heading_error_rad);
-    }
-  }
+  if (current && isGirder(*current)) anchorYaw(1.0);
   RoutineSwitch sw;
   sw.t_s = t_;
   sw.from = label(leg_);
@@ -404,9 +443,16 @@ msg::VelocityCommand SupervisorCore::stepWith(const msg::SensorFrame& frame,
     }
   }
   if (fresh) last_fresh_t_ = t_;
-  if (!first && std::isfinite(frame.imu.yaw_rate) && dt <= config_.max_dt_s) {
+  // The autopilot's integrated heading carries every gyro sample; one yaw-rate sample per
+  // frame would add its sampling noise as a random walk. Use the rate only without it.
+  const double integrated = frame.imu.yaw_integrated;
+  if (!first && std::isfinite(integrated) && std::isfinite(last_imu_yaw_)) {
+    yaw_estimate_ = geometry::wrapAngle(yaw_estimate_ + geometry::wrapAngle(integrated - last_imu_yaw_));
+  } else if (!first && !std::isfinite(integrated) && std::isfinite(frame.imu.yaw_rate) &&
+             dt <= config_.max_dt_s) {
     yaw_estimate_ = geometry::wrapAngle(yaw_estimate_ + frame.imu.yaw_rate * dt);
   }
+  last_imu_yaw_ = integrated;
 
   msg::VelocityCommand command = hold;
   if (t_ - last_fresh_t_ > config_.scan_timeout_s || dt > config_.max_dt_s) {
@@ -442,6 +488,9 @@ msg::VelocityCommand SupervisorCore::decide(const msg::SensorFrame& frame,
   hold.stamp_s = t_;
   fix_ = perceived.fix;
   cues_ = perceived.cues;
+  imu_roll_ = frame.imu.roll;
+  imu_pitch_ = frame.imu.pitch;
+  follower_.setAttitude(imu_roll_, imu_pitch_);
   follow_out_ = control::FollowerOutput{};
 
   if (state_ == State::kStale) {
@@ -600,12 +649,21 @@ msg::VelocityCommand SupervisorCore::follow(const perception::PerceptionResult&,
                (spec.surface == perception::SurfaceKind::kTop && cues_.deck_below.detected) ||
                (spec.surface == perception::SurfaceKind::kBottom && cues_.soffit_above.detected);
 
-  const bool far_enough = progress_m_ >= config_.min_progress_fraction * l.length_m;
-  const char* cue = far_enough ? endCue(spec, cues_) : nullptr;
+  const char* cue = farEnough() ? endCue(spec, cues_) : nullptr;
   cue_count_ = cue ? cue_count_ + 1 : 0;
   if (cue && cue_count_ >= config_.cue_confirm_steps) {
     finishLeg(cue, "confirmed " + std::to_string(cue_count_) + " steps after " +
                        num(progress_m_) + " of " + num(l.length_m) + " m (dead reckoned)");
+    return msg::VelocityCommand{t_, Vec3::Zero(), 0.0};
+  }
+  // The deck runs on over a pier: no cue marks where one span's sweep becomes the next one's,
+  // so a sweep the next leg continues ends at its planned length (the error only moves where
+  // the label changes; the last sweep of the run ends on the slab's real end).
+  if (spec.end_cue == control::EndCue::kObstacleAhead && continuesOnto(leg_ + 1) &&
+      progress_m_ >= l.length_m) {
+    finishLeg("planned_length", "the next sweep continues along the same line: " +
+                                    num(progress_m_) + " of " + num(l.length_m) +
+                                    " m flown (dead reckoned)");
     return msg::VelocityCommand{t_, Vec3::Zero(), 0.0};
   }
   // A B*/T* sweep whose slab was seen ends where the slab ends (deck_ended / soffit_ended) or
@@ -621,6 +679,7 @@ msg::VelocityCommand SupervisorCore::follow(const perception::PerceptionResult&,
   }
 
   follow_out_ = follower_.step(fix_, dt, true);
+  anchorYaw(config_.yaw_anchor_gain);
   if (!follow_out_.fix_valid) {
     lost_since_t_ = t_;
     enter(State::kLost, "hold",
@@ -652,7 +711,7 @@ msg::VelocityCommand SupervisorCore::lost(const perception::PerceptionResult&, d
     hold.linear_body = nominalDirection(spec) * config_.control.nominal_speed_mps;
   }
   // The surface may have ended under us: its end cue still counts.
-  if (progress_m_ >= config_.min_progress_fraction * l.length_m) {
+  if (farEnough()) {
     const char* cue = endCue(spec, cues_);
     cue_count_ = cue ? cue_count_ + 1 : 0;
     if (cue && cue_count_ >= config_.cue_confirm_steps) {
@@ -813,11 +872,59 @@ msg::VelocityCommand SupervisorCore::land() {
               num(config_.land_timeout_s) + " s of descending: hover here");
     return command;
   }
-  command.linear_body.z() = -config_.land_speed_mps;
+  // While the ground cue is being confirmed, sink slowly: at full speed the confirming step
+  // alone would carry the drone a quarter metre further down at a 2 Hz scan rate.
+  constexpr double kConfirmingSpeedFraction = 0.3;
+  command.linear_body.z() = -config_.land_speed_mps * (down ? kConfirmingSpeedFraction : 1.0);
   return command;
 }
 
+// The camera looks where the leg's surface is: ahead at a web or a column face, straight up at
+// the soffit, straight down at the deck. Up or down, the gimbal turns a quarter so that the
+// image's wide axis spans the slab across the sweep (the drone faces across the bridge and
+// flies sideways along it). On a girder it tilts to the middle of the web when the vertical
+// scan sees both its edges: from 2.5 m below the top of a 4 m web, level, the top of the web
+// falls outside the frame. During a hop it already points for the next surface.
+void SupervisorCore::aimGimbal() {
+  gimbal_.stamp_s = t_;
+  std::optional<RoutineId> routine = routineOf(leg_);
+  for (int i = leg_ + 1; !routine && i < static_cast<int>(plan_.legs.size()); ++i) {
+    routine = routineOf(i);
+  }
+  if (!routine) return;  // after the last leg: keep looking where it looked
+  const RoutineSpec& spec = control::routineSpec(*routine);
+  constexpr double kQuarter = 0.5 * geometry::kPi;
+  switch (spec.surface) {
+    case perception::SurfaceKind::kBottom:
+      gimbal_.pitch_rad = kQuarter;
+      gimbal_.yaw_rad = kQuarter;
+      return;
+    case perception::SurfaceKind::kTop:
+      gimbal_.pitch_rad = -kQuarter;
+      gimbal_.yaw_rad = kQuarter;
+      return;
+    case perception::SurfaceKind::kColumn:
+      gimbal_.pitch_rad = 0.0;
+      gimbal_.yaw_rad = 0.0;
+      return;
+    case perception::SurfaceKind::kGirder:
+      break;
+  }
+  gimbal_.yaw_rad = 0.0;
+  if (!routineOf(leg_) || !fix_.valid || fix_.kind != perception::SurfaceKind::kGirder ||
+      !std::isfinite(fix_.standoff_m) || fix_.standoff_m <= 0.0) {
+    if (!routineOf(leg_)) gimbal_.pitch_rad = 0.0;
+    return;  // no fresh view of the web: hold the last tilt
+  }
+  const double top = control::edgeHeight(fix_, fix_.top, imu_roll_, imu_pitch_);
+  const double bottom = control::edgeHeight(fix_, fix_.bottom, imu_roll_, imu_pitch_);
+  if (!std::isfinite(top) || !std::isfinite(bottom)) return;
+  constexpr double kMaxTilt = 0.5;  // rad; beyond it the web is too oblique to image anyway
+  gimbal_.pitch_rad = std::clamp(std::atan2(0.5 * (top + bottom), fix_.standoff_m), -kMaxTilt, kMaxTilt);
+}
+
 void SupervisorCore::fillStatus(const msg::VelocityCommand& command) {
+  aimGimbal();
   SupervisorStatus& s = status_;
   s.t_s = t_;
   s.state = state_;

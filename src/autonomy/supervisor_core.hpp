@@ -29,6 +29,8 @@ class SupervisorCore {
   State state() const { return state_; }
   int currentLeg() const { return leg_; }
   const SupervisorStatus& status() const { return status_; }
+  // Where the inspection camera should look now (the gimbal manager's set point).
+  const msg::GimbalCommand& gimbal() const { return gimbal_; }
   const std::vector<SupervisorEvent>& events() const { return events_; }
   const std::vector<RoutineSwitch>& switches() const { return switches_; }
   const planning::Plan& plan() const { return plan_; }
@@ -67,6 +69,11 @@ class SupervisorCore {
   // The plan ends low: at a column's foot (CD) or with a hop to the landing point. Only then
   // is what lies straight below the ground to land on (after a deck sweep it is the deck).
   bool endsNearGround() const;
+  void anchorYaw(double gain);
+  // Leg `next` sweeps on from where leg next − 1 ends, with the same routine.
+  bool continuesOnto(int next) const;
+  bool farEnough() const;
+  void aimGimbal();
   const char* endCue(const control::RoutineSpec& spec, const perception::Cues& cues) const;
   // Velocity along `direction_body` the progress estimate integrates (estimate or own command).
   geometry::Vec3 deadReckonedVelocity() const;
@@ -91,7 +98,12 @@ class SupervisorCore {
   double state_t_ = 0.0;      // when the current state was entered
   double lost_since_t_ = 0.0;
   double yaw_estimate_ = 0.0;
+  double last_imu_yaw_ = perception::kNaN;  // the previous frame's Imu::yaw_integrated
   double progress_m_ = 0.0;
+  double chain_done_m_ = 0.0;
+  msg::GimbalCommand gimbal_;
+  double imu_roll_ = 0.0;  // rad, at the last decision
+  double imu_pitch_ = 0.0;  // planned length of the sweeps this one continues
   double last_ground_m_ = perception::kNaN;  // the last finite ground cue, and when
   double last_ground_t_ = 0.0;
   double pass_m_ = 0.0;

@@ -57,6 +57,26 @@ Vec3 webNormal(const Model& model, Face face) {
   return Vec3(0.0, sideSign(face) * std::cos(theta), -std::sin(theta));
 }
 
+// A side sweep ends at a support's centre line, where the next span's sweep begins. An
+// abutment seat deeper than the girder is wide sits under the sweep's end, about a metre below
+// it where the girder is shallow: the sweep then ends `clearance` short of it instead (the
+// soffit's sweeps end short of their supports the same way). `end` 0 is the sweep's start.
+template <class NodeAt>
+double clearOfAbutment(const Model& model, std::size_t support, int end, const NodeAt& node_at,
+                       double clearance) {
+  const double x = model.supports[support].x_m;
+  if (model.supports[support].kind != SupportKind::Abutment) return x;
+  const geometry::Aabb box = model.columnBox(support);
+  const Vec3 p = node_at(x).position;
+  const double dy = std::max({0.0, box.min.y() - p.y(), p.y() - box.max.y()});
+  const double dz = std::max({0.0, box.min.z() - p.z(), p.z() - box.max.z()});
+  const double across = std::hypot(dy, dz);
+  if (across >= clearance) return x;
+  const double along = std::sqrt(clearance * clearance - across * across);
+  // The start end lies before the next span's side of the seat, the far end after it.
+  return end == 0 ? box.max.x() + along : box.min.x() - along;
+}
+
 Surface girderFace(const Model& model, std::size_t span, Face face, const std::string& letters) {
   const SpanExtent extent = spanExtent(model, span);
   const double sign = sideSign(face);
@@ -91,7 +111,10 @@ Surface girderFace(const Model& model, std::size_t span, Face face, const std::s
     const Vec3 foot(x, sign * model.webHalfWidthAt(x, z_foot), z_foot);
     return Node{0, foot + surface.standoff_m * n};
   };
-  surface.nodes = {node(extent.node_x0), node(extent.node_x1)};
+  double x0 = clearOfAbutment(model, span, 0, node, surface.standoff_m);
+  double x1 = clearOfAbutment(model, span + 1, 1, node, surface.standoff_m);
+  if (x0 > x1) x0 = x1 = 0.5 * (x0 + x1);
+  surface.nodes = {node(x0), node(x1)};
   // docs/conventions.md: on the right face GR moves +x, on the left face GR moves -x.
   surface.routines = face == Face::Right ? std::array{Routine::GR, Routine::GL}
                                          : std::array{Routine::GL, Routine::GR};

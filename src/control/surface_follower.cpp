@@ -44,6 +44,41 @@ void SurfaceFollower::reset() {
   output_ = FollowerOutput{};
 }
 
+// The fix gives an edge as an offset along the fitted line from the foot of the perpendicular.
+// On a vertical web that is the height the routine holds; on a web leaning out by a few degrees
+// the foot itself sits rho·sin(theta) above the sensor and the offset runs up the slope, so the
+// girder's top would be held about a metre too low at 4.5 m. The height of the edge point is
+// what "2.5 m below the top" means.
+double edgeHeight(const perception::SurfaceFix& fix, const perception::EdgeFeature& edge,
+                  double roll_rad, double pitch_rad) {
+  if (!edge.valid || !std::isfinite(edge.offset_m)) return perception::kNaN;
+  // Top and bottom come from the vertical scan's line, the primary or the secondary one.
+  const bool vertical_primary = fix.primary == perception::ScanRole::kVertical;
+  if (!vertical_primary && !fix.secondary_seen) return perception::kNaN;
+  const geometry::Line2& line = vertical_primary ? fix.primary_line.line : fix.secondary_line.line;
+  if (!std::isfinite(line.rho) || !std::isfinite(line.theta)) return perception::kNaN;
+  // The scan plane is body x–z; its point (x, 0, z) is at height −sin(p)·x + cos(r)·cos(p)·z
+  // in the level frame (the third row of R_y(p)·R_x(r)). Pitch turns the plane within itself,
+  // so on a vertical web this is the offset along the line again, whatever the tilt.
+  const geometry::Vec2 point = line.foot() + edge.offset_m * line.direction();
+  const double r = std::isfinite(roll_rad) ? roll_rad : 0.0;
+  const double p = std::isfinite(pitch_rad) ? pitch_rad : 0.0;
+  return -std::sin(p) * point.x() + std::cos(r) * std::cos(p) * point.y();
+}
+
+void SurfaceFollower::setAttitude(double roll_rad, double pitch_rad) {
+  roll_rad_ = roll_rad;
+  pitch_rad_ = pitch_rad;
+}
+
+double SurfaceFollower::edgeAlongAxis(const perception::SurfaceFix& fix,
+                                      const perception::EdgeFeature& edge) const {
+  if (!edge.valid || !std::isfinite(edge.offset_m)) return perception::kNaN;
+  if (spec().edge_target != EdgeTarget::kBelowGirderTop) return edge.offset_m;
+  const double height = edgeHeight(fix, edge, roll_rad_, pitch_rad_);
+  return std::isfinite(height) ? height : edge.offset_m;
+}
+
 double SurfaceFollower::edgeTarget() const {
   switch (spec().edge_target) {
     case EdgeTarget::kBelowGirderTop: return -config_.girder_below_top_m;
@@ -75,11 +110,12 @@ const FollowerOutput& SurfaceFollower::step(const perception::SurfaceFix& fix, d
 
   // Loop 2: the feature lies at +offset along the edge axis, so the drone is at −offset from it.
   const perception::EdgeFeature& edge = edgeOf(fix, row.edge_source);
-  out.edge_valid = edge.valid && std::isfinite(edge.offset_m);
+  const double offset = edgeAlongAxis(fix, edge);
+  out.edge_valid = edge.valid && std::isfinite(offset);
   if (out.edge_valid) {
     const double target = edgeTarget();
-    out.edge_error_m = -edge.offset_m - target;
-    out.correction_body[axisIndex(row.edge_axis)] += edge_pid_.update(target, -edge.offset_m, dt_s);
+    out.edge_error_m = -offset - target;
+    out.correction_body[axisIndex(row.edge_axis)] += edge_pid_.update(target, -offset, dt_s);
   } else {
     edge_pid_.reset();
   }

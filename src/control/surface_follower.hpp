@@ -16,6 +16,13 @@
 
 namespace bi::control {
 
+// Height above the vertical scanner, in the level (world) frame, of a top or bottom edge of
+// the fix: the point on the vertical scan's line at the edge's offset, levelled with the IMU's
+// roll and pitch (rad, Z-Y-X). NaN when the edge or that line is not seen. On a web leaning
+// out, the offset along the line is not the height (see the .cpp).
+double edgeHeight(const perception::SurfaceFix& fix, const perception::EdgeFeature& edge,
+                  double roll_rad, double pitch_rad);
+
 struct FollowerOutput {
   msg::VelocityCommand command;  // the sum, limited; stamp left to the caller
   bool fix_valid = false;
@@ -38,6 +45,8 @@ class SurfaceFollower {
   // than the configured one (a surface's own standoff).
   void select(RoutineId routine);
   void setStandoff(double standoff_m);
+  // The IMU's attitude at the next step: the girder's edge height is levelled with it.
+  void setAttitude(double roll_rad, double pitch_rad);
   void reset();
 
   // One control step. With an invalid fix nothing of it is used: no nominal motion, zero
@@ -55,6 +64,9 @@ class SurfaceFollower {
   double edgeTarget() const;
 
  private:
+  double edgeAlongAxis(const perception::SurfaceFix& fix, const perception::EdgeFeature& edge) const;
+  double roll_rad_ = 0.0;
+  double pitch_rad_ = 0.0;
   ControlConfig config_;
   RoutineId routine_ = RoutineId::kGR;
   double standoff_m_ = 4.5;

@@ -31,7 +31,11 @@ struct Imu {
   double stamp_s = 0.0;
   double roll = 0.0;      // rad
   double pitch = 0.0;     // rad
-  double yaw_rate = 0.0;  // rad/s about body z
+  double yaw_rate = 0.0;  // rad/s about body z: one gyro sample, noisy
+  // The autopilot's heading, integrated from every gyro sample since power-on (what PX4's
+  // attitude estimate holds without a magnetometer): its origin is arbitrary and it drifts with
+  // the gyro's bias, but it does not pick up the sampling noise of yaw_rate. NaN when not given.
+  double yaw_integrated = std::numeric_limits<double>::quiet_NaN();
 };
 
 // The autopilot's own velocity estimate (what mavros publishes as local velocity). Without GPS

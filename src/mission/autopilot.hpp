@@ -5,6 +5,7 @@
 // own belief about which leg it flies and why it switched — never ground truth.
 
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,8 @@ class Autopilot {
   virtual ~Autopilot() = default;
   // One control step on the latest sensing; the command is held until the next step.
   virtual msg::VelocityCommand step(const msg::SensorFrame& frame) = 0;
+  // Where the inspection camera should point after that step; none: leave the gimbal alone.
+  virtual std::optional<msg::GimbalCommand> gimbal() const { return std::nullopt; }
   virtual AutopilotStatus status() const = 0;
   virtual bool finished() const = 0;  // every leg flown
   virtual bool aborted() const = 0;   // gave up safely (the mission failed)

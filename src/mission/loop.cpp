@@ -176,6 +176,8 @@ MissionRun runMission(const MissionSetup& setup, Autopilot& autopilot,
       }
     }
     s.covered_pct = coveredPct(simulator.camera());
+    s.gimbal_pitch_rad = simulator.gimbalState().pitch_rad;
+    s.gimbal_yaw_rad = simulator.gimbalState().yaw_rad;
     s.phase = status.phase;
     s.standoff_measured_m = status.standoff_measured_m;
     s.standoff_target_m = status.standoff_target_m;
@@ -205,6 +207,7 @@ MissionRun runMission(const MissionSetup& setup, Autopilot& autopilot,
       ++control_steps;
       command = autopilot.step(simulator.sensorFrame());
       simulator.setCommand(command);
+      if (const auto gimbal = autopilot.gimbal()) simulator.setGimbal(*gimbal);
       status = autopilot.status();
       book.update(status.leg, t, simulator);
       const auto& events = autopilot.events();

@@ -81,18 +81,28 @@ perception::PerceptionConfig perceptionConfigFor(const bridge::Model& model,
   // The horizontal scan confirms the web along the bridge: a couple of metres always show.
   girder.secondary_min_extent_m = std::min(girder.secondary_min_extent_m, web.lo);
 
-  // Soffit and deck: the region of interest cuts them across a wide box, so only the upper
-  // bound follows the bridge; the lower bound stays as generous as perception's default.
+  // Soffit and deck: the region of interest may cut them, so the lower bound stays as generous
+  // as perception's default; but no soffit or deck is wider than the bridge says. Without that
+  // bound the ground past the bridge's end (a flat line below, as long as the region) passes
+  // for the deck, and a top sweep follows the valley.
   Span soffit, deck;
   soffit.add(model.girder.bottom_width_m);
   for (const bridge::Support& s : model.supports) soffit.add(2.0 * model.bottomHalfWidth(s.x_m));
   deck.add(model.girder.deck_width_m);
   perception::SurfaceExpectation& bottom = base.expectation(SurfaceKind::kBottom);
-  bottom.max_extent_m = std::max(bottom.max_extent_m, soffit.hi + slack(soffit.hi, tolerance));
+  bottom.max_extent_m = soffit.hi + slack(soffit.hi, tolerance);
   bottom.min_extent_m = std::min(bottom.min_extent_m, 0.5 * soffit.lo);
   perception::SurfaceExpectation& top = base.expectation(SurfaceKind::kTop);
-  top.max_extent_m = std::max(top.max_extent_m, deck.hi + slack(deck.hi, tolerance));
+  top.max_extent_m = deck.hi + slack(deck.hi, tolerance);
   top.min_extent_m = std::min(top.min_extent_m, 0.5 * deck.lo);
+
+  // "The deck below" / "the soffit above" is the slab at about its standoff: the valley floor
+  // 13 m under a drone that has flown past the deck's end is not the deck.
+  const double slab_standoff = std::max(model.inspection.standoff.of(bridge::SurfaceKind::Top),
+                                        model.inspection.standoff.of(bridge::SurfaceKind::Bottom));
+  base.cues.above_below_max_m =
+      std::min(base.cues.above_below_max_m,
+               slab_standoff + std::max(3.0, slack(slab_standoff, tolerance)));
   return base;
 }
 

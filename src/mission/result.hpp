@@ -41,6 +41,8 @@ struct TrajectorySample {
   double standoff_error_m = kNotReached;  // NaN off an inspect or transit leg's sweep
   double edge_error_m = kNotReached;
   double covered_pct = 0.0;  // all surfaces' cells covered so far
+  double gimbal_pitch_rad = 0.0;  // where the camera pointed (sim::GimbalState)
+  double gimbal_yaw_rad = 0.0;
   // The autopilot's own view (AutopilotStatus), NaN where it has none.
   std::string phase;
   double standoff_measured_m = kNotReached;

@@ -79,6 +79,9 @@ void readVehicle(const MapReader& section, sim::VehicleConfig& c) {
        Range::between(0.1, 1e5)},
       {"imu_attitude_noise_deg", &c.imu_attitude_noise_deg, Range::between(0.0, 10.0)},
       {"imu_yaw_rate_noise_deg_s", &c.imu_yaw_rate_noise_deg_s, Range::between(0.0, 20.0)},
+      {"gyro_noise_density_deg_s_rthz", &c.gyro_noise_density_deg_s_rthz, Range::between(0.0, 10.0)},
+      {"gyro_bias_sigma_deg_h", &c.gyro_bias_sigma_deg_h, Range::between(0.0, 36000.0)},
+      {"gyro_bias_time_constant_s", &c.gyro_bias_time_constant_s, Range::between(1.0, 1e6)},
   };
   section.allowKeys(keysOf(numbers, {}, {"preset"}));
   readNumbers(section, numbers);

@@ -16,6 +16,7 @@ class SupervisorAutopilot final : public Autopilot {
                       const perception::PerceptionConfig& perception);
 
   msg::VelocityCommand step(const msg::SensorFrame& frame) override;
+  std::optional<msg::GimbalCommand> gimbal() const override { return supervisor_.gimbal(); }
   AutopilotStatus status() const override { return status_; }
   bool finished() const override { return supervisor_.finished(); }
   bool aborted() const override { return supervisor_.aborted(); }

@@ -38,6 +38,7 @@ ReferenceGraph::ReferenceGraph(const bridge::Surfaces& surfaces, const Structure
     addEdge({a, a + 1, EdgeKind::Sweep, static_cast<int>(s), length, std::nullopt});
   }
 
+  const double max_hop = view.rules().max_hop_m;
   const auto normalOf = [&](const GraphNode& node) -> std::optional<Vec3> {
     if (node.surface < 0) return std::nullopt;
     return surfaces.surfaces[static_cast<std::size_t>(node.surface)].outward_normal;
@@ -50,6 +51,7 @@ ReferenceGraph::ReferenceGraph(const bridge::Surfaces& surfaces, const Structure
       const int a = static_cast<int>(i);
       const int b = static_cast<int>(j);
       const double straight = (q.position - p.position).norm();
+      if (max_hop > 0.0 && straight > max_hop) continue;  // no detour can be shorter
       if (!view.checkFlight(p.position, q.position)) {
         straight_[index(a, b)] = straight_[index(b, a)] = straight;
         addEdge({a, b, EdgeKind::Hop, -1, straight, std::nullopt});
@@ -70,7 +72,7 @@ ReferenceGraph::ReferenceGraph(const bridge::Surfaces& surfaces, const Structure
       double best_length = kInfinity;
       for (const auto& corner : corners) {
         const double length = (corner - p.position).norm() + (q.position - corner).norm();
-        if (length >= best_length) continue;
+        if (length >= best_length || (max_hop > 0.0 && length > max_hop)) continue;
         if (view.checkFlight(p.position, corner) || view.checkFlight(corner, q.position)) continue;
         best_length = length;
         best_corner = corner;

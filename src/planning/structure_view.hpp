@@ -20,6 +20,10 @@ struct ReferenceRules {
   // Crossings this close to a surface's edge, or a segment's ends, do not count as "through":
   // flights between nodes that sit on a surface's outline (photo form) graze it.
   double contact_tolerance_m = 0.05;
+  // A hop is flown by dead reckoning: without GPS its error grows with its length (about 10 %
+  // of it at the routines' speed in the simulator's default drift). Longer flights follow a
+  // surface instead (a transit), or are not planned. 0: no limit (the paper's pruning alone).
+  double max_hop_m = 40.0;
 };
 
 enum class LossReason { None, OutOfRange, ThroughSolid, ThroughSurface };

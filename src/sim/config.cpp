@@ -93,6 +93,9 @@ void validate(const VehicleConfig& c, const SourceLocation& w) {
                "vehicle.velocity_bias_time_constant_s", w);
   requireRange(c.imu_attitude_noise_deg, 0.0, 10.0, "vehicle.imu_attitude_noise_deg", w);
   requireRange(c.imu_yaw_rate_noise_deg_s, 0.0, 20.0, "vehicle.imu_yaw_rate_noise_deg_s", w);
+  requireRange(c.gyro_noise_density_deg_s_rthz, 0.0, 10.0, "vehicle.gyro_noise_density_deg_s_rthz", w);
+  requireRange(c.gyro_bias_sigma_deg_h, 0.0, 36000.0, "vehicle.gyro_bias_sigma_deg_h", w);
+  requireRange(c.gyro_bias_time_constant_s, 1.0, 1e6, "vehicle.gyro_bias_time_constant_s", w);
 }
 
 void validate(const LidarConfig& c, const SourceLocation& w) {

@@ -50,6 +50,12 @@ struct VehicleConfig {
   // IMU (what the autonomy sees as attitude): white noise on roll, pitch and yaw rate.
   double imu_attitude_noise_deg = 0.3;
   double imu_yaw_rate_noise_deg_s = 0.5;
+  // The autopilot's gyro-integrated heading (msg::Imu::yaw_integrated), drifting as a MEMS
+  // gyro's does: angle random walk from the noise density, plus a bias that wanders as a
+  // Gauss–Markov process with this stationary sigma and time constant.
+  double gyro_noise_density_deg_s_rthz = 0.01;
+  double gyro_bias_sigma_deg_h = 10.0;
+  double gyro_bias_time_constant_s = 600.0;
 };
 
 // "s900" (DJI S900, 3.5 kg, the paper's platform) or "iris" (PX4 SITL 3DR Iris, 1.5 kg).

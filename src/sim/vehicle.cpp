@@ -30,7 +30,8 @@ Vec3 limitVelocity(Vec3 v, const VehicleConfig& c) {
 
 }  // namespace
 
-Vehicle::Vehicle(const VehicleConfig& config, std::uint64_t seed) : config_(config), noise_(seed) {
+Vehicle::Vehicle(const VehicleConfig& config, std::uint64_t seed)
+    : config_(config), noise_(seed), gyro_noise_(seed ^ 0x9e3779b97f4a7c15ULL) {
   validate(config_);
   reset(Vec3::Zero(), 0.0, 0.0);
 }
@@ -50,8 +51,12 @@ void Vehicle::reset(const Vec3& position, double yaw, double t) {
   velocity_estimate_.setZero();
   position_estimate_ = position;
   hold_target_ = position;
+  // A MEMS gyro powers on with a bias drawn from its stationary spread.
+  gyro_bias_ = geometry::degToRad(config_.gyro_bias_sigma_deg_h / 3600.0) * gyro_noise_.gaussian();
+  yaw_integrated_ = 0.0;
   imu_ = msg::Imu{};
   imu_.stamp_s = t;
+  imu_.yaw_integrated = 0.0;
 }
 
 void Vehicle::setCommand(const msg::VelocityCommand& command) {
@@ -193,6 +198,16 @@ void Vehicle::updateEstimates(double dt) {
   imu_.roll = truth_.roll + attitude_sigma * noise_.gaussian();
   imu_.pitch = truth_.pitch + attitude_sigma * noise_.gaussian();
   imu_.yaw_rate = truth_.yaw_rate + rate_sigma * noise_.gaussian();
+
+  // The autopilot integrates every gyro sample: white noise of density N (deg/s/√Hz) walks the
+  // heading by N·√t, and the bias drifts it.
+  const double bias_sigma = geometry::degToRad(c.gyro_bias_sigma_deg_h / 3600.0);
+  const double b = std::exp(-dt / c.gyro_bias_time_constant_s);
+  gyro_bias_ = b * gyro_bias_ + bias_sigma * std::sqrt(1.0 - b * b) * gyro_noise_.gaussian();
+  const double white = geometry::degToRad(c.gyro_noise_density_deg_s_rthz) / std::sqrt(dt);
+  yaw_integrated_ = geometry::wrapAngle(
+      yaw_integrated_ + (truth_.yaw_rate + gyro_bias_ + white * gyro_noise_.gaussian()) * dt);
+  imu_.yaw_integrated = yaw_integrated_;
 }
 
 }  // namespace bi::sim

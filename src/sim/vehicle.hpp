@@ -63,6 +63,10 @@ class Vehicle {
   // Nine normal draws per physics step: the LiDARs' cheap generator rather than
   // std::normal_distribution over mt19937_64 (a tenth of a step's cost).
   SampleNoise noise_;
+  // The gyro's own stream, so that its draws leave every other noise sequence as it was.
+  SampleNoise gyro_noise_;
+  double gyro_bias_ = 0.0;       // rad/s
+  double yaw_integrated_ = 0.0;  // rad, since reset
   VehicleTruth truth_;
 
   msg::VelocityCommand command_;

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 #include "core/input_error.hpp"
@@ -165,6 +166,38 @@ TEST(Planner, TransitLegsFollowSurfacesWhenNoStraightFlightKeepsTheReference) {
   EXPECT_EQ(plan.legs.back().exit.id, kLandingNodeId);
   EXPECT_LT((plan.legs.back().exit.position - *options.landing).norm(), 1e-9);
   EXPECT_NEAR(plan.cost, plan.length_m, 1e-6);
+}
+
+// A hop is flown by dead reckoning, and without GPS its error grows with its length: a long
+// way is flown along a surface (a transit) instead, however clear the straight line is.
+TEST(Planner, NoHopIsLongerThanMaxHopTheLongWayFollowsTheGirder) {
+  const auto bridge = paperSideFace();
+  PlannerOptions options = fromLaunch();
+  options.landing = Vec3(225.0, -9.0, 0.0);  // the tour ends at A's foot: land at K, 225 m on
+  const auto longestHop = [](const Plan& plan) {
+    double longest = 0.0;
+    for (const auto& leg : plan.legs) {
+      if (leg.kind == LegKind::Hop) longest = std::max(longest, leg.length_m);
+    }
+    return longest;
+  };
+  const auto transits = [](const Plan& plan) {
+    int n = 0;
+    for (const auto& leg : plan.legs) n += leg.kind == LegKind::Transit ? 1 : 0;
+    return n;
+  };
+  options.reference.max_hop_m = 0.0;  // the paper's pruning alone
+  const auto unlimited = planInspection(bridge.surfaces, &bridge.solids, options, "paper");
+  ASSERT_TRUE(unlimited.plan) << unlimited.failure;
+  EXPECT_GT(longestHop(*unlimited.plan), 100.0);  // straight under the girder to K
+
+  options.reference.max_hop_m = 40.0;
+  const auto limited = planInspection(bridge.surfaces, &bridge.solids, options, "paper");
+  ASSERT_TRUE(limited.plan) << limited.failure;
+  EXPECT_LE(longestHop(*limited.plan), 40.0 + 1e-9);
+  EXPECT_GT(transits(*limited.plan), 0);
+  EXPECT_EQ(limited.plan->legs.back().exit.id, kLandingNodeId);
+  EXPECT_GE(limited.plan->length_m, unlimited.plan->length_m - 1e-6);
 }
 
 TEST(Planner, AnUnreachableSurfaceIsNamedWithTheReason) {

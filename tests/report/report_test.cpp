@@ -90,7 +90,7 @@ TEST(MissionOutputs, WritesFourParseableFiles) {
   EXPECT_EQ(countLines(trajectory), flown.run.log.trajectory.size() + 1);
   const std::string header = trajectory.substr(0, trajectory.find('\n'));
   const auto columns = std::count(header.begin(), header.end(), ',') + 1;
-  EXPECT_EQ(columns, 31);
+  EXPECT_EQ(columns, 33);
   std::istringstream rows(trajectory);
   std::string row;
   while (std::getline(rows, row)) {

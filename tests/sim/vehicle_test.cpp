@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <utility>
+#include <vector>
 
 #include "test_world.hpp"
 
@@ -267,6 +268,57 @@ TEST(Vehicle, ImuNoiseHasTheConfiguredSigma) {
   EXPECT_NEAR(std::sqrt(roll_sq / n), geometry::degToRad(0.3), geometry::degToRad(0.02));
   EXPECT_NEAR(std::sqrt(pitch_sq / n), geometry::degToRad(0.3), geometry::degToRad(0.02));
   EXPECT_NEAR(std::sqrt(rate_sq / n), geometry::degToRad(0.5), geometry::degToRad(0.03));
+}
+
+}  // namespace
+}  // namespace bi::sim
+
+namespace bi::sim {
+namespace {
+
+// The autopilot's integrated heading follows the truth's turns, and drifts only as the gyro's
+// noise density and bias say: the autonomy's hops are flown on it.
+TEST(VehicleGyro, WithoutNoiseTheIntegratedHeadingIsTheTruthsTurn) {
+  VehicleConfig config = test::perfectEstimate(VehicleConfig{});
+  config.gyro_noise_density_deg_s_rthz = 0.0;
+  config.gyro_bias_sigma_deg_h = 0.0;
+  Vehicle vehicle(config, 3);
+  vehicle.reset({0, 0, 20}, 0.4, 0.0);
+  fly(vehicle, command(Vec3::Zero(), 0.2), 4.0, [](const VehicleTruth&) {});
+  fly(vehicle, command(Vec3::Zero(), 0.0), 2.0, [](const VehicleTruth&) {});
+  const double turned = geometry::wrapAngle(vehicle.truth().yaw - 0.4);
+  EXPECT_GT(turned, 0.7);
+  EXPECT_NEAR(vehicle.imu().yaw_integrated, turned, 1e-9);
+}
+
+TEST(VehicleGyro, ItsDriftOverTenMinutesIsTheBiasNotTheSampleNoise) {
+  // Defaults: 10 °/h bias (1 σ), 0.01 °/s/√Hz. Over 600 s hovering the heading drifts by the
+  // bias times the time, within a few σ (≈ 1.7° at 1 σ): far less than the 0.5 °/s noise of
+  // one yaw-rate sample per 2 Hz frame would walk it (≈ 8.7° at 1 σ).
+  std::vector<double> drifts_deg;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    Vehicle vehicle(VehicleConfig{}, seed);
+    vehicle.reset({0, 0, 20}, 0.0, 0.0);
+    fly(vehicle, command(Vec3::Zero(), 0.0), 600.0, [](const VehicleTruth&) {});
+    const double truth_turn = geometry::wrapAngle(vehicle.truth().yaw);
+    drifts_deg.push_back(geometry::radToDeg(vehicle.imu().yaw_integrated - truth_turn));
+  }
+  double sum_sq = 0.0;
+  bool any_nonzero = false;
+  for (const double d : drifts_deg) {
+    EXPECT_LT(std::abs(d), 6.0);
+    sum_sq += d * d;
+    any_nonzero = any_nonzero || std::abs(d) > 0.01;
+  }
+  EXPECT_TRUE(any_nonzero);  // it does drift: the autonomy must re-anchor its yaw
+  EXPECT_LT(std::sqrt(sum_sq / static_cast<double>(drifts_deg.size())), 3.5);
+  // Same seed, same drift.
+  Vehicle a(VehicleConfig{}, 5), b(VehicleConfig{}, 5);
+  a.reset({0, 0, 20}, 0.0, 0.0);
+  b.reset({0, 0, 20}, 0.0, 0.0);
+  fly(a, command(Vec3::Zero(), 0.1), 20.0, [](const VehicleTruth&) {});
+  fly(b, command(Vec3::Zero(), 0.1), 20.0, [](const VehicleTruth&) {});
+  EXPECT_EQ(a.imu().yaw_integrated, b.imu().yaw_integrated);
 }
 
 }  // namespace
