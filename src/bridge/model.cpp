@@ -112,14 +112,17 @@ geometry::Aabb Model::columnBox(std::size_t index) const {
   const Support& s = supports[index];
   const double x0 = s.x_m - 0.5 * s.width_m;
   const double x1 = s.x_m + 0.5 * s.width_m;
-  // A column reaches up into the girder so that no gap opens under a sloping or haunched
-  // soffit. An abutment is a seat under the girder's end: it stops at the soffit, so it never
-  // stands in front of the girder's side face where the side sweeps fly.
+  // A column reaches up to the highest point of the soffit over its width, and a little into
+  // the girder, so that no gap opens under a sloping or haunched soffit. No higher: a pier
+  // deeper across than the girder's bottom (VTTI's 8 m piers under a 5.2 m soffit at the
+  // haunch, its webs leaning out) would otherwise stand out of the webs up to mid-depth, where
+  // the side sweeps fly. An abutment is a seat under the girder's end: it stops at the soffit.
+  constexpr double kColumnEmbedment_m = 0.1;
   const double lowest = std::min({girderBottomZ(x0), girderBottomZ(s.x_m), girderBottomZ(x1)});
   const double highest = std::max({girderBottomZ(x0), girderBottomZ(s.x_m), girderBottomZ(x1)});
   const double top = s.kind == SupportKind::Abutment
                          ? lowest
-                         : highest + 0.5 * (girderDepth(s.x_m) - girder.deck_thickness_m);
+                         : highest + kColumnEmbedment_m;
   geometry::Aabb box;
   box.extend(geometry::Vec3(x0, -0.5 * s.depth_m, s.ground_z_m));
   box.extend(geometry::Vec3(x1, 0.5 * s.depth_m, top));

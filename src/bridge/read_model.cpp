@@ -279,10 +279,15 @@ void checkNodesClear(const Model& model, const Surfaces& surfaces, const MapRead
                           "): raise the bridge, lower the terrain or reduce the standoff");
       }
       for (std::size_t i = 0; i < model.supports.size(); ++i) {
-        if (model.columnBox(i).contains(p)) {
+        // Just over a support's top is no place to fly either: a pier head deeper than the
+        // girder is wide stands under the side sweep there.
+        constexpr double kOverTop_m = 1.0;
+        geometry::Aabb box = model.columnBox(i);
+        box.max.z() += kOverTop_m;
+        if (box.contains(p)) {
           failAt(model.supports[i].where,
-                 name + " is inside supports[" + std::to_string(i) +
-                     "], where no drone can fly: the support is too wide or deep (or too close "
+                 name + " is inside supports[" + std::to_string(i) + "] or less than 1 m above it, "
+                     "where no drone can fly: the support is too wide or deep (or too close "
                      "to another) for this standoff");
         }
       }

@@ -1,4 +1,4 @@
-# expect: :6:5: surface B: node 7 at (40, -7, 12.5) m is inside supports[1], where no drone can fly: the support is too wide or deep (or too close to another) for this standoff
+# expect: :6:5: surface B: node 7 at (40, -7, 12.5) m is inside supports[1] or less than 1 m above it, where no drone can fly: the support is too wide or deep (or too close to another) for this standoff
 format: model
 name: small
 supports:
