@@ -29,7 +29,7 @@ photo:
 inspect:
   faces: [right]
   standoff_m: 4.5
-  sweep_below_top_m: 2.0        # as the model form (examples/paper-five-span.yaml says why)
+  sweep_below_top_m: 2.5        # as the model form and the paper
   column_foot_clearance_m: 3.0
 
 launch: {x_m: 225, y_m: -7.5, z_m: 0}

@@ -48,10 +48,10 @@ terrain:
 inspect:
   faces: [right]
   standoff_m: 4.5               # every surface kind, as in the paper
-  # The paper sweeps 2.5 m below the girder's top edge. From 4.5 m the GoPro's 16:9 frame
-  # (55 deg vertically) spans 4.5 m of the face: 2.5 m below the top it leaves the web's top
-  # 0.3 m out of frame, so this 4 m web is swept at its middle height, 2.0 m below the top.
-  sweep_below_top_m: 2.0
+  # As in the paper: 2.5 m below the girder's top edge. From 4.5 m the GoPro's 16:9 frame
+  # (55 deg vertically) spans 4.5 m of the face, so level it would leave the web's top 0.3 m
+  # out of frame; the gimbal tilts up to the web's middle, seen in the vertical scan.
+  sweep_below_top_m: 2.5
   column_foot_clearance_m: 3.0  # column foot nodes 3 m above the ground (beyond the 2.5 m minimum)
 
 # Take-off point: on the ground at the foot of column K, at the standoff off its face, so the

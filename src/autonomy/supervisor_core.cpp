@@ -142,6 +142,19 @@ bool SupervisorCore::farEnough() const {
          config_.min_progress_fraction * (chain_done_m_ + l.length_m);
 }
 
+// A soffit or deck sweep holds its distance from the slab's edge behind the drone (its near,
+// −x end in the vertical scan); the plan says how far its line is from either edge. Which one
+// is behind follows from the way the drone faces the sweep.
+std::optional<double> SupervisorCore::slabEdgeOffset(int leg) const {
+  const planning::Leg& l = plan_.legs[static_cast<std::size_t>(leg)];
+  if (!l.slab_edges) return std::nullopt;
+  const auto facing = facingYaw(leg);
+  if (!facing) return std::nullopt;
+  // Behind is −(cos yaw, sin yaw): the +y (left) edge when its y component is positive.
+  const bool left_behind = -std::sin(*facing) > 0.0;
+  return left_behind ? l.slab_edges->left_m : l.slab_edges->right_m;
+}
+
 bool SupervisorCore::continuesOnto(int next) const {
   if (next <= 0 || next >= static_cast<int>(plan_.legs.size())) return false;
   const planning::Leg& a = plan_.legs[static_cast<std::size_t>(next - 1)];
@@ -596,8 +609,9 @@ msg::VelocityCommand SupervisorCore::decideState(const perception::PerceptionRes
 
 void SupervisorCore::selectLeg() {
   follower_.select(*routineOf(leg_));
-  const double standoff = plan_.legs[static_cast<std::size_t>(leg_)].standoff_m;
-  follower_.setStandoff(standoff > 0.0 ? standoff : config_.control.standoff_m);
+  const planning::Leg& l = plan_.legs[static_cast<std::size_t>(leg_)];
+  follower_.setStandoff(l.standoff_m > 0.0 ? l.standoff_m : config_.control.standoff_m);
+  follower_.setSlabEdgeOffset(slabEdgeOffset(leg_));
 }
 
 msg::VelocityCommand SupervisorCore::acquire(const perception::PerceptionResult&, double dt) {

@@ -73,6 +73,7 @@ class SupervisorCore {
   // Leg `next` sweeps on from where leg next − 1 ends, with the same routine.
   bool continuesOnto(int next) const;
   bool farEnough() const;
+  std::optional<double> slabEdgeOffset(int leg) const;
   void aimGimbal();
   const char* endCue(const control::RoutineSpec& spec, const perception::Cues& cues) const;
   // Velocity along `direction_body` the progress estimate integrates (estimate or own command).

@@ -66,6 +66,11 @@ double edgeHeight(const perception::SurfaceFix& fix, const perception::EdgeFeatu
   return -std::sin(p) * point.x() + std::cos(r) * std::cos(p) * point.y();
 }
 
+void SurfaceFollower::setSlabEdgeOffset(std::optional<double> offset_m) {
+  slab_edge_offset_m_.reset();
+  if (offset_m && std::isfinite(*offset_m) && *offset_m >= 0.0) slab_edge_offset_m_ = offset_m;
+}
+
 void SurfaceFollower::setAttitude(double roll_rad, double pitch_rad) {
   roll_rad_ = roll_rad;
   pitch_rad_ = pitch_rad;
@@ -83,8 +88,10 @@ double SurfaceFollower::edgeTarget() const {
   switch (spec().edge_target) {
     case EdgeTarget::kBelowGirderTop: return -config_.girder_below_top_m;
     case EdgeTarget::kColumnCentre: return config_.column_centre_offset_m;
-    case EdgeTarget::kSoffitEdge: return config_.soffit_edge_offset_m;
-    case EdgeTarget::kDeckEdge: return config_.deck_edge_offset_m;
+    case EdgeTarget::kSoffitEdge:
+      return slab_edge_offset_m_ ? *slab_edge_offset_m_ : config_.soffit_edge_offset_m;
+    case EdgeTarget::kDeckEdge:
+      return slab_edge_offset_m_ ? *slab_edge_offset_m_ : config_.deck_edge_offset_m;
   }
   return 0.0;
 }

@@ -7,6 +7,8 @@
 //   follower.select(bi::control::RoutineId::kGR);
 //   const auto& out = follower.step(fix, dt_s, /*move=*/true);   // out.command → mavros
 
+#include <optional>
+
 #include "control/control_config.hpp"
 #include "control/pid.hpp"
 #include "control/routine_table.hpp"
@@ -45,6 +47,10 @@ class SurfaceFollower {
   // than the configured one (a surface's own standoff).
   void select(RoutineId routine);
   void setStandoff(double standoff_m);
+  // A slab routine's distance from the slab's near (−x) edge for this sweep, instead of the
+  // config's soffit/deck_edge_offset_m (the plan knows where its sweep line is); none: the
+  // config's. Non-finite or negative values are ignored.
+  void setSlabEdgeOffset(std::optional<double> offset_m);
   // The IMU's attitude at the next step: the girder's edge height is levelled with it.
   void setAttitude(double roll_rad, double pitch_rad);
   void reset();
@@ -65,6 +71,7 @@ class SurfaceFollower {
 
  private:
   double edgeAlongAxis(const perception::SurfaceFix& fix, const perception::EdgeFeature& edge) const;
+  std::optional<double> slab_edge_offset_m_;
   double roll_rad_ = 0.0;
   double pitch_rad_ = 0.0;
   ControlConfig config_;

@@ -70,7 +70,7 @@ TEST(PaperFiveSpan, ColumnTopNodesMeetTheNeighbouringGirderEndNodes) {
   EXPECT_EQ(k.routines[0], Routine::CU);  // from the foot
   EXPECT_LT(k.nodes[0].position.z(), k.nodes[1].position.z());
   EXPECT_NEAR(k.nodes[0].position.z(), 3.0, 1e-12);            // foot clearance
-  EXPECT_NEAR(k.nodes[1].position.z(), 20.0 - 2.0, 1e-12);     // the sweep height below the top
+  EXPECT_NEAR(k.nodes[1].position.z(), 20.0 - 2.5, 1e-12);     // the paper's sweep height
   EXPECT_NEAR((k.nodes[1].position - j.nodes[1].position).norm(), 0.0, 1e-9);
   EXPECT_EQ(j.routines[1], Routine::GL);  // GL sweeps J from its +x end towards I
   EXPECT_NEAR((j.nodes[0].position - i.nodes[1].position).norm(), 0.0, 1e-9);
