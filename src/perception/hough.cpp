@@ -427,7 +427,7 @@ int LineExtractor::collect(const ScanPoints& points, const geometry::Line2& line
   for (const ScanPiece& piece : splitter_.pieces()) {
     const double da = normal.dot(p[piece.first]) - line.rho;
     const double db = normal.dot(p[piece.last]) - line.rho;
-    if (std::min(da, db) > slack || std::max(da, db) < -slack) continue;
+    if (piece.bounded && (std::min(da, db) > slack || std::max(da, db) < -slack)) continue;
     for (int i = piece.first; i <= piece.last; ++i) {
       out[count] = i;
       const bool in = used[i] == 0U && std::abs(normal.dot(p[i]) - line.rho) <= wide;

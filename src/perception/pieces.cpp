@@ -21,6 +21,8 @@ void PieceSplitter::split(const ScanPoints& points) {
   }
   pieces_.clear();
   if (n == 0) return;
+  constexpr long kBudgetPerReturn = 64;
+  budget_ = kBudgetPerReturn * n + 1024;
   // The largest step between two returns Δφ apart on a surface seen no shallower than λ is
   // r·sin Δφ / sin(λ − Δφ); the factors for 1..kCachedRays rays are kept per scan geometry,
   // the rest computed when met.
@@ -66,7 +68,9 @@ void PieceSplitter::splitRun(const ScanPoints& points, int first, int last) {
     // a piece of two returns is straight. The largest distance first (a reduction the
     // compiler vectorises), its position only when the range is split.
     int worst = -1;
-    if (r.last - r.first >= 2) {
+    const bool affordable = budget_ > 0;
+    if (r.last - r.first >= 2 && affordable) {
+      budget_ -= r.last - r.first;
       const geometry::Vec2 a = p[r.first];
       const geometry::Vec2 chord = p[r.last] - a;
       const double length2 = chord.squaredNorm();
@@ -97,6 +101,7 @@ void PieceSplitter::splitRun(const ScanPoints& points, int first, int last) {
     ScanPiece piece;
     piece.first = r.first;
     piece.last = r.last;
+    piece.bounded = affordable || r.last - r.first < 2;
     piece.moments.origin = p[r.first];
     for (int i = r.first; i <= r.last; ++i) piece.moments.add(p[i]);
     pieces_.push_back(piece);

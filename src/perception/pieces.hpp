@@ -19,6 +19,9 @@ struct ScanPiece {
   int first = 0;  // return indices, inclusive
   int last = 0;
   LineMoments moments;
+  // Every return lies within the splitter's band of the chord between the piece's ends; false
+  // only when a pathological scan exhausted the split's work budget (see split()).
+  bool bounded = true;
   int count() const { return last - first + 1; }
 };
 
@@ -27,7 +30,9 @@ class PieceSplitter {
   // `band_m`: the chord distance above which a run is split (the noise allowance as well).
   explicit PieceSplitter(double band_m) : band_m_(band_m) {}
 
-  // Replaces the pieces with those of `points` (every return in exactly one piece).
+  // Replaces the pieces with those of `points` (every return in exactly one piece). The split
+  // visits at most a few dozen returns per return (a real scan needs a handful): beyond that
+  // budget the remaining runs stay whole and unbounded, so no input can make it quadratic.
   void split(const ScanPoints& points);
 
   const std::vector<ScanPiece>& pieces() const { return pieces_; }
@@ -38,6 +43,7 @@ class PieceSplitter {
   void splitRun(const ScanPoints& points, int first, int last);
 
   double band_m_;
+  long budget_ = 0;  // returns the split may still visit in this scan
   static constexpr int kCachedRays = 8;
   double factor_increment_ = -1.0;
   std::array<double, kCachedRays + 1> factor_{};

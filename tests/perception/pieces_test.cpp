@@ -91,6 +91,26 @@ TEST(Pieces, GivenNoReturnsWhenSplitThenNoPieces) {
   EXPECT_FALSE(splitter.pieces().empty());
 }
 
+TEST(Pieces, GivenLongZigzagWhenSplitThenWorkBoundedAndEveryReturnInOnePiece) {
+  // Every return a corner: the split would peel one return at a time (quadratic) without its
+  // work budget. 50,000 returns, each 6 cm off its neighbours' line, no breakpoint between.
+  ScanPoints points;
+  const int n = 50000;
+  points.angle_increment = 0.001;
+  points.state.assign(n, bi::perception::RayState::kReturn);
+  points.range.assign(n, 5.0F);
+  for (int i = 0; i < n; ++i) {
+    points.index.push_back(i);
+    points.plane.emplace_back(0.01 * i, i % 2 == 0 ? 0.0 : 0.06);
+  }
+  PieceSplitter splitter(0.05);
+  splitter.split(points);
+  expectPartition(splitter, points);
+  bool unbounded = false;
+  for (const auto& piece : splitter.pieces()) unbounded = unbounded || !piece.bounded;
+  EXPECT_TRUE(unbounded);  // the budget ran out: the rest stayed whole, flagged
+}
+
 TEST(Pieces, GivenSurfaceBrokenIntoTinyPiecesWhenExtractedThenHoughStillFindsIt) {
   // Posts in front hide two rays of every five: the wall's returns come in runs of three, too
   // few to seed a line, so only the Hough search over the small pieces can find it.
