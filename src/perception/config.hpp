@@ -31,7 +31,8 @@ struct RegionOfInterest {
   double max_bearing_rad = geometry::kPi;
 };
 
-// The Hough search and refinement for one scan.
+// The line search for one scan: pieces of consecutive returns and a Hough transform over what
+// they leave (hough.hpp), and the refinement.
 struct LineSearch {
   RegionOfInterest roi;
   double normal_rad = 0.0;      // centre of the θ window: the expected direction to the surface
@@ -42,7 +43,9 @@ struct LineSearch {
   int max_lines = 6;            // lines returned per scan (≤ kMaxLinesPerScan)
   double coarse_band_m = 0.15;  // inliers of the Hough line before refinement
   double inlier_band_m = 0.05;  // inliers of the refined line
-  int refinements = 3;          // TLS refits, each on the inliers of the previous
+  // TLS refits of a Hough seed, each on the inliers of the previous. A straight piece's line
+  // (hough.hpp) counts as three: it collects its inliers after refinements − 3 more.
+  int refinements = 3;
   double min_gap_m = 0.35;      // a gap wider than this splits a segment...
   double gap_spacings = 2.5;    // ...and wider than this many expected ray spacings
   // A return this close to a line beyond its end is a concave corner (the web meeting the deck
