@@ -384,12 +384,22 @@ Vec3 SupervisorCore::deadReckonedVelocity() const {
 
 const char* SupervisorCore::endCue(const RoutineSpec& spec, const perception::Cues& cues) const {
   switch (spec.end_cue) {
-    case control::EndCue::kColumnBelowOrSurfaceEnd:
+    case control::EndCue::kColumnBelowOrSurfaceEnd: {
       // The girder ending ahead is the stronger statement: over the last support a column
       // (or abutment) is below as well.
       if (spec.nominal_sign < 0.0 && cues.surface_end_right.detected) return "surface_end_right";
       if (spec.nominal_sign > 0.0 && cues.surface_end_left.detected) return "surface_end_left";
+      // A sweep planned to stop short of the face's end (clear of an abutment seat) ends when
+      // the horizontal scan sees that end as far ahead as the plan says, not by dead reckoning.
+      const auto& beyond = plan_.legs[static_cast<std::size_t>(leg_)].surface_beyond_exit_m;
+      if (beyond && *beyond > 0.0 && fix_.valid) {
+        const perception::EdgeFeature& end = spec.nominal_sign < 0.0 ? fix_.right : fix_.left;
+        if (end.valid && std::isfinite(end.offset_m) && std::abs(end.offset_m) <= *beyond) {
+          return spec.nominal_sign < 0.0 ? "surface_end_right" : "surface_end_left";
+        }
+      }
       return cues.column_below.detected ? "column_below" : nullptr;
+    }
     case control::EndCue::kGirderInHorizontal:
       return cues.girder_in_horizontal.detected ? "girder_in_horizontal" : nullptr;
     case control::EndCue::kGroundNear:

@@ -41,6 +41,19 @@ std::string describeLoss(const ReferenceLoss& loss, double range) {
   return "it loses the reference";
 }
 
+// How far a girder face's polygon reaches past a sweep's exit, along the sweep.
+std::optional<double> beyondExit(const bridge::Surface& surface, const geometry::Vec3& entry,
+                                 const geometry::Vec3& exit) {
+  if (surface.kind != bridge::SurfaceKind::Girder) return std::nullopt;
+  geometry::Vec3 d = exit - entry;
+  d.z() = 0.0;
+  if (d.norm() < 1e-9) return std::nullopt;
+  d.normalize();
+  double beyond = 0.0;
+  for (const auto& v : surface.polygon.vertices) beyond = std::max(beyond, (v - exit).dot(d));
+  return beyond;
+}
+
 }  // namespace
 
 CoverageProblem::CoverageProblem(bridge::Surfaces surfaces, const bridge::Solids* solids,
@@ -293,6 +306,7 @@ void CoverageProblem::appendTransition(int from, int to, std::vector<Leg>& legs)
       leg.standoff_m = surface.standoff_m;
       leg.slab_edges = surface.slab_edges;
       leg.routine = surface.routines[static_cast<std::size_t>(a.end)];
+      leg.surface_beyond_exit_m = beyondExit(surface, leg.entry.position, leg.exit.position);
     } else {
       leg.kind = LegKind::Hop;
       if (b.surface >= 0) leg.surface = surfaces_.surfaces[static_cast<std::size_t>(b.surface)].id;
@@ -332,6 +346,7 @@ Plan CoverageProblem::toPlan(const gtsp::SolveResult& result) const {
     leg.routine = surface.routines[end];
     leg.entry = {surface.nodes[end].id, surface.nodes[end].position};
     leg.exit = {surface.nodes[1 - end].id, surface.nodes[1 - end].position};
+    leg.surface_beyond_exit_m = beyondExit(surface, leg.entry.position, leg.exit.position);
     leg.length_m = (leg.exit.position - leg.entry.position).norm();
     leg.duration_s = leg.length_m / options_.nominal_speed_mps;
     plan.legs.push_back(leg);

@@ -48,6 +48,11 @@ struct Leg {
   // bridge description. The B*/T* routines hold their lateral distance from one of them. None
   // for girders, columns, hops, and surfaces from a photo.
   std::optional<bridge::SlabEdges> slab_edges;
+  // Inspect/Transit along a girder face: how far the face runs on past the exit node, along
+  // the sweep (0 where the next span's sweep begins; metres where the sweep ends short of an
+  // abutment seat). The routine ends when the LiDAR sees the face's end this far ahead. None
+  // for other surfaces and hops.
+  std::optional<double> surface_beyond_exit_m;
   // Corners a hop turns at, in order (empty: a straight line from entry to exit).
   std::vector<geometry::Vec3> waypoints;
   double length_m = 0.0;

@@ -149,6 +149,12 @@ Leg legFromJson(const Reader& in, const json& value, const std::string& field) {
     if (edges.right_m < 0.0) in.fail(edges_field + ".right", "negative");
     leg.slab_edges = edges;
   }
+  // Optional: plans written before girder legs carried it have no such field.
+  if (const auto found = value.find("surface_beyond_exit_m");
+      found != value.end() && !found->is_null()) {
+    leg.surface_beyond_exit_m = in.number(*found, field + ".surface_beyond_exit_m");
+    if (*leg.surface_beyond_exit_m < 0.0) in.fail(field + ".surface_beyond_exit_m", "negative");
+  }
   leg.length_m = in.number(in.member(value, "length_m", field), field + ".length_m");
   leg.duration_s = in.number(in.member(value, "duration_s", field), field + ".duration_s");
   if (leg.length_m < 0.0) in.fail(field + ".length_m", "negative");
@@ -174,6 +180,8 @@ json planToJson(const Plan& plan) {
         {"slab_edges_m", leg.slab_edges ? json{{"left", leg.slab_edges->left_m},
                                                {"right", leg.slab_edges->right_m}}
                                         : json(nullptr)},
+        {"surface_beyond_exit_m",
+         leg.surface_beyond_exit_m ? json(*leg.surface_beyond_exit_m) : json(nullptr)},
         {"waypoints", waypoints},
         {"length_m", leg.length_m},
         {"duration_s", leg.duration_s},

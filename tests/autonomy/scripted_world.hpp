@@ -81,6 +81,9 @@ class ScriptedWorld {
       fix.valid = true;
       fix.top = {true, kGirderTop - p.z()};
       fix.bottom = {true, kGirderBottom - p.z()};
+      // The web's ends in the horizontal scan, seen from −y facing +y: body +y is world −x.
+      fix.left = {true, p.x() + 1.0};
+      fix.right = {true, -(31.0 - p.x())};
     }
     if (fix.valid) {
       fix.status = perception::FixStatus::kValid;

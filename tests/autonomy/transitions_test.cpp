@@ -95,6 +95,24 @@ TEST(Transitions, DeckSweepEndsOnStructureAhead) {
   EXPECT_NEAR(plant.state().position.z(), 26.5, 0.1);
 }
 
+// A girder sweep the plan ends short of the face's end (clear of an abutment seat) ends where
+// the horizontal scan sees that end as far ahead as the plan says, whatever dead reckoning says.
+TEST(Transitions, AGirderSweepEndingShortOfTheFacesEndStopsWhereTheLidarSeesItThatFarAhead) {
+  ScriptedWorld world({0.0, -4.5, 17.5});
+  planning::Plan plan;
+  // The web runs to x = 31 (scripted_world.hpp); the sweep stops 6 m short of it.
+  auto leg = test::surfaceLeg("B", Routine::GR, {0, -4.5, 17.5}, {25, -4.5, 17.5});
+  leg.surface_beyond_exit_m = 6.0;
+  plan.legs.push_back(leg);
+  SupervisorConfig config = defaultSupervisorConfig();
+  Supervisor supervisor(plan, config, perception::defaultPerceptionConfig());
+  fly(supervisor, world, 200.0);
+  ASSERT_TRUE(supervisor.finished()) << toString(supervisor.state());
+  ASSERT_EQ(supervisor.switches().size(), 1U);
+  EXPECT_EQ(supervisor.switches()[0].cue, "surface_end_right");
+  EXPECT_NEAR(world.position().x(), 25.0, 1.0);
+}
+
 // Over a deck that runs on across its piers, nothing the LiDARs see marks where one span's
 // sweep becomes the next one's: the first ends at its planned length, and the run of sweeps
 // counts as one for the end cue (the parapet here stands only 4 m into the 20 m second sweep).

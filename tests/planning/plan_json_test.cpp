@@ -47,6 +47,7 @@ void expectSame(const Plan& a, const Plan& b) {
       EXPECT_EQ(x.slab_edges->left_m, y.slab_edges->left_m);
       EXPECT_EQ(x.slab_edges->right_m, y.slab_edges->right_m);
     }
+    EXPECT_EQ(x.surface_beyond_exit_m, y.surface_beyond_exit_m);
     EXPECT_EQ(x.length_m, y.length_m);
     EXPECT_EQ(x.duration_s, y.duration_s);
   }
@@ -67,13 +68,42 @@ TEST(PlanJson, RoundTripIsLossless) {
   expectSame(plan, parsePlanJson(writePlanJson(plan, 2), "plan.json"));
 }
 
+// A girder sweep says how far its face runs on past its exit: nothing between spans (the next
+// sweep begins there), the girder's overhang past the last column at the bridge's ends.
+TEST(PlanJson, GirderLegsSayHowFarTheirFaceRunsOnPastTheirExit) {
+  const Plan plan = paperPlan();
+  int girder_legs = 0;
+  int overhangs = 0;
+  for (const auto& leg : plan.legs) {
+    if (!leg.routine) {
+      EXPECT_FALSE(leg.surface_beyond_exit_m.has_value());
+      continue;
+    }
+    const bool girder = *leg.routine == bridge::Routine::GR || *leg.routine == bridge::Routine::GL;
+    ASSERT_EQ(leg.surface_beyond_exit_m.has_value(), girder) << leg.surface;
+    if (!girder) continue;
+    ++girder_legs;
+    // The paper's girder runs 1.5 m past the end columns' centre lines (3 m wide columns).
+    if (*leg.surface_beyond_exit_m > 1e-9) {
+      ++overhangs;
+      EXPECT_NEAR(*leg.surface_beyond_exit_m, 1.5, 1e-9) << leg.surface;
+    }
+  }
+  EXPECT_GE(girder_legs, 5);
+  EXPECT_GE(overhangs, 1);
+  const auto json = planToJson(plan);
+  bool saw_null = false;
+  for (const auto& leg : json.at("legs")) saw_null = saw_null || leg.at("surface_beyond_exit_m").is_null();
+  EXPECT_TRUE(saw_null);  // the hops and columns
+}
+
 TEST(PlanJson, LegsCarryTheDocumentedFields) {
   const auto json = planToJson(paperPlan());
   const auto& leg = json.at("legs").at(0);
   EXPECT_EQ(leg.at("standoff_m"), 0.0);  // the first leg is the hop from the launch point
   EXPECT_EQ(json.at("legs").at(1).at("standoff_m"), 4.5);
   for (const char* key : {"kind", "inspect", "surface", "routine", "entry", "exit", "length_m",
-                          "duration_s", "waypoints", "slab_edges_m"}) {
+                          "duration_s", "waypoints", "slab_edges_m", "surface_beyond_exit_m"}) {
     EXPECT_TRUE(leg.contains(key)) << key;
   }
   EXPECT_EQ(json.at("status"), "optimal");

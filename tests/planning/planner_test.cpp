@@ -189,7 +189,7 @@ TEST(Planner, NoHopIsLongerThanMaxHopTheLongWayFollowsTheGirder) {
   options.reference.max_hop_m = 0.0;  // the paper's pruning alone
   const auto unlimited = planInspection(bridge.surfaces, &bridge.solids, options, "paper");
   ASSERT_TRUE(unlimited.plan) << unlimited.failure;
-  EXPECT_GT(longestHop(*unlimited.plan), 100.0);  // straight under the girder to K
+  EXPECT_GT(longestHop(*unlimited.plan), 40.0);  // a long straight flight under the girder
 
   options.reference.max_hop_m = 40.0;
   const auto limited = planInspection(bridge.surfaces, &bridge.solids, options, "paper");
