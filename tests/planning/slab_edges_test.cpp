@@ -6,6 +6,7 @@
 #include "bridge/load.hpp"
 #include "core/input_error.hpp"
 #include "planning/plan_json.hpp"
+#include "planning/plan_svg.hpp"
 #include "planning/planner.hpp"
 
 namespace bi::planning {
@@ -65,6 +66,13 @@ TEST(SlabEdges, LegsOverDeckLanesCarryTheirLanesEdgesAndNoOtherLegDoes) {
   EXPECT_NEAR(right_lane->slab_edges->right_m, 3.5, 1e-12);
   EXPECT_NEAR(right_lane->slab_edges->left_m, 10.5, 1e-12);
   EXPECT_NEAR(right_lane->entry.position.y(), -3.5, 1e-9);
+}
+
+TEST(SlabEdges, TheSvgSaysThemInEachSlabLegsTitle) {
+  const std::string svg = planSvg(wideDeck().surfaces, wideDeckPlan());
+  EXPECT_NE(svg.find("TOP-B.1 T"), std::string::npos);
+  EXPECT_NE(svg.find("slab edges left 10.50 m, right 3.50 m</title>"), std::string::npos);
+  EXPECT_NE(svg.find("slab edges left 3.50 m, right 10.50 m</title>"), std::string::npos);
 }
 
 TEST(SlabEdges, JsonWritesThemAndReadsThemBack) {
