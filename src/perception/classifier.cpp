@@ -97,6 +97,33 @@ bool overlapAlong(const LineSegment& a, const LineSegment& b) {
   return a.start_offset_m <= b.end_offset_m && b.start_offset_m <= a.end_offset_m;
 }
 
+// `s` ends just where `web` begins, below it (vertical scan, girder expectation): a pier
+// standing proud of the web's foot, meeting it at the soffit (VTTI's 8 m piers under a
+// haunched soffit narrowed by leaning webs), not a second web. Two web-like lines with a gap
+// between them stay rivals: which one is the girder cannot be told.
+bool belowWeb(const LineSegment& s, const LineSegment& web, const SurfaceExpectation& e) {
+  if (e.primary != ScanRole::kVertical || !e.allow_continuation_below || !web.end_edge_seen) {
+    return false;
+  }
+  constexpr double kOverlap_m = 0.3;  // the two lines' end returns may interleave this much
+  constexpr double kGap_m = 0.5;      // the soffit's corner: no more between the two
+  const double top = std::max(s.start.y(), s.end.y());
+  const double foot = std::min(web.start.y(), web.end.y());
+  return foot >= top - kOverlap_m && foot <= top + kGap_m;
+}
+
+// A web candidate under another one that is a whole web with its upper edge seen (belowWeb):
+// the pier; the web is the upper line, and the pier is what the column_below cue reports.
+bool underAnotherWeb(const LineSet& lines, int index, const SurfaceExpectation& e) {
+  const LineSegment& s = lines.lines[static_cast<std::size_t>(index)];
+  for (int j = 0; j < lines.count; ++j) {
+    if (j == index) continue;
+    const LineSegment& u = lines.lines[static_cast<std::size_t>(j)];
+    if (belowWeb(s, u, e) && matchPrimary(lines, u, e) == Match::kWhole) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 PrimaryChoice choosePrimarySurface(const LineSet& lines, const SurfaceExpectation& expectation) {
@@ -108,6 +135,7 @@ PrimaryChoice choosePrimarySurface(const LineSet& lines, const SurfaceExpectatio
     const LineSegment& s = lines.lines[static_cast<std::size_t>(i)];
     const Match match = matchPrimary(lines, s, expectation);
     if (match == Match::kNone) continue;
+    if (underAnotherWeb(lines, i, expectation)) continue;
     const bool continued = match == Match::kContinued;
     const double rho = s.line.rho;
     if (choice.index < 0 || rho < lines.lines[static_cast<std::size_t>(choice.index)].line.rho) {
@@ -146,6 +174,7 @@ PrimaryChoice choosePrimarySurface(const LineSet& lines, const SurfaceExpectatio
     if (s.support < expectation.min_support) continue;
     if (angleOff(s.line.theta, normal) > expectation.angle_tolerance_rad) continue;
     if (s.length() < 0.5 * expectation.min_extent_m) continue;
+    if (belowWeb(s, chosen, expectation)) continue;  // the pier under it (underAnotherWeb)
     // A surface of the right orientation in front of the chosen one, too short or too long to
     // be it, may be the real one broken up or partly hidden: then the chosen one could be
     // something behind it (a column, a second girder).

@@ -126,7 +126,11 @@ void CueTracker::compute(const ScanPoints& horizontal, const LineSet& horizontal
   // A vertical surface below the girder web (or below the drone when the web is not fixed).
   {
     const bool web = fix.valid && kind == SurfaceKind::kGirder && fix.primary == ScanRole::kVertical;
-    const double below = web ? fix.primary_line.start_offset_m : 0.0;
+    // Heights in the scan plane (its second axis), not offsets along each line: a web leaning
+    // out has its foot of the perpendicular well above the scanner, a column's face does not.
+    const auto low = [](const LineSegment& s) { return std::min(s.start.y(), s.end.y()); };
+    const auto high = [](const LineSegment& s) { return std::max(s.start.y(), s.end.y()); };
+    const double below = web ? low(fix.primary_line) : 0.0;
     Cue& cue = out.column_below;
     // A column flush with the web continues the web's line downwards.
     if (web && fix.continuation_below.seen) {
@@ -137,7 +141,7 @@ void CueTracker::compute(const ScanPoints& horizontal, const LineSet& horizontal
     for (const LineSegment& s : vertical_lines) {
       if (std::abs(geometry::wrapAngle(s.line.theta)) > geometry::degToRad(20.0)) continue;
       if (s.length() < config_.column_min_length_m) continue;
-      if (s.end_offset_m > below + 0.3 || s.start_offset_m >= below) continue;
+      if (high(s) > below + 0.3 || low(s) >= below) continue;
       if (web && std::abs(s.line.rho - fix.primary_line.line.rho) < 0.05 &&
           std::abs(s.start_offset_m - fix.primary_line.start_offset_m) < 0.05) {
         continue;  // the web itself
