@@ -112,6 +112,15 @@ bool belowWeb(const LineSegment& s, const LineSegment& web, const SurfaceExpecta
   return foot >= top - kOverlap_m && foot <= top + kGap_m;
 }
 
+// `upper` lies above `s`, its top edge seen, with more than belowWeb's gap between them.
+bool aboveApart(const LineSegment& upper, const LineSegment& s, const SurfaceExpectation& e) {
+  if (e.primary != ScanRole::kVertical || !e.allow_continuation_below || !upper.end_edge_seen) {
+    return false;
+  }
+  const double foot = std::min(upper.start.y(), upper.end.y());
+  return foot > std::max(s.start.y(), s.end.y()) - 0.3 && !belowWeb(s, upper, e);
+}
+
 // A web candidate under another one that is a whole web with its upper edge seen (belowWeb):
 // the pier; the web is the upper line, and the pier is what the column_below cue reports.
 bool underAnotherWeb(const LineSet& lines, int index, const SurfaceExpectation& e) {
@@ -175,6 +184,12 @@ PrimaryChoice choosePrimarySurface(const LineSet& lines, const SurfaceExpectatio
     if (angleOff(s.line.theta, normal) > expectation.angle_tolerance_rad) continue;
     if (s.length() < 0.5 * expectation.min_extent_m) continue;
     if (belowWeb(s, chosen, expectation)) continue;  // the pier under it (underAnotherWeb)
+    // A whole web with its top edge seen above the chosen line, apart from it (touching, the
+    // chosen line would have been skipped as the pier under it): either could be the girder.
+    if (&s != &chosen && aboveApart(s, chosen, expectation) &&
+        matchPrimary(lines, s, expectation) == Match::kWhole) {
+      return refuse(FixStatus::kAmbiguous);
+    }
     // A surface of the right orientation in front of the chosen one, too short or too long to
     // be it, may be the real one broken up or partly hidden: then the chosen one could be
     // something behind it (a column, a second girder).

@@ -102,6 +102,42 @@ TEST(Perception, GivenTwoSimilarWebsSideBySideWhenStepThenAmbiguousAndInvalid) {
   EXPECT_EQ(fix.status, FixStatus::kAmbiguous);
 }
 
+// VTTI's piers are 8 m across under a soffit the leaning webs narrow to 5.2 m at the haunch:
+// in the vertical scan the pier's face stands 0.7 m proud of the web's foot and ends where
+// the web begins. That is the web with a column below, not two rival webs.
+bi::perception::PerceptionConfig deepWebConfig() {
+  auto config = bi::perception::defaultPerceptionConfig();
+  auto& girder = config.expectation(SurfaceKind::kGirder);
+  girder.min_extent_m = 3.0;
+  girder.max_extent_m = 8.0;
+  return config;
+}
+
+TEST(Perception, GivenAPierProudOfALeaningWebsFootWhenStepThenTheWebAndAColumnBelow) {
+  const std::vector<Wall> vertical{{{5.11, -3.52}, {3.92, 3.24}},    // the web, leaning 10°
+                                   {{3.73, -11.0}, {3.73, -3.59}}};  // the pier's face
+  for (std::uint64_t seed = 40; seed < 45; ++seed) {
+    Perception perception(deepWebConfig());
+    const auto& r = perception.process(render({}, 360, seed), render(vertical, 720, seed + 100),
+                                       SurfaceKind::kGirder);
+    ASSERT_TRUE(r.fix.valid) << toString(r.fix.status) << " seed " << seed;
+    EXPECT_NEAR(r.fix.standoff_m, 4.42, 0.05) << seed;  // the web's, not the pier's 3.73 m
+    EXPECT_TRUE(r.fix.top.valid) << seed;
+    EXPECT_TRUE(r.cues.column_below.detected) << seed;
+    EXPECT_NEAR(r.cues.column_below.value, 3.73, 0.05) << seed;
+  }
+}
+
+TEST(Perception, GivenAWebLikeFaceWellBelowTheWebWhenStepThenStillAmbiguous) {
+  // The same two lines with 1.5 m between them: nothing says which one is the girder.
+  const std::vector<Wall> vertical{{{5.11, -3.52}, {3.92, 3.24}}, {{3.73, -11.0}, {3.73, -5.0}}};
+  Perception perception(deepWebConfig());
+  const auto& fix = perception.process(render({}, 360, 46), render(vertical, 720, 146),
+                                       SurfaceKind::kGirder).fix;
+  EXPECT_FALSE(fix.valid);
+  EXPECT_EQ(fix.status, FixStatus::kAmbiguous);
+}
+
 TEST(Perception, GivenWrongShapeWhenStepThenNoSurface) {
   // A wall far taller than a girder web is not the web.
   std::vector<Wall> vertical{{{4.5, -8.0}, {4.5, 8.0}}};
