@@ -25,6 +25,12 @@ std::string describe(const bridge::Surface& surface) {
                      bridge::toString(surface.face));
 }
 
+// A cap on the work (gtsp::LnsOptions::max_iterations) of the default, deterministic plan.
+// Plans this size stop on their own well before it (VTTI's 35 clusters: stalled after about
+// 0.2 s here); the time backstop only guards against a pathological instance.
+constexpr std::int64_t kPlanIterationBudget = 200000;
+constexpr double kPlanTimeBackstop_s = 60.0;
+
 std::string describeLoss(const ReferenceLoss& loss, double range) {
   switch (loss.reason) {
     case LossReason::OutOfRange:
@@ -271,6 +277,12 @@ gtsp::SolveOptions CoverageProblem::solveOptions() const {
   solve.solver = options_.solver;
   solve.time_limit_s = options_.time_limit_s;
   solve.seed = options_.seed;
+  if (options_.time_limit_s <= 0.0) {
+    // The same bridge and seed must give the same plan on a busy machine too: the LNS's own
+    // budget is wall time, so bound its work instead and leave time only as a backstop.
+    solve.lns.max_iterations = kPlanIterationBudget;
+    solve.time_limit_s = kPlanTimeBackstop_s;
+  }
   if (options_.closed_tour) {
     solve.shape = gtsp::TourShape::kCycle;
   } else {
