@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "autonomy/event_log.hpp"
 #include "autonomy/supervisor.hpp"
@@ -61,15 +62,19 @@ TEST(Transitions, GirderToGirderOverAColumnSwitchesInPlaceThenEndsAtTheGirderEnd
   EXPECT_LT(world.position().x(), 31.0);
 }
 
-TEST(Transitions, DeckSweepEndsOnStructureAhead) {
-  // Over the deck (z = 22), facing +y: TL moves to world −x (body +y); a parapet-like obstacle
-  // stands ahead once the drone passes x = −12.
+// Over the deck (z = 22, straight below in the vertical scan), from (0, −1, 26.5) facing +y:
+// TL moves to world −x (body +y). A parapet-like obstacle stands ahead once the drone passes
+// `parapet_from_x`. Returns where the drone was at each switch and at the end.
+struct DeckFlight {
+  std::vector<double> switch_x;
+  Vec3 end = Vec3::Zero();
+};
+
+DeckFlight flyOverTheDeck(Supervisor& supervisor, double parapet_from_x, double max_s) {
   test::Scene scene;
-  planning::Plan plan;
-  plan.legs.push_back(test::surfaceLeg("T", Routine::TL, {0, -1, 26.5}, {-20, -1, 26.5}));
-  Supervisor supervisor(plan, defaultSupervisorConfig(), perception::defaultPerceptionConfig());
   test::KinematicPlant plant(scene, {{0, -1.0, 26.5}, 0.5 * geometry::kPi, Vec3::Zero()});
-  for (double t = 0.0; t < 120.0 && !supervisor.finished(); t += kDt) {
+  DeckFlight flight;
+  for (double t = 0.0; t < max_s && !supervisor.finished() && !supervisor.aborted(); t += kDt) {
     msg::SensorFrame f;
     f.stamp_s = t;
     f.horizontal = test::emptyScan(t);
@@ -82,17 +87,31 @@ TEST(Transitions, DeckSweepEndsOnStructureAhead) {
         f.vertical.ranges[i] = static_cast<float>((plant.state().position.z() - 22.0) / std::cos(down));
       }
       const double left = test::bearing(f.horizontal, i) - 0.5 * geometry::kPi;
-      if (x < -12.0 && std::abs(left) < geometry::degToRad(10.0)) f.horizontal.ranges[i] = 3.5f;
+      if (x < parapet_from_x && std::abs(left) < geometry::degToRad(10.0)) {
+        f.horizontal.ranges[i] = 3.5f;
+      }
     }
     perception::PerceptionResult r;
     r.fix = plant.fix(perception::SurfaceKind::kTop);
     plant.apply(supervisor.stepWith(f, r), kDt);
+    if (supervisor.switches().size() > flight.switch_x.size()) {
+      flight.switch_x.push_back(plant.state().position.x());
+    }
   }
+  flight.end = plant.state().position;
+  return flight;
+}
+
+TEST(Transitions, DeckSweepEndsOnStructureAhead) {
+  planning::Plan plan;
+  plan.legs.push_back(test::surfaceLeg("T", Routine::TL, {0, -1, 26.5}, {-20, -1, 26.5}));
+  Supervisor supervisor(plan, defaultSupervisorConfig(), perception::defaultPerceptionConfig());
+  const DeckFlight flight = flyOverTheDeck(supervisor, -12.0, 120.0);
   ASSERT_TRUE(supervisor.finished());
   EXPECT_EQ(supervisor.switches().back().cue, "obstacle_ahead");
-  EXPECT_LT(plant.state().position.x(), -12.0);
-  EXPECT_GT(plant.state().position.x(), -13.5);
-  EXPECT_NEAR(plant.state().position.z(), 26.5, 0.1);
+  EXPECT_LT(flight.end.x(), -12.0);
+  EXPECT_GT(flight.end.x(), -13.5);
+  EXPECT_NEAR(flight.end.z(), 26.5, 0.1);
 }
 
 // A girder sweep the plan ends short of the face's end (clear of an abutment seat) ends where
@@ -117,43 +136,19 @@ TEST(Transitions, AGirderSweepEndingShortOfTheFacesEndStopsWhereTheLidarSeesItTh
 // sweep becomes the next one's: the first ends at its planned length, and the run of sweeps
 // counts as one for the end cue (the parapet here stands only 4 m into the 20 m second sweep).
 TEST(Transitions, DeckSweepsThatContinueEachOtherSwitchAtThePlannedLengthAndEndOnTheCue) {
-  test::Scene scene;
   planning::Plan plan;
   plan.legs.push_back(test::surfaceLeg("T1", Routine::TL, {0, -1, 26.5}, {-20, -1, 26.5}));
   plan.legs.push_back(test::surfaceLeg("T2", Routine::TL, {-20, -1, 26.5}, {-40, -1, 26.5}));
   Supervisor supervisor(plan, defaultSupervisorConfig(), perception::defaultPerceptionConfig());
-  test::KinematicPlant plant(scene, {{0, -1.0, 26.5}, 0.5 * geometry::kPi, Vec3::Zero()});
-  double switched_at_x = perception::kNaN;
-  for (double t = 0.0; t < 200.0 && !supervisor.finished() && !supervisor.aborted(); t += kDt) {
-    msg::SensorFrame f;
-    f.stamp_s = t;
-    f.horizontal = test::emptyScan(t);
-    f.vertical = test::emptyScan(t);
-    f.horizontal_fresh = f.vertical_fresh = true;
-    const double x = plant.state().position.x();
-    for (std::size_t i = 0; i < f.vertical.ranges.size(); ++i) {
-      const double down = test::bearing(f.vertical, i) + 0.5 * geometry::kPi;
-      if (std::abs(down) < geometry::degToRad(40.0)) {
-        f.vertical.ranges[i] = static_cast<float>((plant.state().position.z() - 22.0) / std::cos(down));
-      }
-      const double left = test::bearing(f.horizontal, i) - 0.5 * geometry::kPi;
-      if (x < -24.0 && std::abs(left) < geometry::degToRad(10.0)) f.horizontal.ranges[i] = 3.5f;
-    }
-    perception::PerceptionResult r;
-    r.fix = plant.fix(perception::SurfaceKind::kTop);
-    plant.apply(supervisor.stepWith(f, r), kDt);
-    if (supervisor.switches().size() == 1 && std::isnan(switched_at_x)) {
-      switched_at_x = plant.state().position.x();
-    }
-  }
+  const DeckFlight flight = flyOverTheDeck(supervisor, -24.0, 200.0);
   ASSERT_TRUE(supervisor.finished()) << toString(supervisor.state());
   const auto& sw = supervisor.switches();
   ASSERT_EQ(sw.size(), 2U);
   EXPECT_EQ(sw[0].from + ">" + sw[0].to + ":" + sw[0].cue, "TL T1>TL T2:planned_length");
-  EXPECT_NEAR(switched_at_x, -20.0, 0.5);
+  EXPECT_NEAR(flight.switch_x[0], -20.0, 0.5);
   EXPECT_EQ(sw[1].cue, "obstacle_ahead");
-  EXPECT_LT(plant.state().position.x(), -24.0);
-  EXPECT_GT(plant.state().position.x(), -25.5);
+  EXPECT_LT(flight.end.x(), -24.0);
+  EXPECT_GT(flight.end.x(), -25.5);
 }
 
 TEST(EventLog, OneCsvRowPerDecisionWithQuotedReasons) {
