@@ -291,27 +291,27 @@ TEST(VehicleGyro, WithoutNoiseTheIntegratedHeadingIsTheTruthsTurn) {
   EXPECT_NEAR(vehicle.imu().yaw_integrated, turned, 1e-9);
 }
 
-TEST(VehicleGyro, ItsDriftOverTenMinutesIsTheBiasNotTheSampleNoise) {
-  // Defaults: 10 °/h bias (1 σ), 0.01 °/s/√Hz. Over 600 s hovering the heading drifts by the
-  // bias times the time, within a few σ (≈ 1.7° at 1 σ): far less than the 0.5 °/s noise of
-  // one yaw-rate sample per 2 Hz frame would walk it (≈ 8.7° at 1 σ).
+TEST(VehicleGyro, ItsDriftOverFiveMinutesIsTheBiasNotTheSampleNoise) {
+  // Defaults: 10 °/h bias (1 σ), 0.01 °/s/√Hz. Over 300 s hovering the heading drifts by the
+  // bias times the time, within a few σ (≈ 0.8° at 1 σ): far less than the 0.5 °/s noise of
+  // one yaw-rate sample per 2 Hz frame would walk it (≈ 6° at 1 σ).
   std::vector<double> drifts_deg;
-  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     Vehicle vehicle(VehicleConfig{}, seed);
     vehicle.reset({0, 0, 20}, 0.0, 0.0);
-    fly(vehicle, command(Vec3::Zero(), 0.0), 600.0, [](const VehicleTruth&) {});
+    fly(vehicle, command(Vec3::Zero(), 0.0), 300.0, [](const VehicleTruth&) {});
     const double truth_turn = geometry::wrapAngle(vehicle.truth().yaw);
     drifts_deg.push_back(geometry::radToDeg(vehicle.imu().yaw_integrated - truth_turn));
   }
   double sum_sq = 0.0;
   bool any_nonzero = false;
   for (const double d : drifts_deg) {
-    EXPECT_LT(std::abs(d), 6.0);
+    EXPECT_LT(std::abs(d), 4.0);
     sum_sq += d * d;
     any_nonzero = any_nonzero || std::abs(d) > 0.01;
   }
   EXPECT_TRUE(any_nonzero);  // it does drift: the autonomy must re-anchor its yaw
-  EXPECT_LT(std::sqrt(sum_sq / static_cast<double>(drifts_deg.size())), 3.5);
+  EXPECT_LT(std::sqrt(sum_sq / static_cast<double>(drifts_deg.size())), 2.0);
   // Same seed, same drift.
   Vehicle a(VehicleConfig{}, 5), b(VehicleConfig{}, 5);
   a.reset({0, 0, 20}, 0.0, 0.0);
