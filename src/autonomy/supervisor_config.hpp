@@ -20,6 +20,9 @@ struct SupervisorConfig {
   double scan_timeout_s = 1.0;       // no fresh scan for this long → hold (PX4's setpoint timeout)
   double lost_timeout_s = 10.0;      // reference lost this long → abort the leg (and the mission)
   double acquire_timeout_s = 40.0;   // a leg's surface not acquired within this → abort
+  // A soffit or deck sweep whose slab is not in view (a blind hop ended past the deck's end)
+  // creeps along its sweep at half the nominal speed, at most this far, looking for it.
+  double slab_search_m = 6.0;
   double min_clearance_m = 2.5;      // any return closer → back away first
   double clearance_margin_m = 0.5;   // back away until every return is beyond min + margin
   // Without a surface fix (hops, descents, landing) returns nearer than this push the drone

@@ -291,6 +291,7 @@ void SupervisorCore::startHop() {
 
 void SupervisorCore::startCurrentLeg(std::string_view why, bool new_leg) {
   if (new_leg) {
+    searched_m_ = 0.0;
     // Only slab sweeps run on without a cue between them; a girder's next span starts with
     // the column below that ended the last one still in view.
     const auto routine = routineOf(leg_);
@@ -635,8 +636,9 @@ msg::VelocityCommand SupervisorCore::acquire(const perception::PerceptionResult&
     if (waited > config_.acquire_timeout_s) {
       abort("no valid fix of " + label(leg_) + " within " + num(config_.acquire_timeout_s) +
             " s (" + std::string(perception::toString(fix_.status)) + ")");
+      return command;
     }
-    return command;
+    return searchSlab(control::routineSpec(*routineOf(leg_)), dt);
   }
   if (!follow_out_.edge_valid && !edge_waived_ && waited > 0.5 * config_.acquire_timeout_s) {
     edge_waived_ = true;
@@ -753,8 +755,27 @@ msg::VelocityCommand SupervisorCore::lost(const perception::PerceptionResult&, d
   if (t_ - lost_since_t_ > config_.lost_timeout_s) {
     abort("reference of " + label(leg_) + " lost for " + num(t_ - lost_since_t_) +
           " s (timeout " + num(config_.lost_timeout_s) + " s)");
+    return hold;
+  }
+  // A scanner that went quiet is a fault to sit out (hold), not a slab to look for.
+  if (!climb_on && !farEnough() && cues_.vertical_points >= config_.hop_min_returns) {
+    return searchSlab(spec, dt);
   }
   return hold;
+}
+
+// A slab sweep starts where a hop flown blind put the drone, which may be a couple of metres
+// past the deck's end (VTTI: 2.4 m). The slab lies along the sweep, so creep that way, slowly
+// and a bounded distance, rather than hover until the timeout; anything else (no slab
+// routine, the search used up) holds. The clearance failsafe still acts first.
+msg::VelocityCommand SupervisorCore::searchSlab(const RoutineSpec& spec, double dt) {
+  msg::VelocityCommand command{t_, Vec3::Zero(), 0.0};
+  if (spec.end_cue != control::EndCue::kObstacleAhead || searched_m_ >= config_.slab_search_m) {
+    return command;
+  }
+  searched_m_ += std::max(0.0, deadReckonedVelocity().dot(nominalDirection(spec))) * dt;
+  command.linear_body = nominalDirection(spec) * (0.5 * config_.control.nominal_speed_mps);
+  return command;
 }
 
 msg::VelocityCommand SupervisorCore::passColumn(const perception::PerceptionResult&, double dt) {

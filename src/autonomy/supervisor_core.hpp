@@ -73,6 +73,7 @@ class SupervisorCore {
   // Leg `next` sweeps on from where leg next − 1 ends, with the same routine.
   bool continuesOnto(int next) const;
   bool farEnough() const;
+  msg::VelocityCommand searchSlab(const control::RoutineSpec& spec, double dt);
   std::optional<double> slabEdgeOffset(int leg) const;
   void aimGimbal();
   const char* endCue(const control::RoutineSpec& spec, const perception::Cues& cues) const;
@@ -102,6 +103,7 @@ class SupervisorCore {
   double last_imu_yaw_ = perception::kNaN;  // the previous frame's Imu::yaw_integrated
   double progress_m_ = 0.0;
   double chain_done_m_ = 0.0;
+  double searched_m_ = 0.0;  // crept along a slab sweep looking for its slab, this leg
   msg::GimbalCommand gimbal_;
   double imu_roll_ = 0.0;  // rad, at the last decision
   double imu_pitch_ = 0.0;  // planned length of the sweeps this one continues

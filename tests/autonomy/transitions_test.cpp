@@ -63,14 +63,22 @@ TEST(Transitions, GirderToGirderOverAColumnSwitchesInPlaceThenEndsAtTheGirderEnd
 }
 
 // Over the deck (z = 22, straight below in the vertical scan), from (0, −1, 26.5) facing +y:
-// TL moves to world −x (body +y). A parapet-like obstacle stands ahead once the drone passes
-// `parapet_from_x`. Returns where the drone was at each switch and at the end.
+// TL moves to world −x (body +y), TR to +x (body −y). A parapet-like obstacle stands ahead
+// (on the side the drone moves to) once the drone is past `parapet_at_x`; with `deck_from_x`
+// the deck only begins there (towards +x). Returns where the drone was at each switch and at
+// the end.
 struct DeckFlight {
   std::vector<double> switch_x;
   Vec3 end = Vec3::Zero();
 };
 
-DeckFlight flyOverTheDeck(Supervisor& supervisor, double parapet_from_x, double max_s) {
+struct DeckScene {
+  double parapet_at_x = -12.0;
+  bool moving_plus_x = false;  // TR; else TL
+  double deck_from_x = -1e9;
+};
+
+DeckFlight flyOverTheDeck(Supervisor& supervisor, const DeckScene& deck, double max_s) {
   test::Scene scene;
   test::KinematicPlant plant(scene, {{0, -1.0, 26.5}, 0.5 * geometry::kPi, Vec3::Zero()});
   DeckFlight flight;
@@ -81,18 +89,24 @@ DeckFlight flyOverTheDeck(Supervisor& supervisor, double parapet_from_x, double 
     f.vertical = test::emptyScan(t);
     f.horizontal_fresh = f.vertical_fresh = true;
     const double x = plant.state().position.x();
+    const bool over_deck = x >= deck.deck_from_x;
+    const bool past_parapet = deck.moving_plus_x ? x > deck.parapet_at_x : x < deck.parapet_at_x;
+    const double ahead = deck.moving_plus_x ? -0.5 * geometry::kPi : 0.5 * geometry::kPi;
     for (std::size_t i = 0; i < f.vertical.ranges.size(); ++i) {
       const double down = test::bearing(f.vertical, i) + 0.5 * geometry::kPi;
-      if (std::abs(down) < geometry::degToRad(40.0)) {
+      if (over_deck && std::abs(down) < geometry::degToRad(40.0)) {
         f.vertical.ranges[i] = static_cast<float>((plant.state().position.z() - 22.0) / std::cos(down));
       }
-      const double left = test::bearing(f.horizontal, i) - 0.5 * geometry::kPi;
-      if (x < parapet_from_x && std::abs(left) < geometry::degToRad(10.0)) {
-        f.horizontal.ranges[i] = 3.5f;
-      }
+      const double off = geometry::wrapAngle(test::bearing(f.horizontal, i) - ahead);
+      if (past_parapet && std::abs(off) < geometry::degToRad(10.0)) f.horizontal.ranges[i] = 3.5f;
     }
     perception::PerceptionResult r;
     r.fix = plant.fix(perception::SurfaceKind::kTop);
+    if (!over_deck) {
+      r.fix = perception::SurfaceFix{};
+      r.fix.kind = perception::SurfaceKind::kTop;
+      r.fix.status = perception::FixStatus::kNoSurface;
+    }
     plant.apply(supervisor.stepWith(f, r), kDt);
     if (supervisor.switches().size() > flight.switch_x.size()) {
       flight.switch_x.push_back(plant.state().position.x());
@@ -102,11 +116,33 @@ DeckFlight flyOverTheDeck(Supervisor& supervisor, double parapet_from_x, double 
   return flight;
 }
 
+// A hop flown blind may end past the deck's end: the sweep creeps along its way until the deck
+// is below (slab_search_m), instead of hovering until the acquisition times out.
+TEST(Transitions, ADeckSweepStartingPastTheDecksEndFindsTheDeckAlongItsWay) {
+  planning::Plan plan;
+  plan.legs.push_back(test::surfaceLeg("T", Routine::TR, {0, -1, 26.5}, {20, -1, 26.5}));
+  Supervisor supervisor(plan, defaultSupervisorConfig(), perception::defaultPerceptionConfig());
+  DeckScene deck;
+  deck.moving_plus_x = true;
+  deck.deck_from_x = 2.5;
+  deck.parapet_at_x = 15.0;
+  const DeckFlight flight = flyOverTheDeck(supervisor, deck, 200.0);
+  ASSERT_TRUE(supervisor.finished()) << toString(supervisor.state());
+  EXPECT_EQ(supervisor.switches().back().cue, "obstacle_ahead");
+  EXPECT_GT(flight.end.x(), 15.0);
+  // Without the search it hovers off the deck: 6 m is the most it may creep.
+  SupervisorConfig no_search = defaultSupervisorConfig();
+  no_search.slab_search_m = 0.0;
+  Supervisor stuck(plan, no_search, perception::defaultPerceptionConfig());
+  (void)flyOverTheDeck(stuck, deck, 200.0);
+  EXPECT_TRUE(stuck.aborted());
+}
+
 TEST(Transitions, DeckSweepEndsOnStructureAhead) {
   planning::Plan plan;
   plan.legs.push_back(test::surfaceLeg("T", Routine::TL, {0, -1, 26.5}, {-20, -1, 26.5}));
   Supervisor supervisor(plan, defaultSupervisorConfig(), perception::defaultPerceptionConfig());
-  const DeckFlight flight = flyOverTheDeck(supervisor, -12.0, 120.0);
+  const DeckFlight flight = flyOverTheDeck(supervisor, DeckScene{}, 120.0);
   ASSERT_TRUE(supervisor.finished());
   EXPECT_EQ(supervisor.switches().back().cue, "obstacle_ahead");
   EXPECT_LT(flight.end.x(), -12.0);
@@ -140,7 +176,9 @@ TEST(Transitions, DeckSweepsThatContinueEachOtherSwitchAtThePlannedLengthAndEndO
   plan.legs.push_back(test::surfaceLeg("T1", Routine::TL, {0, -1, 26.5}, {-20, -1, 26.5}));
   plan.legs.push_back(test::surfaceLeg("T2", Routine::TL, {-20, -1, 26.5}, {-40, -1, 26.5}));
   Supervisor supervisor(plan, defaultSupervisorConfig(), perception::defaultPerceptionConfig());
-  const DeckFlight flight = flyOverTheDeck(supervisor, -24.0, 200.0);
+  DeckScene deck;
+  deck.parapet_at_x = -24.0;
+  const DeckFlight flight = flyOverTheDeck(supervisor, deck, 200.0);
   ASSERT_TRUE(supervisor.finished()) << toString(supervisor.state());
   const auto& sw = supervisor.switches();
   ASSERT_EQ(sw.size(), 2U);
