@@ -127,11 +127,6 @@ std::optional<double> SupervisorCore::facingYaw(int leg) const {
   return std::atan2(-s * d.x() / horizontal, s * d.y() / horizontal);
 }
 
-// Without a compass the yaw estimate is the integrated gyro, which drifts (a few degrees a
-// minute on a MEMS IMU): after a long mission a 100 m hop flown on it misses its surface by
-// metres. A face whose world orientation the plan knows (a girder web along the axis, a
-// column's side face across it) and whose heading error the LiDAR measures pins it down again;
-// `gain` blends the measurement in so that one noisy scan cannot jerk it.
 // Far enough along for the leg's end cue to count (before that it is most likely the
 // previous surface's). Sweeps that continue one another along one line (the deck over its
 // piers) count as one: after a few hundred metres, dead reckoning may be 10 % short, more
@@ -164,6 +159,11 @@ bool SupervisorCore::continuesOnto(int next) const {
          b.kind != planning::LegKind::Hop && (b.entry.position - a.exit.position).norm() < kSameNode_m;
 }
 
+// Without a compass the yaw estimate is the integrated gyro, which drifts with its bias (about
+// 10 °/h for a calibrated MEMS gyro: degrees over a long mission, and a 100 m hop misses its
+// surface by metres). A face whose world orientation the plan knows (a girder web along the
+// axis, a column's side face across it) and whose heading error the LiDAR measures pins it
+// down again; `gain` blends the measurement in so that one noisy scan cannot jerk it.
 void SupervisorCore::anchorYaw(double gain) {
   if (!fix_.valid || !fix_.heading_valid || !std::isfinite(fix_.heading_error_rad) ||
       std::abs(fix_.heading_error_rad) >= geometry::degToRad(3.0)) {
