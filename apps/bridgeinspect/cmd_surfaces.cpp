@@ -41,7 +41,10 @@ nlohmann::json surfacesJson(const bi::bridge::LoadedBridge& bridge) {
                         {"area_m2", s.polygon.area()},
                         {"polygon", polygon},
                         {"nodes", nodes},
-                        {"routines", routines}});
+                        {"routines", routines},
+                        {"slab_edges_m", s.slab_edges ? nlohmann::json{{"left", s.slab_edges->left_m},
+                                                                       {"right", s.slab_edges->right_m}}
+                                                      : nlohmann::json(nullptr)}});
   }
   nlohmann::json out = {{"bridge", bridge.name},
                         {"file", bridge.source_path},
@@ -57,17 +60,21 @@ void printTable(const bi::bridge::LoadedBridge& bridge) {
   fmt::print("{}: {} surfaces ({} form{})\n", bridge.name, bridge.surfaces.surfaces.size(),
              bridge.form == bi::bridge::DescriptionForm::Model ? "model" : "photo",
              bridge.photo_m_per_px ? fmt::format(", {:.4g} m/px", *bridge.photo_m_per_px) : "");
-  fmt::print("{:<7} {:<7} {:<6} {:>8}  {:<30} {:<30} {}\n", "id", "kind", "face", "area m2",
+  fmt::print("{:<9} {:<7} {:<6} {:>8}  {:<30} {:<30} {}\n", "id", "kind", "face", "area m2",
              "node 1 (x, y, z) m", "node 2 (x, y, z) m", "routines (from->to)");
   for (const auto& s : bridge.surfaces.surfaces) {
     auto node = [](const bi::bridge::Node& n) {
       return fmt::format("{:>3}: ({:.2f}, {:.2f}, {:.2f})", n.id, n.position.x(), n.position.y(),
                          n.position.z());
     };
-    fmt::print("{:<7} {:<7} {:<6} {:>8.1f}  {:<30} {:<30} {} {}->{}, {} {}->{}\n", s.id,
+    const std::string edges =
+        s.slab_edges ? fmt::format("; slab edges {:.2f} m left, {:.2f} m right",
+                                   s.slab_edges->left_m, s.slab_edges->right_m)
+                     : std::string();
+    fmt::print("{:<9} {:<7} {:<6} {:>8.1f}  {:<30} {:<30} {} {}->{}, {} {}->{}{}\n", s.id,
                toString(s.kind), toString(s.face), s.polygon.area(), node(s.nodes[0]),
                node(s.nodes[1]), toString(s.routines[0]), s.nodes[0].id, s.nodes[1].id,
-               toString(s.routines[1]), s.nodes[1].id, s.nodes[0].id);
+               toString(s.routines[1]), s.nodes[1].id, s.nodes[0].id, edges);
   }
   if (bridge.launch) {
     fmt::print("launch: ({:.2f}, {:.2f}, {:.2f}) m\n", bridge.launch->x(), bridge.launch->y(),
@@ -87,7 +94,9 @@ bi::cli::CommandRunner setupSurfaces(CLI::App& parent) {
       "face, area, its two entry/exit nodes at standoff (world frame x along the bridge, y to the "
       "left, z up, metres) and the routine that sweeps it in each direction (GR/GL, CU/CD, "
       "BR/BL, TR/TL). With --json: {\"surfaces\":[{\"id\",\"kind\",\"face\",\"polygon\":[[x,y,z],...],"
-      "\"nodes\":[{\"id\",\"position\"},...],\"routines\":{\"GR\":{\"from\",\"to\"},...},...}],...}.\n"
+      "\"nodes\":[{\"id\",\"position\"},...],\"routines\":{\"GR\":{\"from\",\"to\"},...},"
+      "\"slab_edges_m\":{\"left\",\"right\"} or null (soffit and deck: the sweep line's "
+      "distances to the slab's +y and -y edges, m),...}],...}.\n"
       "Exit codes: 0 success, 2 bad input (the message says FILE:LINE:COL: what is wrong).");
   command->add_option("FILE", options->file, "bridge description (YAML)")->required();
   command->add_flag("--json", options->json, "print JSON instead of a table");
