@@ -189,6 +189,34 @@ TEST(Transitions, DeckSweepsThatContinueEachOtherSwitchAtThePlannedLengthAndEndO
   EXPECT_GT(flight.end.x(), -25.5);
 }
 
+// The camera looks where the routine's surface is: tilted to the web's middle on a girder
+// (its edges seen in the vertical scan), straight up under the soffit and straight down over
+// the deck, turned a quarter so that the frame's wide side spans the slab.
+TEST(Gimbal, PointsAtTheWebsMiddleOnAGirderUpUnderTheSoffitDownOverTheDeck) {
+  ScriptedWorld world({0.0, -4.5, 17.5});
+  planning::Plan girder;
+  girder.legs.push_back(test::surfaceLeg("B", Routine::GR, {0, -4.5, 17.5}, {30, -4.5, 17.5}));
+  Supervisor supervisor(girder, defaultSupervisorConfig(), perception::defaultPerceptionConfig());
+  fly(supervisor, world, 20.0);  // following, a few metres along
+  ASSERT_EQ(supervisor.state(), State::kFollow);
+  // The web spans z 16..20 (scripted_world.hpp): its middle is 18 − z above, 4.5 m ahead.
+  const double z = world.position().z();
+  EXPECT_NEAR(supervisor.gimbal().pitch_rad, std::atan2(18.0 - z, 4.5), 0.01);
+  EXPECT_GT(supervisor.gimbal().pitch_rad, 0.05);  // at 2.5 m below the top: tilted up
+  EXPECT_EQ(supervisor.gimbal().yaw_rad, 0.0);
+
+  for (const auto& [routine, pitch] : {std::pair{Routine::BR, 0.5 * geometry::kPi},
+                                       std::pair{Routine::TL, -0.5 * geometry::kPi}}) {
+    planning::Plan slab;
+    slab.legs.push_back(test::surfaceLeg("S", routine, {0, -1, 15.5}, {-20, -1, 15.5}));
+    Supervisor s(slab, defaultSupervisorConfig(), perception::defaultPerceptionConfig());
+    ScriptedWorld here({0.0, -1.0, 15.5});
+    (void)s.stepWith(here.frame(0.0), here.perceive(s.expectedSurface()));
+    EXPECT_NEAR(s.gimbal().pitch_rad, pitch, 1e-12);
+    EXPECT_NEAR(s.gimbal().yaw_rad, 0.5 * geometry::kPi, 1e-12);
+  }
+}
+
 TEST(EventLog, OneCsvRowPerDecisionWithQuotedReasons) {
   ScriptedWorld world({0.4, -5.0, 3.0});
   planning::Plan plan;

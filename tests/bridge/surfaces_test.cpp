@@ -232,6 +232,33 @@ TEST(Vtti, ColumnTopNodesAreNearTheGirderEndNodes) {
   EXPECT_LT((top - s.find("C")->nodes[0].position).norm(), 1.0);
 }
 
+// VTTI's abutment seats are 16 m across under a 14 m deck: a side sweep ending over the seat's
+// centre line would pass about a metre above it. It ends a standoff clear instead (to within the
+// haunch's shift of the node), while a sweep ending over a pier keeps its node on the pier's
+// centre line.
+TEST(Vtti, SideSweepsEndClearOfTheAbutmentSeats) {
+  const auto bridge = loadExample("vtti-smart-road.yaml");
+  ASSERT_TRUE(bridge.model.has_value());
+  const auto& model = *bridge.model;
+  const auto distanceToBox = [](const Vec3& p, const bi::geometry::Aabb& box) {
+    const Vec3 d = (box.min - p).cwiseMax(p - box.max).cwiseMax(Vec3::Zero());
+    return d.norm();
+  };
+  const auto first_seat = model.columnBox(0);
+  const auto last_seat = model.columnBox(model.supports.size() - 1);
+  for (const char* id : {"A", "L-A"}) {
+    const Surface& span = *bridge.surfaces.find(id);
+    EXPECT_GE(distanceToBox(span.nodes[0].position, first_seat), span.standoff_m - 0.1) << id;
+    EXPECT_NEAR(span.nodes[1].position.x(), 98.0, 0.05) << id;  // pier B's centre line
+  }
+  for (const char* id : {"I", "L-I"}) {
+    const Surface& span = *bridge.surfaces.find(id);
+    EXPECT_GE(distanceToBox(span.nodes[1].position, last_seat), span.standoff_m - 0.1) << id;
+    EXPECT_LT(span.nodes[1].position.x(), 602.0) << id;  // the seat's face is at x = 606
+    EXPECT_NEAR(span.nodes[0].position.x(), 509.0, 0.05) << id;  // pier H's centre line
+  }
+}
+
 TEST(Inspection, StandoffAsOneNumberOrPerKind) {
   const auto one = bi::bridge::parseBridge(
       bi::test::smallModelText() + "inspect: {faces: [left, top], standoff_m: 6}\n", "one.yaml");
