@@ -60,7 +60,10 @@ TEST(PlanCli, TablePrintsRoutinesSurfacesAndNodes) {
   EXPECT_NE(result.out.find("nodes: 11, 22, 21, 10"), std::string::npos) << result.out;
 }
 
-TEST(PlanCli, VttiAllFacesIsPlannedWithinASecond) {
+// Speed is measured in bench/planning (BM_VttiAllFacesWholePlan, about 0.2 s); here the plan
+// must come out whole and the same from the same seed, and the time is only a hang guard
+// (the sanitizer build runs this too, several times slower).
+TEST(PlanCli, VttiAllFacesIsPlannedWholeAndReproducibly) {
   const auto result = runCli("plan " + example("vtti-smart-road.yaml") + " --json");
   if (result.exit_code == 2 && result.err.find("the bridge description puts it there") !=
                                    std::string::npos) {
@@ -69,7 +72,11 @@ TEST(PlanCli, VttiAllFacesIsPlannedWithinASecond) {
   }
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const auto plan = nlohmann::json::parse(result.out);
-  EXPECT_LT(plan.at("solve_time_s").get<double>(), 1.0);
+  EXPECT_LT(plan.at("solve_time_s").get<double>(), 30.0);
+  const auto again = runCli("plan " + example("vtti-smart-road.yaml") + " --json");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(nlohmann::json::parse(again.out).at("nodes"), plan.at("nodes"));
+  EXPECT_EQ(nlohmann::json::parse(again.out).at("cost"), plan.at("cost"));
   EXPECT_TRUE(plan.at("status") == "optimal" || plan.at("status") == "feasible");
   std::set<std::string> faces_seen;
   const auto surfaces = inspected(plan, "surface");
