@@ -1,5 +1,7 @@
 #include "perception/perception.hpp"
 
+#include <cmath>
+
 #include "core/input_error.hpp"
 #include "perception/classifier.hpp"
 
@@ -8,6 +10,40 @@ namespace {
 
 std::size_t slot(SurfaceKind kind, ScanRole role) {
   return 2 * static_cast<std::size_t>(kind) + static_cast<std::size_t>(role);
+}
+
+// The line the fix's heading comes from: the horizontal scan's when it sees the surface (girder,
+// column), else the primary line (soffit, deck).
+const LineSegment& headingLine(const SurfaceFix& fix) {
+  if (fix.primary != ScanRole::kHorizontal && fix.secondary_seen) return fix.secondary_line;
+  return fix.primary_line;
+}
+
+bool filtersHeading(SurfaceKind kind) {
+  // The gyro's yaw says how the drone turned in the horizontal plane only: the soffit's and the
+  // deck's tilt in the vertical plane is another angle.
+  return kind == SurfaceKind::kGirder || kind == SurfaceKind::kColumn;
+}
+
+// When the scanner swept the middle of the line: the scan's stamp is its first sample's.
+double sweptAt(const msg::LaserScan& scan, const LineSegment& line) {
+  const double n = static_cast<double>(scan.ranges.size());
+  if (!(scan.time_increment > 0.0) || !std::isfinite(scan.time_increment) || line.start_ray < 0 ||
+      line.end_ray < 0 || n < 1.0) {
+    return scan.stamp_s;
+  }
+  double middle = 0.5 * (line.start_ray + line.end_ray);
+  if (line.end_ray < line.start_ray) middle = std::fmod(middle + 0.5 * n, n);  // across the seam
+  return scan.stamp_s + middle * scan.time_increment;
+}
+
+void noteScanHeading(SurfaceFix& fix, const HeadingFilterConfig& config) {
+  fix.heading_error_scan_rad = fix.heading_error_rad;
+  fix.heading_filtered = false;
+  fix.heading_sigma_rad = kNaN;
+  if (fix.valid && fix.heading_valid) {
+    fix.heading_sigma_rad = std::sqrt(headingVariance(headingLine(fix), config));
+  }
 }
 
 LineSearch genericSearch() {
@@ -23,13 +59,16 @@ LineSearch genericSearch() {
 
 }  // namespace
 
-Perception::Perception(const PerceptionConfig& config)
+Perception::Perception(const PerceptionConfig& config, const HeadingFilterConfig& heading)
     : config_(config),
       horizontal_converter_(ScanRole::kHorizontal, config.horizontal_mount),
       vertical_converter_(ScanRole::kVertical, config.vertical_mount),
-      cues_(config.cues) {
+      cues_(config.cues),
+      heading_filter_(heading) {
   const std::string problem = checkConfig(config_);
   if (!problem.empty()) throw InputError({"perception config", 0, 0}, problem);
+  const std::string heading_problem = checkHeadingFilterConfig(heading);
+  if (!heading_problem.empty()) throw InputError({"perception config", 0, 0}, heading_problem);
   for (int k = 0; k < kSurfaceKindCount; ++k) {
     const auto kind = static_cast<SurfaceKind>(k);
     for (ScanRole role : {ScanRole::kHorizontal, ScanRole::kVertical}) {
@@ -113,7 +152,47 @@ void Perception::classify(SurfaceKind kind, bool use_secondary) {
       }
     }
   }
+  noteScanHeading(fix, heading_filter_.config());
   result_.fix = fix;
+}
+
+void Perception::filterHeading(const msg::SensorFrame& frame, SurfaceKind kind, bool fresh) {
+  SurfaceFix& fix = result_.fix;
+  const double yaw = frame.imu.yaw_integrated;
+  yaw_history_.add(frame.stamp_s, yaw);
+  if (!heading_filter_.config().enabled || !filtersHeading(kind) || !std::isfinite(yaw) ||
+      !std::isfinite(frame.stamp_s)) {
+    // No gyro, no filter: the scan's own heading stands.
+    heading_filter_.reset();
+    return;
+  }
+  if (fresh && fix.valid && fix.heading_valid) {
+    const LineSegment& line = headingLine(fix);
+    const double swept = sweptAt(frame.horizontal, line);
+    std::optional<double> yaw_then;
+    if (frame.stamp_s - swept <= heading_filter_.config().max_scan_age_s) {
+      yaw_then = yaw_history_.at(swept);
+    }
+    HeadingMeasurement m;
+    m.stamp_s = frame.stamp_s;
+    m.yaw_rad = yaw_then.value_or(yaw);
+    m.heading_error_rad = fix.heading_error_scan_rad;
+    m.variance_rad2 = headingVariance(line, heading_filter_.config());
+    m.standoff_m = fix.standoff_m;
+    m.start_offset_m = line.start_offset_m;
+    m.end_offset_m = line.end_offset_m;
+    result_.heading_update = heading_filter_.update(m);
+  }
+  if (heading_filter_.hasEstimate() &&
+      !(frame.stamp_s - heading_filter_.lastStamp() <= heading_filter_.config().max_gap_s)) {
+    heading_filter_.reset();  // too long without a scan of the face: it may have changed
+  }
+  if (!fix.valid || !fix.heading_valid) return;
+  const std::optional<double> filtered = heading_filter_.headingError(yaw);
+  if (!filtered) return;
+  fix.heading_error_rad = *filtered;
+  fix.heading_filtered = true;
+  fix.heading_sigma_rad = heading_filter_.sigma();
 }
 
 const PerceptionResult& Perception::process(const msg::LaserScan& horizontal,
@@ -121,6 +200,8 @@ const PerceptionResult& Perception::process(const msg::LaserScan& horizontal,
   runScan(horizontal, kind, ScanRole::kHorizontal);
   runScan(vertical, kind, ScanRole::kVertical);
   classify(kind, true);
+  heading_filter_.reset();
+  result_.heading_update = HeadingUpdate::kNone;
   cues_.compute(horizontal_points_, result_.horizontal.lines, vertical_points_,
                 result_.vertical.lines, result_.fix, kind, result_.cues);
   last_kind_ = kind;
@@ -132,6 +213,9 @@ const PerceptionResult& Perception::step(const msg::SensorFrame& frame, SurfaceK
   if (frame.horizontal_fresh || !same_kind) runScan(frame.horizontal, kind, ScanRole::kHorizontal);
   if (frame.vertical_fresh || !same_kind) runScan(frame.vertical, kind, ScanRole::kVertical);
   classify(kind, true);
+  result_.heading_update = HeadingUpdate::kNone;
+  if (!same_kind) heading_filter_.reset();
+  filterHeading(frame, kind, frame.horizontal_fresh || !same_kind);
   cues_.compute(horizontal_points_, result_.horizontal.lines, vertical_points_,
                 result_.vertical.lines, result_.fix, kind, result_.cues);
   last_kind_ = kind;
@@ -142,6 +226,7 @@ const PerceptionResult& Perception::processSingle(const msg::LaserScan& scan,
                                                   std::optional<SurfaceKind> kind) {
   result_ = PerceptionResult{};
   last_kind_.reset();
+  heading_filter_.reset();
   if (kind) {
     const SurfaceExpectation& e = config_.expectation(*kind);
     runScan(scan, *kind, e.primary);
@@ -168,6 +253,7 @@ const PerceptionResult& Perception::processSingle(const msg::LaserScan& scan,
     fix.standoff_m = best->line.rho;
     fix.heading_valid = true;
     fix.heading_error_rad = best->line.theta;
+    noteScanHeading(fix, heading_filter_.config());
     fix.left = {best->end_edge_seen, best->end_edge_m};
     fix.right = {best->start_edge_seen, best->start_edge_m};
     if (fix.left.valid && fix.right.valid) {

@@ -2,7 +2,9 @@
 // The perception step: both scans → filter (region of interest per routine) → Hough lines →
 // classification against the expected surface → SurfaceFix and Cues. Everything it needs is
 // allocated at construction or on the first, largest scans; step() then never allocates and
-// never throws.
+// never throws. step() also runs the temporal heading filter (heading_filter.hpp) for the
+// girder and the column: its fix's heading_error_rad fuses the scans seen so far through the
+// gyro's yaw; process() and processSingle() are single-shot and unfiltered.
 //
 //   bi::perception::Perception perception(bi::perception::defaultPerceptionConfig());
 //   const auto& result = perception.step(frame, bi::perception::SurfaceKind::kGirder);
@@ -15,6 +17,7 @@
 #include "core/messages.hpp"
 #include "perception/config.hpp"
 #include "perception/cues.hpp"
+#include "perception/heading_filter.hpp"
 #include "perception/hough.hpp"
 #include "perception/scan_points.hpp"
 #include "perception/types.hpp"
@@ -31,17 +34,24 @@ struct PerceptionResult {
   Cues cues;
   ScanResult horizontal;
   ScanResult vertical;
+  // What this step did to the heading filter (kNone: no fresh heading, or not filtered).
+  HeadingUpdate heading_update = HeadingUpdate::kNone;
 };
 
 class Perception {
  public:
-  // Throws bi::InputError when the configuration is unusable (see checkConfig).
-  explicit Perception(const PerceptionConfig& config = defaultPerceptionConfig());
+  // Throws bi::InputError when the configuration is unusable (see checkConfig,
+  // checkHeadingFilterConfig).
+  explicit Perception(const PerceptionConfig& config = defaultPerceptionConfig(),
+                      const HeadingFilterConfig& heading = {});
 
   // One control period. A scan that is not fresh is not processed again: its lines from the
-  // previous step (for the same kind) are reused.
+  // previous step (for the same kind) are reused. For the girder and the column the fix's
+  // heading is the heading filter's when frame.imu.yaw_integrated is finite (fix.
+  // heading_filtered; the scan's own value in heading_error_scan_rad): a fresh horizontal scan
+  // updates it, and every step publishes it at the frame's yaw.
   const PerceptionResult& step(const msg::SensorFrame& frame, SurfaceKind kind);
-  // Both scans are processed.
+  // Both scans are processed, unfiltered (the heading filter restarts at the next step()).
   const PerceptionResult& process(const msg::LaserScan& horizontal,
                                   const msg::LaserScan& vertical, SurfaceKind kind);
   // One scan alone (the `lines` command): with a kind, the scan is that kind's primary scan
@@ -52,8 +62,13 @@ class Perception {
 
   const PerceptionResult& result() const { return result_; }
   const PerceptionConfig& config() const { return config_; }
-  // Forgets the running means behind the jump cues (e.g. after a routine switch).
-  void resetCues() { cues_.reset(); }
+  // Forgets the running means behind the jump cues and the heading filter's estimate (e.g.
+  // after a routine switch).
+  void resetCues() {
+    cues_.reset();
+    heading_filter_.reset();
+  }
+  const HeadingFilter& headingFilter() const { return heading_filter_; }
 
   // The points of the last processed scans (for tools and tests).
   const ScanPoints& horizontalPoints() const { return horizontal_points_; }
@@ -64,6 +79,7 @@ class Perception {
   LineExtractor& extractor(SurfaceKind kind, ScanRole role);
   void runScan(const msg::LaserScan& scan, SurfaceKind kind, ScanRole role);
   void classify(SurfaceKind kind, bool use_secondary);
+  void filterHeading(const msg::SensorFrame& frame, SurfaceKind kind, bool fresh);
 
   PerceptionConfig config_;
   ScanConverter horizontal_converter_;
@@ -73,6 +89,8 @@ class Perception {
   std::array<std::unique_ptr<LineExtractor>, 2 * kSurfaceKindCount> extractors_;
   std::unique_ptr<LineExtractor> generic_;
   CueTracker cues_;
+  HeadingFilter heading_filter_;
+  YawHistory yaw_history_;
   PerceptionResult result_;
   std::optional<SurfaceKind> last_kind_;
 };

@@ -93,6 +93,14 @@ struct SurfaceFix {
   // for bottom and top, the tilt in the vertical scan plane (about body −y).
   bool heading_valid = false;
   double heading_error_rad = kNaN;
+  // The same as this step's scan alone measured it. Perception::step publishes in
+  // heading_error_rad the temporal heading filter's value instead when `heading_filtered`
+  // (heading_filter.hpp: girder and column, with a finite Imu::yaw_integrated); process() and
+  // processSingle() are single-shot and leave the two equal.
+  double heading_error_scan_rad = kNaN;
+  bool heading_filtered = false;
+  // 1σ of heading_error_rad (rad): the filter's, or the scan's own fit's; NaN when unknown.
+  double heading_sigma_rad = kNaN;
 
   // Edge features, each a signed offset along the surface line from the foot of the
   // perpendicular from the body origin (positive towards +y in the horizontal plane, +z in the

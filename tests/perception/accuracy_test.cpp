@@ -1,8 +1,11 @@
 // Accuracy on seeded synthetic scans of known geometry: σ = 1 cm range noise, 1 cm range
 // quantisation, surfaces 2–10 m away, 360 to 1,000 rays a scan. Goals (issue 5): standoff
-// ≤ 5 mm RMS, heading ≤ 0.1° RMS, girder top edge and column side edges ≤ 5 cm RMS.
+// ≤ 5 mm RMS, heading ≤ 0.1° RMS, girder top edge and column side edges ≤ 5 cm RMS. The
+// single-scan suites check each fix alone (process()); the sequence suites fly past the faces
+// and check the heading Perception::step publishes through its heading filter.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -146,17 +149,171 @@ TEST(Accuracy, GivenSeededColumnScansWhenFixedThenWithinGoals) {
   std::printf("column heading: Cramer-Rao bound %.3f deg RMS (one scan, sigma^2 + q^2/12); a "
               "side face in view in %d of %d frames\n",
               radToDeg(bound_rms), faces_seen, cases);
-  // The 0.1° goal is not met: a 2 m face carries 14–60 returns of σ = 1 cm, and the heading
-  // is as good as a fit on exactly the face's returns (the noise floor), not worse; both sit
-  // at the Cramér–Rao bound of one scan of the face.
+  // One scan cannot meet 0.1° here: a 2 m face carries 14–160 returns of σ = 1 cm, and the
+  // heading is as good as a fit on exactly the face's returns, both at the Cramér–Rao bound of
+  // one scan of the face (the single-scan fit is efficient). The goal is met by fusing scans
+  // (GivenSeededFlightsPastAColumnFace... below).
   EXPECT_LE(heading_rms.value(), 1.05 * oracle_rms.value());
-  EXPECT_LE(heading_rms.value(), 1.15 * bound_rms);
+  EXPECT_LE(heading_rms.value(), 1.1 * bound_rms);
   EXPECT_GE(oracle_rms.value(), 0.85 * bound_rms);  // the bound is computed right
   EXPECT_EQ(valid, cases);
   EXPECT_GE(centre_rms.n, cases * 95 / 100);
   EXPECT_LE(standoff_rms.value(), 0.005);
   EXPECT_LE(edge_rms.value(), 0.05);
   EXPECT_LE(centre_rms.value(), 0.05);
+}
+
+// --- sequences: the heading filter -------------------------------------------------------
+
+// A seeded flight past a face: the drone moves along it (1.5 m over the flight) and towards and
+// away from it (±0.4 m), and turns slowly (±4°, a 12 s period, at most 2.1°/s) about a heading
+// drawn within ±6°, so the true heading error stays within the single-scan suites' ±10°. Scans
+// at `rate_hz`, rendered at the pose of their frame with the suites' noise and quantisation;
+// yaw_integrated from the simulator's gyro model (GyroYaw).
+struct Flight {
+  double rate_hz = 10.0;
+  int rays = 360;
+  double duration_s = 15.0;
+  double standoff_m = 4.0;
+  double facing_rad = 0.0;  // the face's normal in the world
+  double yaw0_rad = 0.0;
+  double phase_rad = 0.0;
+  double along0_m = -0.75;  // the column's centre from the foot of the perpendicular at t = 0
+
+  double yaw(double t) const {
+    return yaw0_rad + degToRad(4.0) * std::sin(2.0 * M_PI * t / 12.0 + phase_rad);
+  }
+  double standoff(double t) const { return standoff_m + 0.4 * std::sin(2.0 * M_PI * t / 20.0); }
+  double along(double t) const { return along0_m + 1.5 * t / duration_s; }
+};
+
+Flight randomFlight(std::mt19937_64& rng, int i, double standoff_lo, double standoff_hi) {
+  const double rates[] = {2.0, 5.0, 10.0};
+  Flight f;
+  f.rate_hz = rates[i % 3];
+  f.rays = kRays[(i / 3) % 3];
+  f.standoff_m = std::uniform_real_distribution<double>(standoff_lo + 0.4, standoff_hi - 0.4)(rng);
+  f.facing_rad = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);
+  f.yaw0_rad = f.facing_rad - degToRad(std::uniform_real_distribution<double>(-6.0, 6.0)(rng));
+  f.phase_rad = std::uniform_real_distribution<double>(0.0, 2.0 * M_PI)(rng);
+  f.along0_m = std::uniform_real_distribution<double>(-1.0, -0.5)(rng);
+  return f;
+}
+
+// The first scans of a flight are the filter's start: not counted.
+constexpr int kSettleScans = 5;
+
+struct FlightFigures {
+  Rms scan;      // the single-scan heading (heading_error_scan_rad)
+  Rms filtered;  // the published heading (heading_error_rad)
+  std::array<Rms, 3> filtered_by_rate;  // 2, 5, 10 Hz
+  int scans = 0;
+  int valid = 0;
+  int filtered_scans = 0;
+  int restarts = 0;  // the filter started again after a flight's first scan
+};
+
+int rateIndex(double rate_hz) { return rate_hz < 3.0 ? 0 : rate_hz < 7.0 ? 1 : 2; }
+
+void printFigures(const char* name, const FlightFigures& f) {
+  std::printf("%s flights: %d scans (%d valid, %d filtered, %d restarts); after %d scans of each "
+              "flight: one scan %.3f deg RMS, filtered %.3f deg RMS (2 Hz %.3f, 5 Hz %.3f, "
+              "10 Hz %.3f)\n",
+              name, f.scans, f.valid, f.filtered_scans, f.restarts, kSettleScans,
+              radToDeg(f.scan.value()), radToDeg(f.filtered.value()),
+              radToDeg(f.filtered_by_rate[0].value()), radToDeg(f.filtered_by_rate[1].value()),
+              radToDeg(f.filtered_by_rate[2].value()));
+}
+
+template <typename Render>
+void fly(const Flight& flight, std::uint64_t seed, SurfaceKind kind, Render render,
+         FlightFigures& out) {
+  std::mt19937_64 rng(seed);
+  bi::test::GyroYaw gyro(seed ^ 0x5eedULL);
+  bi::perception::Perception perception;
+  const int scans = static_cast<int>(flight.duration_s * flight.rate_hz);
+  for (int k = 0; k < scans; ++k) {
+    const double t = k / flight.rate_hz;
+    const double yaw = flight.yaw(t);
+    const double truth = bi::geometry::wrapAngle(flight.facing_rad - yaw);
+    bi::msg::SensorFrame frame = render(flight, t, truth, rng);
+    frame.stamp_s = frame.horizontal.stamp_s = frame.vertical.stamp_s = t;
+    frame.horizontal_fresh = frame.vertical_fresh = true;
+    frame.imu.yaw_integrated = gyro.at(t, yaw);
+    const auto& r = perception.step(frame, kind);
+    ++out.scans;
+    if (k > 0 && r.heading_update == bi::perception::HeadingUpdate::kStarted) ++out.restarts;
+    if (!r.fix.valid || !r.fix.heading_valid) continue;
+    ++out.valid;
+    out.filtered_scans += r.fix.heading_filtered ? 1 : 0;
+    if (k < kSettleScans) continue;
+    out.scan.add(r.fix.heading_error_scan_rad - truth);
+    out.filtered.add(r.fix.heading_error_rad - truth);
+    out.filtered_by_rate[static_cast<std::size_t>(rateIndex(flight.rate_hz))].add(
+        r.fix.heading_error_rad - truth);
+  }
+}
+
+TEST(Accuracy, GivenSeededFlightsPastAColumnFaceWhenSteppedThenFilteredHeadingWithinGoal) {
+  std::mt19937_64 rng(4243);
+  FlightFigures figures;
+  for (int i = 0; i < 18; ++i) {
+    const Flight flight = randomFlight(rng, i, 2.0, 8.5);
+    const double width = std::uniform_real_distribution<double>(1.7, 2.3)(rng);
+    auto render = [width](const Flight& f, double t, double heading, std::mt19937_64& r) {
+      bi::test::ColumnTruth truth;
+      truth.standoff_m = f.standoff(t);
+      truth.heading_rad = heading;
+      truth.centre_m = f.along(t);
+      truth.width_m = width;
+      bi::test::ScanSpec spec;
+      spec.rays = f.rays;
+      const auto scans = bi::test::renderColumnCase(truth, {}, spec, r);
+      bi::msg::SensorFrame frame;
+      frame.horizontal = scans.horizontal;
+      frame.vertical = scans.vertical;
+      return frame;
+    };
+    fly(flight, rng(), SurfaceKind::kColumn, render, figures);
+  }
+  printFigures("column", figures);
+  EXPECT_EQ(figures.valid, figures.scans);
+  EXPECT_EQ(figures.filtered_scans, figures.valid);
+  EXPECT_EQ(figures.restarts, 0);  // one face all along: nothing to reset on
+  EXPECT_GT(figures.scan.value(), degToRad(0.14));  // one scan alone misses the goal...
+  EXPECT_LE(figures.filtered.value(), degToRad(0.1));  // ...the filtered heading meets it
+  for (const Rms& r : figures.filtered_by_rate) EXPECT_LE(r.value(), degToRad(0.1));
+}
+
+TEST(Accuracy, GivenSeededFlightsAlongAGirderWebWhenSteppedThenFilteredHeadingWithinGoal) {
+  std::mt19937_64 rng(20261213);
+  FlightFigures figures;
+  for (int i = 0; i < 12; ++i) {
+    const Flight flight = randomFlight(rng, i, 2.0, 9.0);
+    const double top = std::uniform_real_distribution<double>(0.8, 2.5)(rng);
+    const double bottom = top - std::uniform_real_distribution<double>(3.3, 4.7)(rng);
+    auto render = [top, bottom](const Flight& f, double t, double heading, std::mt19937_64& r) {
+      bi::test::GirderTruth truth;
+      truth.standoff_m = f.standoff(t);
+      truth.heading_rad = heading;
+      truth.top_m = top;
+      truth.bottom_m = bottom;
+      bi::test::ScanSpec spec;
+      spec.rays = f.rays;
+      const auto scans = bi::test::renderGirderCase(truth, {}, spec, r);
+      bi::msg::SensorFrame frame;
+      frame.horizontal = scans.horizontal;
+      frame.vertical = scans.vertical;
+      return frame;
+    };
+    fly(flight, rng(), SurfaceKind::kGirder, render, figures);
+  }
+  printFigures("girder", figures);
+  EXPECT_EQ(figures.valid, figures.scans);
+  EXPECT_EQ(figures.filtered_scans, figures.valid);
+  EXPECT_LE(figures.filtered.value(), degToRad(0.1));
+  // The web's long line is nearly exact already: filtering must not make it worse.
+  EXPECT_LE(figures.filtered.value(), 1.1 * figures.scan.value());
 }
 
 }  // namespace

@@ -208,3 +208,40 @@ inline std::string columnFixError(const perception::SurfaceFix& fix, const Colum
 }
 
 }  // namespace bi::test
+
+namespace bi::test {
+
+// The autopilot's gyro-integrated yaw (msg::Imu::yaw_integrated) as the simulator models it
+// (src/sim/vehicle.cpp), generated here from its own seed: true yaw + an arbitrary origin + a
+// bias of ±`bias_deg_h` (a calibrated MEMS gyro: 10°/h) + the angle random walk of white rate
+// noise of density `density_deg_s_rthz` (0.01°/s/√Hz), integrated at 200 Hz.
+class GyroYaw {
+ public:
+  GyroYaw(std::uint64_t seed, double bias_deg_h = 10.0, double density_deg_s_rthz = 0.01)
+      : rng_(seed), density_(geometry::degToRad(density_deg_s_rthz)) {
+    std::uniform_real_distribution<double> origin(-geometry::kPi, geometry::kPi);
+    offset_ = origin(rng_);
+    bias_ = geometry::degToRad(bias_deg_h / 3600.0) * (std::bernoulli_distribution(0.5)(rng_) ? 1.0 : -1.0);
+  }
+
+  // yaw_integrated at time t (s, increasing from call to call) for the true yaw then.
+  double at(double t, double true_yaw) {
+    std::normal_distribution<double> unit(0.0, 1.0);
+    constexpr double kStep = 1.0 / 200.0;
+    while (t_ + kStep <= t) {
+      walk_ += density_ * std::sqrt(kStep) * unit(rng_);
+      t_ += kStep;
+    }
+    return geometry::wrapAngle(true_yaw + offset_ + bias_ * t + walk_);
+  }
+
+ private:
+  std::mt19937_64 rng_;
+  double density_;
+  double offset_ = 0.0;
+  double bias_ = 0.0;
+  double walk_ = 0.0;
+  double t_ = 0.0;
+};
+
+}  // namespace bi::test
