@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "perception/line_fit.hpp"
+
 namespace bi::perception {
 namespace {
 
@@ -18,6 +20,52 @@ double longest(const LineSet& lines) {
 
 double clamp01(double v) { return std::clamp(v, 0.0, 1.0); }
 
+// Moves the k-th smallest of v[lo, hi) to v[k], the smaller ones before it and the larger after
+// (std::nth_element's contract). A quickselect whose partitions are branchless: on the cone's
+// few dozen distances std::nth_element's comparisons mispredict half the time, and the cues
+// spent more on three of them than on the rest of their work. Equal values are split off in a
+// second partition, so quantised ranges cannot stall it; past its depth budget (an adversarial
+// order) it hands over to std::nth_element.
+void selectNth(double* v, std::size_t lo, std::size_t hi, std::size_t k) {
+  auto partition = [v](std::size_t from, std::size_t to, double pivot, bool or_equal) {
+    std::size_t store = from;
+    for (std::size_t i = from; i < to; ++i) {
+      const double x = v[i];
+      const bool left = or_equal ? x <= pivot : x < pivot;
+      v[i] = v[store];
+      v[store] = x;
+      store += left ? 1 : 0;
+    }
+    return store;
+  };
+  int depth = 0;
+  while (hi - lo > 16) {
+    if (++depth > 64) {
+      std::nth_element(v + lo, v + k, v + hi);
+      return;
+    }
+    const double a = v[lo];
+    const double b = v[lo + (hi - lo) / 2];
+    const double c = v[hi - 1];
+    const double pivot = std::max(std::min(a, b), std::min(std::max(a, b), c));
+    const std::size_t less = partition(lo, hi, pivot, false);  // [lo, less) < pivot
+    if (k < less) {
+      hi = less;
+      continue;
+    }
+    const std::size_t equal = partition(less, hi, pivot, true);  // [less, equal) == pivot
+    if (k < equal) return;
+    lo = equal;
+  }
+  // A few left: insertion sort (the order statistic lands in place).
+  for (std::size_t i = lo + 1; i < hi; ++i) {
+    const double x = v[i];
+    std::size_t j = i;
+    for (; j > lo && v[j - 1] > x; --j) v[j] = v[j - 1];
+    v[j] = x;
+  }
+}
+
 }  // namespace
 
 CueTracker::CueTracker(const CueConfig& config) : config_(config) {}
@@ -29,7 +77,6 @@ void CueTracker::reset() {
 
 ConeStats CueTracker::cone(const ScanPoints& points, double bearing, double half_width) {
   ConeStats stats;
-  scratch_.clear();
   const geometry::Vec2 axis(std::cos(bearing), std::sin(bearing));
   const double cos_limit = std::cos(half_width);
   const std::size_t rays = points.state.size();
@@ -65,30 +112,40 @@ ConeStats CueTracker::cone(const ScanPoints& points, double bearing, double half
       }
     }
   }
+  // The distances go to scratch_, which has room for every ray (at most one visit per ray:
+  // the windows are disjoint, and a wrapped one is shorter than the scan).
+  scratch_.resize(std::max(scratch_.capacity(), rays));
+  double* distances = scratch_.data();
+  std::size_t n = 0;
   for (const auto& window : windows) {
-    for (long k = window[0]; k <= window[1]; ++k) {
-      const auto i = static_cast<std::size_t>(wrap ? ((k % n_rays) + n_rays) % n_rays : k);
-      if (points.ray_dir[i].dot(axis) < cos_limit) continue;
+    if (window[0] > window[1]) continue;
+    // The first ray wrapped once (no division per ray).
+    long i = wrap ? ((window[0] % n_rays) + n_rays) % n_rays : window[0];
+    for (long k = window[0]; k <= window[1]; ++k, ++i) {
+      if (i == n_rays) i = 0;
+      const geometry::Vec2& dir = points.ray_dir[static_cast<std::size_t>(i)];
+      if (dir.dot(axis) < cos_limit) continue;
       ++stats.rays;
-      const float r = points.range[i];
+      const float r = points.range[static_cast<std::size_t>(i)];
       if (!std::isfinite(r)) continue;
-      const geometry::Vec2 p = points.origin + static_cast<double>(r) * points.ray_dir[i];
-      if (scratch_.size() < scratch_.capacity()) {
-        scratch_.push_back(p.dot(axis));
-      }
+      const geometry::Vec2 p = points.origin + static_cast<double>(r) * dir;
+      distances[n++] = p.dot(axis);
     }
   }
-  stats.count = static_cast<int>(scratch_.size());
-  if (scratch_.empty()) return stats;
-  // Three order statistics: selections, not a sort.
-  const std::size_t n = scratch_.size();
-  const auto at = [&](std::size_t k) {
-    std::nth_element(scratch_.begin(), scratch_.begin() + static_cast<std::ptrdiff_t>(k), scratch_.end());
-    return scratch_[k];
-  };
-  stats.median_m = at(n / 2);
-  const double upper = at((3 * n) / 4);
-  stats.spread_m = upper - at(n / 4);
+  stats.count = static_cast<int>(n);
+  if (n == 0) return stats;
+  // Three order statistics: selections, not a sort; the quartiles are each searched for only
+  // on their side of the median.
+  double* v = distances;
+  const std::size_t mid = n / 2;
+  const std::size_t q1 = n / 4;
+  const std::size_t q3 = (3 * n) / 4;
+  selectNth(v, 0, n, mid);
+  stats.median_m = v[mid];
+  if (q3 > mid) selectNth(v, mid + 1, n, q3);
+  const double upper = v[q3];
+  if (q1 < mid) selectNth(v, 0, mid, q1);
+  stats.spread_m = upper - v[q1];
   return stats;
 }
 
@@ -139,7 +196,7 @@ void CueTracker::compute(const ScanPoints& horizontal, const LineSet& horizontal
       cue.value = fix.continuation_below.rho_m;
     }
     for (const LineSegment& s : vertical_lines) {
-      if (std::abs(geometry::wrapAngle(s.line.theta)) > geometry::degToRad(20.0)) continue;
+      if (std::abs(wrapTurn(s.line.theta)) > geometry::degToRad(20.0)) continue;
       if (s.length() < config_.column_min_length_m) continue;
       if (high(s) > below + 0.3 || low(s) >= below) continue;
       if (web && std::abs(s.line.rho - fix.primary_line.line.rho) < 0.05 &&

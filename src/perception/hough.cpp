@@ -14,6 +14,8 @@ constexpr int kMaxThetaBins = 1440;
 // Up to this many consecutive silent rays on a surface are dropouts, not a gap or an end.
 constexpr int kMaxDropoutRun = 8;
 constexpr int kMaxRhoBins = 8192;
+// Dense scans vote with a subsample of at most this many returns.
+constexpr int kMaxVoters = 240;
 
 // Where ray `ray` meets the line, as an offset along `dir`; false when it never does.
 // A line with its normal computed once (the edge and gap tests evaluate it ray by ray).
@@ -358,23 +360,34 @@ LineExtractor::LineExtractor(const LineSearch& search)
   row_ = n_rho_ + 1;
   acc_.assign(static_cast<std::size_t>(n_theta_) * static_cast<std::size_t>(row_), 0);
   candidates_.resize(acc_.size());
+  // The sparse search touches at most kMaxVoters cells per row (and uses it only below a
+  // quarter of the cells).
+  touched_.resize(std::min(static_cast<std::size_t>(kMaxVoters) * static_cast<std::size_t>(n_theta_),
+                           acc_.size() / 4 + 1));
+  cell_mark_.assign(acc_.size(), std::uint16_t{0});
   pair_sums_.assign(acc_.size() + 2 * static_cast<std::size_t>(row_), 0);
   peak_mask_.assign(static_cast<std::size_t>(row_) + 8, 0);
 }
 
-void LineExtractor::voteAll(int voters, int delta) {
+void LineExtractor::voteAll(int voters, int delta, bool record) {
   // Row by row: the bins of a row are computed for all voters at once (vectorised), then
   // counted.
   std::int16_t* row = acc_.data();
   const float* vx = voter_x_.data();
   const float* vy = voter_y_.data();
   std::uint16_t* bins = voter_bin_.data();
+  std::uint32_t* touched = touched_.data();
+  const auto d = static_cast<std::int16_t>(delta);
   for (int k = 0; k < n_theta_; ++k, row += row_) {
     const float c = cos_[static_cast<std::size_t>(k)];
     const float s = sin_[static_cast<std::size_t>(k)];
     for (int v = 0; v < voters; ++v) bins[v] = rhoBin(vx[v] * c + vy[v] * s);
-    const auto d = static_cast<std::int16_t>(delta);
     for (int v = 0; v < voters; ++v) row[bins[v]] = static_cast<std::int16_t>(row[bins[v]] + d);
+    if (record) {
+      const auto base = static_cast<std::uint32_t>(k * row_);
+      for (int v = 0; v < voters; ++v) touched[v] = base + bins[v];
+      touched += voters;
+    }
   }
 }
 
@@ -415,37 +428,45 @@ LineMoments LineExtractor::moments(const ScanPoints& points, const geometry::Lin
 int LineExtractor::collect(const ScanPoints& points, const geometry::Line2& line, double band,
                            double near_band) {
   const geometry::Vec2 normal = line.normal();
+  const double nx = normal.x();
+  const double ny = normal.y();
+  const double rho = line.rho;
   const geometry::Vec2* p = points.plane.data();
   const std::uint8_t* used = used_.data();
-  near_.resize(points.plane.size());  // within the reserved capacity
-  int* out = near_.data();
-  int count = 0;
+  // Both lists in one branchless pass (each return is written, and counted when it belongs):
+  // they have room for every return, and every return lies in exactly one piece.
+  int* near = near_.data();
+  int* in = inliers_.data();
+  int n_near = 0;
+  int n_in = 0;
   const double wide = std::max(band, near_band);
   // A piece's returns lie within the splitter's band of its chord, so a piece whose ends are
   // both farther than that beyond the band on one side has none near the line.
   const double slack = wide + splitter_.band();
   for (const ScanPiece& piece : splitter_.pieces()) {
-    const double da = normal.dot(p[piece.first]) - line.rho;
-    const double db = normal.dot(p[piece.last]) - line.rho;
+    const double da = nx * p[piece.first].x() + ny * p[piece.first].y() - rho;
+    const double db = nx * p[piece.last].x() + ny * p[piece.last].y() - rho;
     if (piece.bounded && (std::min(da, db) > slack || std::max(da, db) < -slack)) continue;
     for (int i = piece.first; i <= piece.last; ++i) {
-      out[count] = i;
-      const bool in = used[i] == 0U && std::abs(normal.dot(p[i]) - line.rho) <= wide;
-      count += in ? 1 : 0;
+      const double d = std::abs(nx * p[i].x() + ny * p[i].y() - rho);
+      const bool free = used[i] == 0U;
+      near[n_near] = i;
+      n_near += free && d <= wide ? 1 : 0;
+      in[n_in] = i;
+      n_in += free && d <= band ? 1 : 0;
     }
   }
-  near_.resize(static_cast<std::size_t>(count));
-  inliers_.clear();
-  for (int member : near_) {
-    if (std::abs(normal.dot(p[member]) - line.rho) <= band) inliers_.push_back(member);  // reserved
-  }
-  return static_cast<int>(inliers_.size());
+  n_near_ = n_near;
+  n_inliers_ = n_in;
+  return n_in;
 }
 
 void LineExtractor::finishSegment(const ScanPoints& points, const int* members, int count,
-                                  double hint_theta, LineSet& out) const {
+                                  double hint_theta, LineSet& out,
+                                  const LineMoments* moments) const {
   if (count < search_.min_support || out.count >= search_.max_lines) return;
-  const auto fit = fitLineTls(points.plane.data(), members, count, hint_theta);
+  const auto fit = moments != nullptr ? fitLineTls(*moments, hint_theta)
+                                      : fitLineTls(points.plane.data(), members, count, hint_theta);
   if (!fit) return;
   LineSegment& segment = out.lines[static_cast<std::size_t>(out.count)];
   segment = LineSegment{};
@@ -474,28 +495,83 @@ void LineExtractor::addSegments(const ScanPoints& points, const geometry::Line2&
                                 LineSet& out) {
   const geometry::Vec2 dir = offsetDirection(line);
   const geometry::Vec2 normal = line.normal();
-  order_.clear();
-  for (int member : inliers_) {
-    order_.push_back({dir.dot(points.plane[static_cast<std::size_t>(member)]), member});
-  }
+  const geometry::Vec2* p = points.plane.data();
+  const int count = n_inliers_;
+  if (count == 0) return;
+  Ordered* order = order_.data();  // room for every return
   // Returns on a line come in scan order, which runs along it one way or the other (a full
-  // circle's seam aside): sort only when they are not already ordered.
-  auto before = [](const Ordered& a, const Ordered& b) { return a.offset < b.offset; };
-  if (!std::is_sorted(order_.begin(), order_.end(), before)) {
-    std::reverse(order_.begin(), order_.end());
-    if (!std::is_sorted(order_.begin(), order_.end(), before)) std::sort(order_.begin(), order_.end(), before);
+  // circle's seam aside): sort only when they are not already ordered, and split only when
+  // some step along the line is wider than a gap can be (both seen in this pass). The sums
+  // for the refit are gathered in the same pass (two interleaved sets, so that the additions
+  // do not wait on each other): an unsplit line, the usual case, needs no other.
+  bool ascending = true;
+  bool descending = true;
+  double widest_up = 0.0;    // the largest step to a larger offset
+  double widest_down = 0.0;  // ... and to a smaller one
+  struct Sums {
+    double sx = 0.0, sy = 0.0, sxx = 0.0, syy = 0.0, sxy = 0.0;
+    void add(double x, double y) {
+      sx += x;
+      sy += y;
+      sxx += x * x;
+      syy += y * y;
+      sxy += x * y;
+    }
+  };
+  Sums even;
+  Sums odd;
+  const geometry::Vec2 origin = p[inliers_[0]];
+  auto visit = [&](int k, Sums& sums) {
+    const int member = inliers_[static_cast<std::size_t>(k)];
+    const geometry::Vec2& q = p[member];
+    const double t = dir.dot(q);
+    order[k] = {t, member};
+    if (k > 0) {
+      const double previous = order[k - 1].offset;
+      ascending = ascending && !(t < previous);
+      descending = descending && !(previous < t);
+      widest_up = std::max(widest_up, t - previous);
+      widest_down = std::max(widest_down, previous - t);
+    }
+    sums.add(q.x() - origin.x(), q.y() - origin.y());
+  };
+  int k = 0;
+  for (; k + 1 < count; k += 2) {
+    visit(k, even);
+    visit(k + 1, odd);
   }
-  piece_.clear();
-  for (std::size_t k = 0; k < order_.size(); ++k) {
-    if (!piece_.empty()) {
-      const double step = order_[k].offset - order_[k - 1].offset;
+  if (k < count) visit(k, even);
+  if ((ascending && widest_up <= search_.min_gap_m) ||
+      (descending && widest_down <= search_.min_gap_m)) {
+    LineMoments moments;
+    moments.origin = origin;
+    moments.count = count;
+    moments.sx = even.sx + odd.sx;
+    moments.sy = even.sy + odd.sy;
+    moments.sxx = even.sxx + odd.sxx;
+    moments.syy = even.syy + odd.syy;
+    moments.sxy = even.sxy + odd.sxy;
+    finishSegment(points, inliers_.data(), count, line.theta, out, &moments);
+    return;
+  }
+  if (!ascending) {
+    std::reverse(order, order + count);
+    if (!descending) {
+      std::sort(order, order + count,
+                [](const Ordered& a, const Ordered& b) { return a.offset < b.offset; });
+    }
+  }
+  int* piece = piece_.data();  // room for every return
+  int n_piece = 0;
+  for (k = 0; k < count; ++k) {
+    if (n_piece > 0) {
+      const double step = order[k].offset - order[k - 1].offset;
       bool split = false;
       if (step > search_.min_gap_m) {
         // Far apart even for the sparser of the two rays' spacings on this line...
         double spacing = std::numeric_limits<double>::infinity();
-        for (const int member : {order_[k - 1].member, order_[k].member}) {
-          const geometry::Vec2 from_sensor =
-              points.plane[static_cast<std::size_t>(member)] - points.origin;
+        for (const int member : {order[k - 1].member, order[k].member}) {
+          const geometry::Vec2 from_sensor = p[member] - points.origin;
           const double range = from_sensor.norm();
           const double cos_incidence =
               range > 1e-9 ? std::abs(normal.dot(from_sensor)) / range : 1.0;
@@ -504,17 +580,17 @@ void LineExtractor::addSegments(const ScanPoints& points, const geometry::Line2&
         split = step > search_.gap_spacings * spacing;
         // ...or the rays between got past the surface.
         split = split || realGap(points, FastLine(line), search_.inlier_band_m,
-                                 points.index[static_cast<std::size_t>(order_[k - 1].member)],
-                                 points.index[static_cast<std::size_t>(order_[k].member)]);
+                                 points.index[static_cast<std::size_t>(order[k - 1].member)],
+                                 points.index[static_cast<std::size_t>(order[k].member)]);
       }
       if (split) {
-        finishSegment(points, piece_.data(), static_cast<int>(piece_.size()), line.theta, out);
-        piece_.clear();
+        finishSegment(points, piece, n_piece, line.theta, out);
+        n_piece = 0;
       }
     }
-    piece_.push_back(order_[k].member);
+    piece[n_piece++] = order[k].member;
   }
-  finishSegment(points, piece_.data(), static_cast<int>(piece_.size()), line.theta, out);
+  finishSegment(points, piece, n_piece, line.theta, out);
 }
 
 bool LineExtractor::tryLine(const ScanPoints& points, geometry::Line2 line, double first_band,
@@ -537,7 +613,7 @@ bool LineExtractor::tryLine(const ScanPoints& points, geometry::Line2 line, doub
   const int before = out.count;
   addSegments(points, line, out);
   if (out.count == before) return false;
-  for (int member : near_) used_[static_cast<std::size_t>(member)] = 1;
+  for (int k = 0; k < n_near_; ++k) used_[static_cast<std::size_t>(near_[static_cast<std::size_t>(k)])] = 1;
   return true;
 }
 
@@ -554,10 +630,10 @@ void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
     voters_.reserve(static_cast<std::size_t>(n));
     seeds_.reserve(static_cast<std::size_t>(n));
     outside_.reserve(static_cast<std::size_t>(n));
-    inliers_.reserve(static_cast<std::size_t>(n));
-    near_.reserve(static_cast<std::size_t>(n));
-    order_.reserve(static_cast<std::size_t>(n));
-    piece_.reserve(static_cast<std::size_t>(n));
+    inliers_.resize(static_cast<std::size_t>(n));
+    near_.resize(static_cast<std::size_t>(n));
+    order_.resize(static_cast<std::size_t>(n));
+    piece_.resize(static_cast<std::size_t>(n));
   }
   std::fill(used_.begin(), used_.begin() + n, std::uint8_t{0});
 
@@ -620,10 +696,9 @@ void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
 void LineExtractor::houghSearch(const ScanPoints& points, LineSet& out) {
   const int n = static_cast<int>(points.plane.size());
   std::fill(voted_.begin(), voted_.begin() + n, std::uint8_t{0});
-  std::fill(acc_.begin(), acc_.end(), std::int16_t{0});
+  // The accumulator is all zeros here (cleared when the last search ended).
   // Many voters vote with a subsample (the refit uses every return, so accuracy holds), which
   // also keeps the 16-bit cells far from overflow.
-  constexpr int kMaxVoters = 240;
   const int n_voters = static_cast<int>(voters_.size());
   const int stride = std::max(1, (n_voters + kMaxVoters - 1) / kMaxVoters);
   int voters = 0;
@@ -633,12 +708,18 @@ void LineExtractor::houghSearch(const ScanPoints& points, LineSet& out) {
     voter_x_[static_cast<std::size_t>(voters)] = static_cast<float>(points.plane[i].x());
     voter_y_[static_cast<std::size_t>(voters)] = static_cast<float>(points.plane[i].y());
   }
-  voteAll(voters, 1);
-  const int min_votes = std::max(3, search_.min_support / stride);
-  std::int16_t* a = acc_.data();
+  // Few voters touch few cells: then the peaks are looked for, and the accumulator cleared,
+  // only where they voted (the leftovers of a scan the pieces explained are often a handful of
+  // returns), instead of over every cell. Both ways find the same candidates.
+  const std::size_t rows = static_cast<std::size_t>(n_theta_);
   const std::size_t row = static_cast<std::size_t>(row_);
   const std::size_t bins = static_cast<std::size_t>(n_rho_);
-  for (std::size_t k = 0; k < static_cast<std::size_t>(n_theta_); ++k) a[k * row + bins] = 0;
+  const bool sparse = 4 * static_cast<std::size_t>(voters) * rows < acc_.size();
+  voteAll(voters, 1, sparse);
+  const std::size_t n_touched = sparse ? static_cast<std::size_t>(voters) * rows : 0;
+  const int min_votes = std::max(3, search_.min_support / stride);
+  std::int16_t* a = acc_.data();
+  for (std::size_t k = 0; k < rows; ++k) a[k * row + bins] = 0;
 
   // Peaks are scored over two neighbouring ρ bins: a surface whose ρ falls on a bin boundary
   // splits its votes, and would otherwise lose to a worse line through clutter. Only local
@@ -648,37 +729,65 @@ void LineExtractor::houghSearch(const ScanPoints& points, LineSet& out) {
   std::size_t n_candidates = 0;
   Candidate* candidates = candidates_.data();
   auto pair = [&](std::size_t i) { return a[i] + a[i + 1]; };  // the dump cell is 0
-  // Sums of neighbouring pairs, row by row, framed by a zero row above and below and a zero
-  // in each row's dump position; then the local maxima over the threshold as a mask
-  // (branchless, vectorised); only the few set cells are visited.
-  const std::size_t rows = static_cast<std::size_t>(n_theta_);
-  std::int16_t* sums = pair_sums_.data() + row;  // row k of the sums starts at sums + k * row
-  for (std::size_t k = 0; k < rows; ++k) {
-    const std::int16_t* r = a + k * row;
-    std::int16_t* sr = sums + k * row;
-    for (std::size_t j = 0; j < bins; ++j) sr[j] = static_cast<std::int16_t>(r[j] + r[j + 1]);
-    sr[bins] = 0;
-  }
-  std::uint8_t* mask = peak_mask_.data();
   const auto threshold = static_cast<std::int16_t>(min_votes);
-  for (std::size_t k = 0; k < rows; ++k) {
-    const std::int16_t* sr = sums + k * row;
-    const std::int16_t* up = sr - row;
-    const std::int16_t* down = sr + row;
-    mask[0] = static_cast<std::uint8_t>(sr[0] >= threshold && sr[0] >= sr[1] && sr[0] >= up[0] &&
-                                        sr[0] >= down[0]);
-    for (std::size_t j = 1; j < bins; ++j) {
-      const std::int16_t v = sr[j];
-      mask[j] = static_cast<std::uint8_t>((v >= threshold) & (v >= sr[j - 1]) & (v >= sr[j + 1]) &
-                                          (v >= up[j]) & (v >= down[j]));
+  if (sparse) {
+    // A pair sum over the threshold needs a vote in the cell or the next one: the candidates
+    // are among the touched cells and their left neighbours. Out-of-grid neighbours count 0,
+    // as the dense pass's zero frame does; each cell is looked at once (a generation mark).
+    if (++mark_generation_ == 0) {  // wrapped: no cell may keep an old mark that matches
+      std::fill(cell_mark_.begin(), cell_mark_.end(), std::uint16_t{0});
+      mark_generation_ = 1;
     }
-    for (std::size_t j = 0; j < bins; j += 8) {
-      std::uint64_t word = 0;
-      std::memcpy(&word, mask + j, sizeof word);  // the mask has 8 spare bytes
-      if (word == 0) continue;
-      for (std::size_t b = j; b < std::min(bins, j + 8); ++b) {
-        if (mask[b] != 0U) {
-          candidates[n_candidates++] = {sr[b], static_cast<std::uint32_t>(k * row + b)};
+    auto sumAt = [&](std::size_t k, std::size_t j) {
+      return k < rows && j < bins ? pair(k * row + j) : 0;
+    };
+    for (std::size_t t = 0; t < n_touched; ++t) {
+      const std::size_t cell = touched_[t];
+      const std::size_t k = cell / row;
+      const std::size_t j0 = cell % row;
+      if (j0 >= bins) continue;  // the dump cell
+      for (std::size_t j = j0 == 0 ? 0 : j0 - 1; j <= j0; ++j) {
+        const std::size_t c = k * row + j;
+        if (cell_mark_[c] == mark_generation_) continue;
+        cell_mark_[c] = mark_generation_;
+        const int v = pair(c);
+        if (v >= threshold && v >= sumAt(k, j + 1) && (j == 0 || v >= sumAt(k, j - 1)) &&
+            v >= sumAt(k - 1, j) && v >= sumAt(k + 1, j)) {
+          candidates[n_candidates++] = {static_cast<std::int16_t>(v), static_cast<std::uint32_t>(c)};
+        }
+      }
+    }
+  } else {
+    // Sums of neighbouring pairs, row by row, framed by a zero row above and below and a zero
+    // in each row's dump position; then the local maxima over the threshold as a mask
+    // (branchless, vectorised); only the few set cells are visited.
+    std::int16_t* sums = pair_sums_.data() + row;  // row k of the sums starts at sums + k * row
+    for (std::size_t k = 0; k < rows; ++k) {
+      const std::int16_t* r = a + k * row;
+      std::int16_t* sr = sums + k * row;
+      for (std::size_t j = 0; j < bins; ++j) sr[j] = static_cast<std::int16_t>(r[j] + r[j + 1]);
+      sr[bins] = 0;
+    }
+    std::uint8_t* mask = peak_mask_.data();
+    for (std::size_t k = 0; k < rows; ++k) {
+      const std::int16_t* sr = sums + k * row;
+      const std::int16_t* up = sr - row;
+      const std::int16_t* down = sr + row;
+      mask[0] = static_cast<std::uint8_t>(sr[0] >= threshold && sr[0] >= sr[1] && sr[0] >= up[0] &&
+                                          sr[0] >= down[0]);
+      for (std::size_t j = 1; j < bins; ++j) {
+        const std::int16_t v = sr[j];
+        mask[j] = static_cast<std::uint8_t>((v >= threshold) & (v >= sr[j - 1]) & (v >= sr[j + 1]) &
+                                            (v >= up[j]) & (v >= down[j]));
+      }
+      for (std::size_t j = 0; j < bins; j += 8) {
+        std::uint64_t word = 0;
+        std::memcpy(&word, mask + j, sizeof word);  // the mask has 8 spare bytes
+        if (word == 0) continue;
+        for (std::size_t b = j; b < std::min(bins, j + 8); ++b) {
+          if (mask[b] != 0U) {
+            candidates[n_candidates++] = {sr[b], static_cast<std::uint32_t>(k * row + b)};
+          }
         }
       }
     }
@@ -730,15 +839,22 @@ void LineExtractor::houghSearch(const ScanPoints& points, LineSet& out) {
     }
     // The returns it explains leave the accumulator, so no near-duplicate follows.
     int unvoters = 0;
-    for (int member : near_) {
+    for (int e = 0; e < n_near_; ++e) {
+      const int member = near_[static_cast<std::size_t>(e)];
       if (voted_[static_cast<std::size_t>(member)] == 0U) continue;
       voter_x_[static_cast<std::size_t>(unvoters)] = static_cast<float>(points.plane[static_cast<std::size_t>(member)].x());
       voter_y_[static_cast<std::size_t>(unvoters)] = static_cast<float>(points.plane[static_cast<std::size_t>(member)].y());
       ++unvoters;
     }
-    voteAll(unvoters, -1);
-    for (std::size_t kk = 0; kk < static_cast<std::size_t>(n_theta_); ++kk) a[kk * row + bins] = 0;
+    voteAll(unvoters, -1, false);
+    for (std::size_t kk = 0; kk < rows; ++kk) a[kk * row + bins] = 0;
     if (pair(peak) >= current) suppress(peak);  // progress whatever the band
+  }
+  // All zeros again for the next search: only the cells the voters touched can be nonzero.
+  if (sparse) {
+    for (std::size_t t = 0; t < n_touched; ++t) a[touched_[t]] = 0;
+  } else {
+    std::fill(acc_.begin(), acc_.end(), std::int16_t{0});
   }
 }
 

@@ -31,8 +31,9 @@ class LineExtractor {
   const LineSearch& search() const { return search_; }
 
  private:
-  // Adds `delta` to the cells of the first `voters` points of voter_x_/voter_y_.
-  void voteAll(int voters, int delta);
+  // Adds `delta` to the cells of the first `voters` points of voter_x_/voter_y_; with
+  // `record`, lists the cells in touched_ (row by row).
+  void voteAll(int voters, int delta, bool record);
   // Refits `line` (`passes` TLS refits, the first on the returns within `first_band`), then
   // adds its segments; true when a segment was added, and then its returns are explained.
   bool tryLine(const ScanPoints& points, geometry::Line2 line, double first_band, int passes,
@@ -47,11 +48,14 @@ class LineExtractor {
   }
   // Sums of the unexplained returns within `band` of the line.
   LineMoments moments(const ScanPoints& points, const geometry::Line2& line, double band) const;
-  // The unexplained returns within `band` of the line (inliers_) and within `near_band` (near_).
+  // The unexplained returns within `band` of the line (inliers_) and within `near_band` (near_);
+  // returns the inliers' count.
   int collect(const ScanPoints& points, const geometry::Line2& line, double band, double near_band);
   void addSegments(const ScanPoints& points, const geometry::Line2& line, LineSet& out);
+  // Refits the members (from `moments` when given: their sums) and adds the segment unless it
+  // is a near-duplicate of one found before.
   void finishSegment(const ScanPoints& points, const int* members, int count,
-                     double hint_theta, LineSet& out) const;
+                     double hint_theta, LineSet& out, const LineMoments* moments = nullptr) const;
 
   LineSearch search_;
   int n_theta_ = 0;
@@ -76,8 +80,11 @@ class LineExtractor {
   std::vector<int> voters_;          // return indices that vote in the Hough search
   std::vector<std::uint8_t> voted_;  // per return: it voted (so it un-votes when explained)
   std::vector<std::uint8_t> used_;   // per return: already explained by a line
-  std::vector<int> inliers_;         // return indices
-  std::vector<int> near_;
+  // Return indices, with room for every return: the first n_inliers_ / n_near_ are in use.
+  std::vector<int> inliers_;  // within the inlier band of the line being tried
+  std::vector<int> near_;     // within twice the band (explained once the line is taken)
+  int n_inliers_ = 0;
+  int n_near_ = 0;
   struct Ordered {
     double offset;
     int member;
@@ -91,6 +98,9 @@ class LineExtractor {
   std::vector<Candidate> candidates_;  // sized to the accumulator: never grows
   std::vector<std::int16_t> pair_sums_;  // framed by a zero row above and below
   std::vector<std::uint8_t> peak_mask_;  // one row's local maxima
+  std::vector<std::uint32_t> touched_;   // the cells the voters of a sparse search voted in
+  std::vector<std::uint16_t> cell_mark_;  // per cell: the sparse search that last looked at it
+  std::uint16_t mark_generation_ = 0;
 };
 
 // Fills a segment's extents and edges from its inliers (exposed for the benchmark peers, which
