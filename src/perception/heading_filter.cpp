@@ -72,7 +72,12 @@ void YawHistory::add(double stamp_s, double yaw_rad) {
     clear();
     return;
   }
-  if (count_ > 0 && !(stamp_s > sample(count_ - 1).stamp_s)) clear();
+  if (count_ > 0 && stamp_s == sample(count_ - 1).stamp_s) {
+    // The same frame again (a repeated stamp): its latest yaw stands.
+    samples_[static_cast<std::size_t>((head_ + kCapacity - 1) % kCapacity)].yaw_rad = yaw_rad;
+    return;
+  }
+  if (count_ > 0 && stamp_s < sample(count_ - 1).stamp_s) clear();
   samples_[static_cast<std::size_t>(head_)] = {stamp_s, yaw_rad};
   head_ = (head_ + 1) % kCapacity;
   count_ = std::min(count_ + 1, kCapacity);

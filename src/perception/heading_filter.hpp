@@ -106,7 +106,8 @@ class YawHistory {
   static constexpr int kCapacity = 256;
 
   void clear() { count_ = 0; }
-  // A stamp that is not after the last one restarts the history (a reset clock).
+  // A stamp before the last one restarts the history (a reset clock); the same stamp again
+  // replaces the last yaw.
   void add(double stamp_s, double yaw_rad);
   // The yaw at t, interpolated between the frames around it; nullopt outside the history.
   std::optional<double> at(double t_s) const;

@@ -40,6 +40,11 @@ HeadingMeasurement measurement(double t, double yaw, double error, double sigma 
   return m;
 }
 
+// The published heading error; NaN (a failing comparison) without an estimate.
+double err(const HeadingFilter& filter, double yaw) {
+  return filter.headingError(yaw).value_or(std::nan(""));
+}
+
 TEST(HeadingFilter, GivenScansOfAFixedBearingWhenFusedThenConvergesFarBelowOneScansError) {
   std::mt19937_64 rng(11);
   std::normal_distribution<double> noise(0.0, kScanSigma);
@@ -55,7 +60,7 @@ TEST(HeadingFilter, GivenScansOfAFixedBearingWhenFusedThenConvergesFarBelowOneSc
     EXPECT_EQ(u, k == 0 ? HeadingUpdate::kStarted : HeadingUpdate::kFused) << k;
     if (k < 10) continue;
     raw.add(scan - truth);
-    filtered.add(*filter.headingError(yaw) - truth);
+    filtered.add(err(filter, yaw) - truth);
   }
   std::printf("fixed bearing, 10 Hz: one scan %.3f deg RMS, filtered %.3f deg RMS, sigma %.3f deg\n",
               radToDeg(raw.value()), radToDeg(filtered.value()), radToDeg(filter.sigma()));
@@ -79,9 +84,9 @@ TEST(HeadingFilter, GivenARealTurnOfTheSurfaceWhenScannedThenFollowedWithinTwoSc
     EXPECT_EQ(first, HeadingUpdate::kGated) << step_deg;
     EXPECT_EQ(second, HeadingUpdate::kFollowed) << step_deg;
     // Two scans in: the new surface, as well as two scans can say.
-    EXPECT_NEAR(*filter.headingError(yaw), truth, 4.0 * kScanSigma) << step_deg;
+    EXPECT_NEAR(err(filter, yaw), truth, 4.0 * kScanSigma) << step_deg;
     for (int k = 0; k < 30; ++k) filter.update(measurement(4.2 + 0.1 * k, yaw, truth + noise(rng)));
-    EXPECT_NEAR(*filter.headingError(yaw), truth, degToRad(0.1)) << step_deg;
+    EXPECT_NEAR(err(filter, yaw), truth, degToRad(0.1)) << step_deg;
   }
 }
 
@@ -96,13 +101,13 @@ TEST(HeadingFilter, GivenOneOutlierScanWhenGatedThenEstimateUntouchedAndNextScan
   EXPECT_DOUBLE_EQ(filter.bearing(), before);
   EXPECT_EQ(filter.fusedScans(), fused);
   EXPECT_EQ(filter.update(measurement(4.1, 0.0, noise(rng))), HeadingUpdate::kFused);
-  EXPECT_NEAR(*filter.headingError(0.0), 0.0, degToRad(0.1));
+  EXPECT_NEAR(err(filter, 0.0), 0.0, degToRad(0.1));
   // Scans that disagree with the estimate and with one another: after max_rejections the
   // filter starts again rather than hold an estimate nothing confirms.
   EXPECT_EQ(filter.update(measurement(4.2, 0.0, degToRad(3.0))), HeadingUpdate::kGated);
   EXPECT_EQ(filter.update(measurement(4.3, 0.0, degToRad(-3.0))), HeadingUpdate::kGated);
   EXPECT_EQ(filter.update(measurement(4.4, 0.0, degToRad(6.0))), HeadingUpdate::kStarted);
-  EXPECT_NEAR(*filter.headingError(0.0), degToRad(6.0), 1e-12);
+  EXPECT_NEAR(err(filter, 0.0), degToRad(6.0), 1e-12);
 }
 
 TEST(HeadingFilter, GivenADifferentSurfaceOrAGapWhenScannedThenStartsAgain) {
@@ -153,19 +158,26 @@ TEST(HeadingFilter, GivenUnusableSettingsWhenPerceptionBuiltThenInputError) {
   EXPECT_FALSE(bi::perception::checkHeadingFilterConfig(c).empty());
 }
 
+double at(const bi::perception::YawHistory& history, double t) {
+  return history.at(t).value_or(std::nan(""));
+}
+
 TEST(YawHistory, GivenFramesWhenAskedBetweenThemThenInterpolatedAcrossTheWrap) {
   bi::perception::YawHistory history;
   EXPECT_FALSE(history.at(0.0).has_value());
   history.add(0.0, 3.1);
   history.add(0.1, -3.1);  // +0.083 rad across ±π
-  EXPECT_NEAR(*history.at(0.05), wrapAngle(3.1 + 0.5 * (2.0 * M_PI - 6.2)), 1e-12);
+  EXPECT_NEAR(at(history, 0.05), wrapAngle(3.1 + 0.5 * (2.0 * M_PI - 6.2)), 1e-12);
   EXPECT_FALSE(history.at(0.2).has_value());
   EXPECT_FALSE(history.at(-0.1).has_value());
   for (int k = 2; k < 1000; ++k) history.add(0.1 * k, 0.001 * k);
-  EXPECT_NEAR(*history.at(99.85), 0.9985, 1e-9);
+  EXPECT_NEAR(at(history, 99.85), 0.9985, 1e-9);
   EXPECT_FALSE(history.at(1.0).has_value());  // older than the ring holds
-  history.add(5.0, 0.0);                      // the clock went back: start again
+  history.add(0.1 * 999, 0.5);  // the same frame again: its latest yaw
+  EXPECT_NEAR(at(history, 99.85), 0.5 * (0.998 + 0.5), 1e-9);
+  history.add(5.0, 0.0);  // the clock went back: start again
   EXPECT_FALSE(history.at(99.85).has_value());
+  EXPECT_NEAR(at(history, 5.0), 0.0, 1e-12);
 }
 
 // --- inside Perception::step, on rendered column scans -------------------------------------
