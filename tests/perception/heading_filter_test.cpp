@@ -70,6 +70,40 @@ TEST(HeadingFilter, GivenScansOfAFixedBearingWhenFusedThenConvergesFarBelowOneSc
   EXPECT_EQ(filter.fusedScans(), 100);
 }
 
+TEST(HeadingFilter, GivenAGyroYawDriftingWhenTheSameFaceIsScannedThenTheDriftCancels) {
+  // yaw_integrated = true yaw + an arbitrary origin + bias × t (+ the angle random walk): the
+  // scan's bearing and the yaw it is published at carry the same drift. Only the filter's lag
+  // behind the drift is left (≈ bias × 3 s at 10 Hz on a column face).
+  for (const double bias_deg_h : {10.0, -10.0, 36.0}) {
+    std::mt19937_64 rng(14);
+    std::normal_distribution<double> noise(0.0, kScanSigma);
+    std::normal_distribution<double> unit(0.0, 1.0);
+    HeadingFilter filter;
+    const double facing = -2.5;
+    const double origin = 1.9;
+    double walk = 0.0;
+    Rms filtered;
+    double mean = 0.0;
+    for (int k = 0; k < 1200; ++k) {  // 2 minutes at 10 Hz
+      const double t = 0.1 * k;
+      walk += degToRad(0.01) * std::sqrt(0.1) * unit(rng);
+      const double yaw = facing + degToRad(6.0) * std::sin(0.2 * t);
+      const double integrated = wrapAngle(yaw + origin + degToRad(bias_deg_h / 3600.0) * t + walk);
+      const double truth = wrapAngle(facing - yaw);
+      const HeadingUpdate u = filter.update(measurement(t, integrated, truth + noise(rng)));
+      ASSERT_EQ(u, k == 0 ? HeadingUpdate::kStarted : HeadingUpdate::kFused) << k;
+      if (k < 20) continue;
+      const double e = err(filter, integrated) - truth;
+      filtered.add(e);
+      mean += e / 1180.0;
+    }
+    std::printf("gyro drift %+.0f deg/h: filtered %.3f deg RMS, mean %+.4f deg\n", bias_deg_h,
+                radToDeg(filtered.value()), radToDeg(mean));
+    EXPECT_LT(filtered.value(), degToRad(0.06)) << bias_deg_h;
+    EXPECT_LT(std::abs(mean), degToRad(std::abs(bias_deg_h) / 3600.0 * 3.0 + 0.01)) << bias_deg_h;
+  }
+}
+
 TEST(HeadingFilter, GivenARealTurnOfTheSurfaceWhenScannedThenFollowedWithinTwoScans) {
   for (const double step_deg : {1.5, 3.0, -8.0, 45.0}) {
     std::mt19937_64 rng(12);
