@@ -5,6 +5,7 @@
 // nothing here can carry ground truth: the autonomy sees only what a real drone would.
 
 #include <Eigen/Core>
+#include <array>
 #include <limits>
 #include <vector>
 
@@ -46,6 +47,27 @@ struct VelocityEstimate {
   bool valid = false;
 };
 
+// The autopilot's attitude as it propagates it from the gyro alone, at a fixed rate (PX4
+// publishes its attitude at 50 Hz or more; mavros passes it on): smooth over the second a
+// scan takes, since it carries only the gyro's noise density, but drifting over minutes with
+// the gyro's bias. Good for how far the body turned while a scan was taken (perception's
+// deskew), not for where it points: absolute roll and pitch are Imu::roll and Imu::pitch.
+struct AttitudeSample {
+  double stamp_s = 0.0;
+  double roll = 0.0;   // rad, Z-Y-X Euler angles
+  double pitch = 0.0;  // rad
+  double yaw = 0.0;    // rad, wrapped to (−π, π]
+};
+
+// The newest `count` samples, oldest first, evenly spaced. Fixed capacity: a frame never
+// allocates. At 50 Hz it spans 2.56 s, more than a scan at the slowest rotation the perception
+// deskews.
+struct AttitudeHistory {
+  static constexpr int kCapacity = 128;
+  std::array<AttitudeSample, kCapacity> samples{};
+  int count = 0;
+};
+
 // One control period's worth of sensing: the latest scan from each LiDAR (either may be stale
 // or missing — check the stamps), the IMU, and the autopilot's velocity estimate.
 struct SensorFrame {
@@ -55,6 +77,7 @@ struct SensorFrame {
   bool horizontal_fresh = false;  // a new horizontal scan arrived since the last frame
   bool vertical_fresh = false;
   Imu imu;
+  AttitudeHistory attitude;  // empty when the autopilot does not stream it
   VelocityEstimate velocity;
 };
 

@@ -4,6 +4,7 @@
 
 #include "core/input_error.hpp"
 #include "perception/classifier.hpp"
+#include "perception/deskew.hpp"
 
 namespace bi::perception {
 namespace {
@@ -87,13 +88,15 @@ LineExtractor& Perception::extractor(SurfaceKind kind, ScanRole role) {
   return *extractors_[slot(kind, role)];
 }
 
-void Perception::runScan(const msg::LaserScan& scan, SurfaceKind kind, ScanRole role) {
+void Perception::runScan(const msg::LaserScan& scan, SurfaceKind kind, ScanRole role,
+                         const msg::AttitudeHistory* attitude) {
   ScanConverter& converter =
       role == ScanRole::kHorizontal ? horizontal_converter_ : vertical_converter_;
   ScanPoints& points = role == ScanRole::kHorizontal ? horizontal_points_ : vertical_points_;
   ScanResult& out = role == ScanRole::kHorizontal ? result_.horizontal : result_.vertical;
   LineExtractor& lines = extractor(kind, role);
   converter.convert(scan, lines.search().roi, points);
+  if (attitude != nullptr) deskewScan(scan, role, *attitude, points);
   out.counts = points.counts;
   lines.extract(points, out.lines);
 }
@@ -210,8 +213,13 @@ const PerceptionResult& Perception::process(const msg::LaserScan& horizontal,
 
 const PerceptionResult& Perception::step(const msg::SensorFrame& frame, SurfaceKind kind) {
   const bool same_kind = last_kind_ && *last_kind_ == kind;
-  if (frame.horizontal_fresh || !same_kind) runScan(frame.horizontal, kind, ScanRole::kHorizontal);
-  if (frame.vertical_fresh || !same_kind) runScan(frame.vertical, kind, ScanRole::kVertical);
+  // A scan processed again for a new kind is turned to the body of now, like a fresh one.
+  if (frame.horizontal_fresh || !same_kind) {
+    runScan(frame.horizontal, kind, ScanRole::kHorizontal, &frame.attitude);
+  }
+  if (frame.vertical_fresh || !same_kind) {
+    runScan(frame.vertical, kind, ScanRole::kVertical, &frame.attitude);
+  }
   classify(kind, true);
   result_.heading_update = HeadingUpdate::kNone;
   if (!same_kind) heading_filter_.reset();

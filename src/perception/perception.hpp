@@ -77,7 +77,9 @@ class Perception {
  private:
   const LineSearch& search(SurfaceKind kind, ScanRole role) const;
   LineExtractor& extractor(SurfaceKind kind, ScanRole role);
-  void runScan(const msg::LaserScan& scan, SurfaceKind kind, ScanRole role);
+  // With an attitude stream the scan is deskewed (deskew.hpp) before its lines are sought.
+  void runScan(const msg::LaserScan& scan, SurfaceKind kind, ScanRole role,
+               const msg::AttitudeHistory* attitude = nullptr);
   void classify(SurfaceKind kind, bool use_secondary);
   void filterHeading(const msg::SensorFrame& frame, SurfaceKind kind, bool fresh);
 

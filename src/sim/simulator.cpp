@@ -20,6 +20,8 @@ std::uint64_t streamSeed(std::uint64_t seed, std::uint64_t stream) {
 }
 
 constexpr double kClearanceSearch = 1000.0;  // m
+// The attitude stream's rate: what PX4 publishes to an offboard computer by default.
+constexpr double kAttitudeStreamHz = 50.0;
 // Touching the ground is a landing, not a crash, while closing on it no faster than this
 // (twice the supervisor's default landing speed) ...
 constexpr double kTouchdownSpeed = 0.75;  // m/s
@@ -53,6 +55,7 @@ Simulator::Simulator(std::shared_ptr<const World> world, const bridge::Surfaces&
   pose_ = vehicle_.pose();
   horizontal_.start(0.0);
   vertical_.start(0.0);
+  recordAttitude();
   frame_.horizontal.ranges.reserve(static_cast<std::size_t>(horizontal_.samplesPerScan()));
   frame_.vertical.ranges.reserve(static_cast<std::size_t>(vertical_.samplesPerScan()));
   const double grade = world_->maxTerrainGrade();
@@ -168,8 +171,18 @@ void Simulator::step() {
     ++frames_taken_;
     camera_.capture(*world_, pose1, gimbal_.state());
   }
+  if (static_cast<double>(attitude_taken_) * (1.0 / kAttitudeStreamHz) <= t1 + 0.5 * dt_) {
+    recordAttitude();
+  }
   updateClearance();
   updateTerrainContact();
+}
+
+void Simulator::recordAttitude() {
+  ++attitude_taken_;
+  attitude_ring_[static_cast<std::size_t>(attitude_next_)] = vehicle_.gyroAttitude();
+  attitude_next_ = (attitude_next_ + 1) % msg::AttitudeHistory::kCapacity;
+  attitude_count_ = std::min(attitude_count_ + 1, msg::AttitudeHistory::kCapacity);
 }
 
 void Simulator::advanceTo(double t) {
@@ -187,6 +200,14 @@ const msg::SensorFrame& Simulator::sensorFrame() {
   horizontal_seen_ = horizontal_.scanCount();
   vertical_seen_ = vertical_.scanCount();
   frame_.imu = vehicle_.imu();
+  msg::AttitudeHistory& history = frame_.attitude;
+  history.count = attitude_count_;
+  const int oldest = (attitude_next_ - attitude_count_ + msg::AttitudeHistory::kCapacity) %
+                     msg::AttitudeHistory::kCapacity;
+  for (int k = 0; k < attitude_count_; ++k) {
+    history.samples[static_cast<std::size_t>(k)] =
+        attitude_ring_[static_cast<std::size_t>((oldest + k) % msg::AttitudeHistory::kCapacity)];
+  }
   frame_.velocity = vehicle_.velocityEstimate();
   return frame_;
 }

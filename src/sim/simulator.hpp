@@ -4,6 +4,7 @@
 // The mission loop drives it with setCommand() and setGimbal() and reads sensorFrame(); ground
 // truth (truth(), coverage(), minClearance()) is for logging and the report only.
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -98,6 +99,12 @@ class Simulator {
   CameraCoverage camera_;
   Gimbal gimbal_;
   std::uint64_t frames_taken_ = 0;
+  // The autopilot's attitude stream (msg::AttitudeHistory): a ring of the newest samples.
+  void recordAttitude();
+  std::array<msg::AttitudeSample, msg::AttitudeHistory::kCapacity> attitude_ring_{};
+  int attitude_next_ = 0;   // slot the next sample goes to
+  int attitude_count_ = 0;
+  std::uint64_t attitude_taken_ = 0;
   std::uint64_t horizontal_seen_ = 0;
   std::uint64_t vertical_seen_ = 0;
   msg::SensorFrame frame_;

@@ -31,7 +31,8 @@ Vec3 limitVelocity(Vec3 v, const VehicleConfig& c) {
 }  // namespace
 
 Vehicle::Vehicle(const VehicleConfig& config, std::uint64_t seed)
-    : config_(config), noise_(seed), gyro_noise_(seed ^ 0x9e3779b97f4a7c15ULL) {
+    : config_(config), noise_(seed), gyro_noise_(seed ^ 0x9e3779b97f4a7c15ULL),
+      tilt_gyro_noise_(seed ^ 0xc2b2ae3d27d4eb4fULL) {
   validate(config_);
   reset(Vec3::Zero(), 0.0, 0.0);
 }
@@ -54,6 +55,10 @@ void Vehicle::reset(const Vec3& position, double yaw, double t) {
   // A MEMS gyro powers on with a bias drawn from its stationary spread.
   gyro_bias_ = geometry::degToRad(config_.gyro_bias_sigma_deg_h / 3600.0) * gyro_noise_.gaussian();
   yaw_integrated_ = 0.0;
+  const double bias_sigma = geometry::degToRad(config_.gyro_bias_sigma_deg_h / 3600.0);
+  tilt_gyro_bias_ = bias_sigma * Eigen::Vector2d(tilt_gyro_noise_.gaussian(), tilt_gyro_noise_.gaussian());
+  gyro_attitude_ = msg::AttitudeSample{t, truth_.roll, truth_.pitch, 0.0};
+  tilt_seen_ = Eigen::Vector2d(truth_.roll, truth_.pitch);
   imu_ = msg::Imu{};
   imu_.stamp_s = t;
   imu_.yaw_integrated = 0.0;
@@ -208,6 +213,22 @@ void Vehicle::updateEstimates(double dt) {
   yaw_integrated_ = geometry::wrapAngle(
       yaw_integrated_ + (truth_.yaw_rate + gyro_bias_ + white * gyro_noise_.gaussian()) * dt);
   imu_.yaw_integrated = yaw_integrated_;
+
+  // The roll and pitch gyros integrate the same way (Euler-angle rates stand in for body rates:
+  // the tilts stay small).
+  const Eigen::Vector2d tilt(truth_.roll, truth_.pitch);
+  for (int axis = 0; axis < 2; ++axis) {
+    tilt_gyro_bias_[axis] = b * tilt_gyro_bias_[axis] +
+                            bias_sigma * std::sqrt(1.0 - b * b) * tilt_gyro_noise_.gaussian();
+  }
+  const Eigen::Vector2d turned =
+      tilt - tilt_seen_ +
+      (tilt_gyro_bias_ + white * Eigen::Vector2d(tilt_gyro_noise_.gaussian(), tilt_gyro_noise_.gaussian())) * dt;
+  tilt_seen_ = tilt;
+  gyro_attitude_.stamp_s = truth_.time_s;
+  gyro_attitude_.roll += turned.x();
+  gyro_attitude_.pitch += turned.y();
+  gyro_attitude_.yaw = yaw_integrated_;
 }
 
 }  // namespace bi::sim

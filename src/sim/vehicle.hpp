@@ -50,6 +50,8 @@ class Vehicle {
   geometry::Isometry3 pose() const;  // body in world, from truth
 
   const msg::Imu& imu() const { return imu_; }
+  // The attitude propagated from the gyro alone (msg::AttitudeSample), now.
+  const msg::AttitudeSample& gyroAttitude() const { return gyro_attitude_; }
   msg::VelocityEstimate velocityEstimate() const;
   // The estimate in the world frame and the autopilot's dead-reckoned position.
   const geometry::Vec3& estimatedVelocity() const { return velocity_estimate_; }
@@ -67,6 +69,11 @@ class Vehicle {
   SampleNoise gyro_noise_;
   double gyro_bias_ = 0.0;       // rad/s
   double yaw_integrated_ = 0.0;  // rad, since reset
+  // The roll and pitch gyros: their own stream too, for the same reason.
+  SampleNoise tilt_gyro_noise_;
+  Eigen::Vector2d tilt_gyro_bias_ = Eigen::Vector2d::Zero();  // rad/s, about body x and y
+  Eigen::Vector2d tilt_seen_ = Eigen::Vector2d::Zero();  // true roll, pitch at the last update
+  msg::AttitudeSample gyro_attitude_;
   VehicleTruth truth_;
 
   msg::VelocityCommand command_;

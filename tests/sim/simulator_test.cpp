@@ -88,6 +88,58 @@ TEST(Simulator, ScansArriveAtTheirRateAndAreMarkedFreshOnce) {
   EXPECT_EQ(sim.rayCasts(), 1000u + sim.camera().rayCasts());
 }
 
+TEST(Simulator, TheAttitudeStreamIsEvenlySpacedAndFollowsTheTrueTurnsOverAScan) {
+  const auto world = test::makeWorld(test::wallSolids(5.0, -30, 30, 0, 20));
+  Simulator sim(world, test::wallFace(5.0, -30, 30, 0, 20), turbulentConfig(3), {{0.5, -10, 10}, 0.0});
+  EXPECT_EQ(sim.sensorFrame().attitude.count, 1);  // the sample at power-on
+  // Turning and tilting under a command that reverses every half second; the truth of every
+  // physics step is kept to compare with the stream.
+  struct Truth { double t, roll, pitch, yaw; };
+  std::vector<Truth> truth;
+  for (int k = 1; k <= 8; ++k) {
+    msg::VelocityCommand command;
+    command.stamp_s = sim.time();
+    command.linear_body = Vec3(k % 2 == 0 ? 1.0 : -1.0, k % 2 == 0 ? -0.5 : 0.5, 0.0);
+    command.yaw_rate = 0.3;
+    sim.setCommand(command);
+    for (int s = 0; s < 250; ++s) {
+      sim.step();
+      truth.push_back({sim.time(), sim.truth().roll, sim.truth().pitch, sim.truth().yaw});
+    }
+  }
+  auto truthAt = [&](double t) {
+    return *std::min_element(truth.begin(), truth.end(), [t](const Truth& a, const Truth& b) {
+      return std::abs(a.t - t) < std::abs(b.t - t);
+    });
+  };
+  const msg::AttitudeHistory& history = sim.sensorFrame().attitude;
+  ASSERT_EQ(history.count, msg::AttitudeHistory::kCapacity);  // 4 s at 50 Hz fill the ring
+  const auto& newest = history.samples[static_cast<std::size_t>(history.count - 1)];
+  EXPECT_NEAR(newest.stamp_s, sim.time(), 0.02);
+  for (int k = 1; k < history.count; ++k) {
+    const auto& a = history.samples[static_cast<std::size_t>(k - 1)];
+    const auto& b = history.samples[static_cast<std::size_t>(k)];
+    ASSERT_NEAR(b.stamp_s - a.stamp_s, 0.02, 1e-9) << "sample " << k;
+  }
+  EXPECT_DOUBLE_EQ(newest.yaw, sim.sensorFrame().imu.yaw_integrated);
+  // Over each half second (a scan at 2 Hz) the stream turns as the body did, to within the
+  // gyro's noise (0.01°/s/√Hz: a few thousandths of a degree), far below Imu::roll and pitch's
+  // 0.3° per sample; the reversing command makes those turns degrees.
+  double largest_tilt_change = 0.0;
+  for (int k = 25; k < history.count; k += 5) {
+    const auto& a = history.samples[static_cast<std::size_t>(k - 25)];
+    const auto& b = history.samples[static_cast<std::size_t>(k)];
+    const Truth ta = truthAt(a.stamp_s);
+    const Truth tb = truthAt(b.stamp_s);
+    EXPECT_NEAR(b.pitch - a.pitch, tb.pitch - ta.pitch, geometry::degToRad(0.05)) << "at " << b.stamp_s;
+    EXPECT_NEAR(b.roll - a.roll, tb.roll - ta.roll, geometry::degToRad(0.05)) << "at " << b.stamp_s;
+    EXPECT_NEAR(geometry::wrapAngle(b.yaw - a.yaw), geometry::wrapAngle(tb.yaw - ta.yaw),
+                geometry::degToRad(0.05));
+    largest_tilt_change = std::max(largest_tilt_change, std::abs(tb.pitch - ta.pitch));
+  }
+  EXPECT_GT(largest_tilt_change, geometry::degToRad(1.0));
+}
+
 TEST(Simulator, ClearanceTracksTheClosestApproachToStructure) {
   bridge::Solids solids = test::wallSolids(5.0, -30, 30, 0, 20);
   solids.parts.push_back({bridge::SolidKind::Terrain, "ground"});
