@@ -96,7 +96,11 @@ void Perception::runScan(const msg::LaserScan& scan, SurfaceKind kind, ScanRole 
   ScanResult& out = role == ScanRole::kHorizontal ? result_.horizontal : result_.vertical;
   LineExtractor& lines = extractor(kind, role);
   converter.convert(scan, lines.search().roi, points);
-  if (attitude != nullptr) deskewScan(scan, role, *attitude, points);
+  const bool deskewed = attitude != nullptr && deskewScan(scan, role, *attitude, points);
+  if (role == ScanRole::kHorizontal) {
+    horizontal_body_at_s_ =
+        deskewed ? attitude->samples[static_cast<std::size_t>(attitude->count - 1)].stamp_s : kNaN;
+  }
   out.counts = points.counts;
   lines.extract(points, out.lines);
 }
@@ -171,7 +175,10 @@ void Perception::filterHeading(const msg::SensorFrame& frame, SurfaceKind kind, 
   }
   if (fresh && fix.valid && fix.heading_valid) {
     const LineSegment& line = headingLine(fix);
-    const double swept = sweptAt(frame.horizontal, line);
+    // A deskewed scan is in the body frame of its newest attitude sample; otherwise the line
+    // is where the body was when the scanner swept it.
+    const double swept = std::isfinite(horizontal_body_at_s_) ? horizontal_body_at_s_
+                                                              : sweptAt(frame.horizontal, line);
     std::optional<double> yaw_then;
     if (frame.stamp_s - swept <= heading_filter_.config().max_scan_age_s) {
       yaw_then = yaw_history_.at(swept);

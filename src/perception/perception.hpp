@@ -93,6 +93,9 @@ class Perception {
   CueTracker cues_;
   HeadingFilter heading_filter_;
   YawHistory yaw_history_;
+  // When the horizontal scan's body frame was: its newest attitude sample when deskewed, NaN
+  // when not (each ray is then in the body of its own instant).
+  double horizontal_body_at_s_ = kNaN;
   PerceptionResult result_;
   std::optional<SurfaceKind> last_kind_;
 };

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <random>
 
 #include "core/input_error.hpp"
@@ -386,6 +387,84 @@ TEST(HeadingFilterStep, GivenAScannerSweepingWhileTheDroneYawsWhenFusedThenTheSw
     error.add(r.fix.heading_error_rad - wrapAngle(d.facing - rate * frame.stamp_s));
   }
   // Without the sweep's yaw the bearing would be off by 2°/s × 0.25 s = 0.5°.
+  EXPECT_LT(error.value(), degToRad(0.15));
+}
+
+// A spinning scan of the column taken ray by ray while the drone yaws: ray i sees the face at
+// the heading the drone had at stamp + i × time_increment.
+bi::msg::LaserScan sweepingColumnScan(std::mt19937_64& rng, double stamp, double period,
+                                      const std::function<double(double)>& heading) {
+  bi::test::ScanSpec spec;
+  spec.rays = 360;
+  bi::msg::LaserScan scan = bi::test::renderScan({}, spec, rng);
+  scan.stamp_s = stamp;
+  scan.time_increment = period / spec.rays;
+  std::normal_distribution<double> noise(0.0, spec.sigma_m);
+  for (int i = 0; i < spec.rays; ++i) {
+    const double t = stamp + i * scan.time_increment;
+    bi::test::ColumnTruth truth;
+    truth.standoff_m = 4.0;
+    truth.heading_rad = heading(t);
+    const auto scene = bi::test::makeColumnScene(truth, {}, rng);
+    const double angle = scan.angle_min + i * scan.angle_increment;
+    double r = bi::test::castRay(scene.horizontal, {std::cos(angle), std::sin(angle)});
+    if (!std::isfinite(r)) continue;
+    r = std::round((r + noise(rng)) / spec.quantum_m) * spec.quantum_m;
+    scan.ranges[static_cast<std::size_t>(i)] = static_cast<float>(r);
+  }
+  return scan;
+}
+
+TEST(HeadingFilterStep, GivenADeskewedScanWhenFusedThenTheYawOfItsBodyFrameIsUsed) {
+  // With the autopilot's attitude stream, step() turns a spinning scan to the body of the
+  // stream's newest sample (deskew.hpp): that instant's yaw, not the sweep's, is the one.
+  std::mt19937_64 rng(27);
+  Perception perception;
+  const double facing = degToRad(15.0);  // the heading runs from +9° to −11°
+  const double rate = degToRad(2.0);
+  const double origin = 0.7;  // yaw_integrated and the attitude stream have their own origins
+  auto heading = [&](double t) { return wrapAngle(facing - rate * t); };
+  bi::msg::AttitudeHistory stream;
+  auto streamUntil = [&](double t) {
+    stream.count = 0;
+    for (int j = 0; j < bi::msg::AttitudeHistory::kCapacity; ++j) {
+      const double ts = t - 0.02 * (bi::msg::AttitudeHistory::kCapacity - 1 - j);
+      stream.samples[static_cast<std::size_t>(j)] = {ts, 0.0, 0.0, wrapAngle(-1.2 + rate * ts)};
+      ++stream.count;
+    }
+  };
+  Rms error;
+  int deskewed = 0;
+  for (int k = 0; k < 20; ++k) {
+    const double t_scan = 3.0 + 0.5 * k;  // the stream reaches 2.5 s back
+    const double delivered = t_scan + 0.52;
+    for (int j = 1; j < 10; ++j) {  // frames between scans feed the yaw history
+      bi::msg::SensorFrame between;
+      between.stamp_s = t_scan + 0.05 * j;
+      between.imu.yaw_integrated = wrapAngle(origin + rate * between.stamp_s);
+      if (k > 0) perception.step(between, SurfaceKind::kColumn);
+    }
+    bi::msg::SensorFrame frame;
+    frame.stamp_s = delivered;
+    frame.horizontal = sweepingColumnScan(rng, t_scan, 0.5, heading);
+    frame.vertical = columnFrame(rng, delivered, rate * delivered, Drone{facing, 0.0}).vertical;
+    frame.horizontal_fresh = frame.vertical_fresh = true;
+    frame.imu.yaw_integrated = wrapAngle(origin + rate * delivered);
+    streamUntil(delivered - 0.01);
+    frame.attitude = stream;
+    const auto& r = perception.step(frame, SurfaceKind::kColumn);
+    ASSERT_TRUE(r.fix.valid) << k;
+    // The deskewed scan's own heading is that of the stream's newest sample.
+    if (std::abs(r.fix.heading_error_scan_rad - heading(delivered - 0.01)) < degToRad(0.5)) {
+      ++deskewed;
+    }
+    if (k < 5) continue;
+    error.add(r.fix.heading_error_rad - heading(delivered));
+  }
+  std::printf("deskewed 2 Hz scans while yawing at 2 deg/s: filtered heading %.3f deg RMS\n",
+              radToDeg(error.value()));
+  EXPECT_EQ(deskewed, 20);
+  // Taking the sweep's yaw for a deskewed scan would be off by 2°/s × 0.26 s ≈ 0.5°.
   EXPECT_LT(error.value(), degToRad(0.15));
 }
 
