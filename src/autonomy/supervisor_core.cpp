@@ -264,9 +264,35 @@ State SupervisorCore::resumeState() const {
   }
 }
 
+// A climb ends where the horizontal scan first holds the girder: at the pier's head, which
+// the plan puts metres below the column's top node (that node is at the girder's sweep height,
+// where a girder sweep would begin). A blind hop to the soffit or the deck must start from
+// where the drone really is. Every other end cue fires at the
+// planned exit (a column below, the ground at the foot's height, a slab's end), where dead
+// reckoning would only add its own drift.
+geometry::Vec3 SupervisorCore::hopStartOffset(std::string_view cue) const {
+  const planning::Leg& l = plan_.legs[static_cast<std::size_t>(leg_)];
+  const auto routine = routineOf(leg_);
+  const Vec3 along = l.exit.position - l.entry.position;
+  if (cue != "girder_in_horizontal" || !routine || *routine != RoutineId::kCU ||
+      !l.surface_beyond_exit_m || *l.surface_beyond_exit_m >= 0.0 || along.norm() < 1e-9) {
+    return Vec3::Zero();
+  }
+  return along.normalized() * *l.surface_beyond_exit_m;
+}
+
 void SupervisorCore::startHop() {
   const planning::Leg& l = plan_.legs[static_cast<std::size_t>(leg_)];
+  // A girder routine after the hop finds its height from the web, better than the cue's
+  // position and the hop's drift would put it (the cue fires up to a metre past the pier's
+  // head, and the girder's top edge is then within reach of the scan plane's tilt).
+  const auto arriving = routineOf(leg_ + 1);
+  const Vec3 offset = arriving && isGirder(*arriving) ? Vec3::Zero() : hop_start_offset_;
+  hop_start_offset_ = Vec3::Zero();
   hop_points_.clear();
+  // Short of the exit, the rest of the leg comes first: the hop's planned way was checked
+  // clear of the structure from the exit, a straight line from elsewhere was not.
+  if (!offset.isZero()) hop_points_.push_back(l.entry.position + offset);
   hop_points_.push_back(l.entry.position);
   for (const Vec3& w : l.waypoints) hop_points_.push_back(w);
   hop_points_.push_back(l.exit.position);
@@ -279,14 +305,17 @@ void SupervisorCore::startHop() {
     if (!routineOf(i)) break;
     if ((hop_yaw_ = facingYaw(i))) break;
   }
-  const Vec3 d = l.exit.position - l.entry.position;
+  const Vec3 d = l.exit.position - hop_points_.front();
   const bool ground = takeOffOrLanding(leg_);
   const char* what = !ground ? "hop" : leg_ == 0 ? "take_off" : "land";
   enter(State::kHop, what,
         std::string(ground ? "ground below ignored by the clearance check; " : "") + "leg " +
             std::to_string(leg_) + " is a hop of " + num(l.length_m) + " m (" +
             std::to_string(l.waypoints.size()) + " corners, net " + num(d.x()) + ", " +
-            num(d.y()) + ", " + num(d.z()) + " m) flown by dead reckoning");
+            num(d.y()) + ", " + num(d.z()) + " m) flown by dead reckoning" +
+            (offset.isZero() ? std::string()
+                             : ", after the last " + num(offset.norm()) +
+                                   " m of the last leg (its cue fired that far short of its exit)"));
 }
 
 void SupervisorCore::startCurrentLeg(std::string_view why, bool new_leg) {
@@ -359,6 +388,7 @@ void SupervisorCore::finishLeg(std::string_view cue, const std::string& reason) 
   snapshot(done.cues);
   events_.push_back(std::move(done));
 
+  hop_start_offset_ = hopStartOffset(cue);
   ++leg_;
   reset_cues_ = true;
   const std::optional<RoutineId> next = routineOf(leg_);

@@ -53,6 +53,8 @@ class SupervisorCore {
 
   void enter(State next, std::string_view decision, const std::string& reason);
   void finishLeg(std::string_view cue, const std::string& reason);
+  // How far short of its planned exit the leg just finished on `cue` left the drone.
+  geometry::Vec3 hopStartOffset(std::string_view cue) const;
   // new_leg: reset the progress estimate (false when re-acquiring the same leg).
   void startCurrentLeg(std::string_view why, bool new_leg);
   void startHop();
@@ -125,6 +127,9 @@ class SupervisorCore {
   double hop_travelled_m_ = 0.0;
   std::optional<double> hop_yaw_;
   bool hop_blind_ = false;
+  // Where the finished leg left the drone, from its planned exit (hopStartOffset): the next
+  // hop starts there rather than at the exit node.
+  geometry::Vec3 hop_start_offset_ = geometry::Vec3::Zero();
   double hop_blind_since_t_ = 0.0;
 
   msg::SensorFrame const* frame_ = nullptr;  // the frame being decided on (valid during step)

@@ -50,14 +50,16 @@ std::string describeLoss(const ReferenceLoss& loss, double range) {
 // How far a girder face's polygon reaches past a sweep's exit, along the sweep.
 std::optional<double> beyondExit(const bridge::Surface& surface, const geometry::Vec3& entry,
                                  const geometry::Vec3& exit) {
-  if (surface.kind != bridge::SurfaceKind::Girder) return std::nullopt;
+  const bool girder = surface.kind == bridge::SurfaceKind::Girder;
+  if (!girder && surface.kind != bridge::SurfaceKind::Column) return std::nullopt;
   geometry::Vec3 d = exit - entry;
-  d.z() = 0.0;
+  if (girder) d.z() = 0.0;  // along the bridge; a column is swept up or down
   if (d.norm() < 1e-9) return std::nullopt;
   d.normalize();
-  double beyond = 0.0;
+  // A girder's exit lies on its face, so at worst 0; a column's top node may lie past its face.
+  double beyond = girder ? 0.0 : -std::numeric_limits<double>::infinity();
   for (const auto& v : surface.polygon.vertices) beyond = std::max(beyond, (v - exit).dot(d));
-  return beyond;
+  return std::isfinite(beyond) ? std::optional<double>(beyond) : std::nullopt;
 }
 
 }  // namespace

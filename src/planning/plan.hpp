@@ -50,8 +50,10 @@ struct Leg {
   std::optional<bridge::SlabEdges> slab_edges;
   // Inspect/Transit along a girder face: how far the face runs on past the exit node, along
   // the sweep (0 where the next span's sweep begins; metres where the sweep ends short of an
-  // abutment seat). The routine ends when the LiDAR sees the face's end this far ahead. None
-  // for other surfaces and hops.
+  // abutment seat). The routine ends when the LiDAR sees the face's end this far ahead.
+  // Up or down a column: the same along the climb, negative when the exit node lies past the
+  // face's end (a column's top node sits at the girder's sweep height, metres above the pier's
+  // head, where CU's end cue fires). None for slabs and hops.
   std::optional<double> surface_beyond_exit_m;
   // Corners a hop turns at, in order (empty: a straight line from entry to exit).
   std::vector<geometry::Vec3> waypoints;

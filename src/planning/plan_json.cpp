@@ -153,7 +153,6 @@ Leg legFromJson(const Reader& in, const json& value, const std::string& field) {
   if (const auto found = value.find("surface_beyond_exit_m");
       found != value.end() && !found->is_null()) {
     leg.surface_beyond_exit_m = in.number(*found, field + ".surface_beyond_exit_m");
-    if (*leg.surface_beyond_exit_m < 0.0) in.fail(field + ".surface_beyond_exit_m", "negative");
   }
   leg.length_m = in.number(in.member(value, "length_m", field), field + ".length_m");
   leg.duration_s = in.number(in.member(value, "duration_s", field), field + ".duration_s");

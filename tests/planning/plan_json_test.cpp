@@ -69,18 +69,30 @@ TEST(PlanJson, RoundTripIsLossless) {
 }
 
 // A girder sweep says how far its face runs on past its exit: nothing between spans (the next
-// sweep begins there), the girder's overhang past the last column at the bridge's ends.
-TEST(PlanJson, GirderLegsSayHowFarTheirFaceRunsOnPastTheirExit) {
+// sweep begins there), the girder's overhang past the last column at the bridge's ends. A
+// column's climb ends at the girder's sweep height, above the pier's head: CU's exit lies past
+// the face's end (negative), while CD's foot node is above the ground the face runs on to.
+TEST(PlanJson, GirderAndColumnLegsSayHowFarTheirFaceRunsOnPastTheirExit) {
   const Plan plan = paperPlan();
   int girder_legs = 0;
   int overhangs = 0;
+  int climbs = 0;
   for (const auto& leg : plan.legs) {
     if (!leg.routine) {
       EXPECT_FALSE(leg.surface_beyond_exit_m.has_value());
       continue;
     }
     const bool girder = *leg.routine == bridge::Routine::GR || *leg.routine == bridge::Routine::GL;
-    ASSERT_EQ(leg.surface_beyond_exit_m.has_value(), girder) << leg.surface;
+    const bool column = *leg.routine == bridge::Routine::CU || *leg.routine == bridge::Routine::CD;
+    ASSERT_EQ(leg.surface_beyond_exit_m.has_value(), girder || column) << leg.surface;
+    if (column) {
+      ++climbs;
+      if (*leg.routine == bridge::Routine::CU) {
+        EXPECT_LT(*leg.surface_beyond_exit_m, -0.5) << leg.surface;
+      } else {
+        EXPECT_GT(*leg.surface_beyond_exit_m, 0.5) << leg.surface;
+      }
+    }
     if (!girder) continue;
     ++girder_legs;
     // The paper's girder runs 1.5 m past the end columns' centre lines (3 m wide columns).
@@ -91,10 +103,11 @@ TEST(PlanJson, GirderLegsSayHowFarTheirFaceRunsOnPastTheirExit) {
   }
   EXPECT_GE(girder_legs, 5);
   EXPECT_GE(overhangs, 1);
+  EXPECT_GE(climbs, 1);
   const auto json = planToJson(plan);
   bool saw_null = false;
   for (const auto& leg : json.at("legs")) saw_null = saw_null || leg.at("surface_beyond_exit_m").is_null();
-  EXPECT_TRUE(saw_null);  // the hops and columns
+  EXPECT_TRUE(saw_null);  // the hops
 }
 
 TEST(PlanJson, LegsCarryTheDocumentedFields) {
