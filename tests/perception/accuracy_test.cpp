@@ -5,10 +5,12 @@
 // and check the heading Perception::step publishes through its heading filter.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "perception/line_fit.hpp"
@@ -211,6 +213,11 @@ struct FlightFigures {
   int valid = 0;
   int filtered_scans = 0;
   int restarts = 0;  // the filter started again after a flight's first scan
+  // Valid fixes whose filtered heading is more than 0.5° further from the truth than the
+  // scan's own: the filter made the fix worse in a way that matters.
+  int worse = 0;
+  double max_filtered_error = 0.0;
+  double max_scan_error = 0.0;
 };
 
 int rateIndex(double rate_hz) { return rate_hz < 3.0 ? 0 : rate_hz < 7.0 ? 1 : 2; }
@@ -246,6 +253,11 @@ void fly(const Flight& flight, std::uint64_t seed, SurfaceKind kind, Render rend
     if (!r.fix.valid || !r.fix.heading_valid) continue;
     ++out.valid;
     out.filtered_scans += r.fix.heading_filtered ? 1 : 0;
+    const double scan_error = std::abs(r.fix.heading_error_scan_rad - truth);
+    const double filtered_error = std::abs(r.fix.heading_error_rad - truth);
+    out.worse += filtered_error > scan_error + degToRad(0.5) ? 1 : 0;
+    out.max_filtered_error = std::max(out.max_filtered_error, filtered_error);
+    out.max_scan_error = std::max(out.max_scan_error, scan_error);
     if (k < kSettleScans) continue;
     out.scan.add(r.fix.heading_error_scan_rad - truth);
     out.filtered.add(r.fix.heading_error_rad - truth);
@@ -314,6 +326,52 @@ TEST(Accuracy, GivenSeededFlightsAlongAGirderWebWhenSteppedThenFilteredHeadingWi
   EXPECT_LE(figures.filtered.value(), degToRad(0.1));
   // The web's long line is nearly exact already: filtering must not make it worse.
   EXPECT_LE(figures.filtered.value(), 1.1 * figures.scan.value());
+}
+
+// Clutter, sparse scans and dropouts, drawn anew every scan (the robustness suites' generators:
+// vegetation, ground, a second girder or a column behind, 50–1,000 rays, up to 30% dropouts):
+// fixes come and go, the filter restarts on gaps. Wherever a fix is valid the filtered heading
+// must not be more than 0.5° worse than the scan's own.
+TEST(Accuracy, GivenClutteredFlightsWhenSteppedThenTheFilteredHeadingIsNeverWorseThanTheScan) {
+  std::mt19937_64 rng(777);
+  FlightFigures column, girder;
+  for (int i = 0; i < 12; ++i) {
+    const Flight flight = randomFlight(rng, i, 2.0, 8.5);
+    const bi::test::Clutter clutter = bi::test::randomClutter(rng);
+    const bool is_column = i % 2 == 0;
+    int scan_index = 0;
+    auto render = [&](const Flight& f, double t, double heading, std::mt19937_64& r) {
+      const bi::test::ScanSpec spec = bi::test::randomSpec(r, scan_index++);
+      bi::test::RenderedCase scans;
+      if (is_column) {
+        bi::test::ColumnTruth truth;
+        truth.standoff_m = f.standoff(t);
+        truth.heading_rad = heading;
+        truth.centre_m = f.along(t);
+        scans = bi::test::renderColumnCase(truth, clutter, spec, r);
+      } else {
+        bi::test::GirderTruth truth;
+        truth.standoff_m = f.standoff(t);
+        truth.heading_rad = heading;
+        scans = bi::test::renderGirderCase(truth, clutter, spec, r);
+      }
+      bi::msg::SensorFrame frame;
+      frame.horizontal = scans.horizontal;
+      frame.vertical = scans.vertical;
+      return frame;
+    };
+    fly(flight, rng(), is_column ? SurfaceKind::kColumn : SurfaceKind::kGirder, render,
+        is_column ? column : girder);
+  }
+  for (const auto& [name, f] : {std::pair{"cluttered column", &column}, {"cluttered girder", &girder}}) {
+    printFigures(name, *f);
+    std::printf("%s: %d valid fixes filtered more than 0.5 deg worse than their scan; largest "
+                "error filtered %.2f deg, one scan %.2f deg\n",
+                name, f->worse, radToDeg(f->max_filtered_error), radToDeg(f->max_scan_error));
+    EXPECT_EQ(f->worse, 0) << name;
+    EXPECT_GT(f->valid, f->scans / 2) << name;  // the suite does exercise the filter
+    EXPECT_LE(f->filtered.value(), f->scan.value()) << name;
+  }
 }
 
 }  // namespace
