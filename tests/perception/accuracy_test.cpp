@@ -363,7 +363,8 @@ TEST(Accuracy, GivenClutteredFlightsWhenSteppedThenTheFilteredHeadingIsNeverWors
     fly(flight, rng(), is_column ? SurfaceKind::kColumn : SurfaceKind::kGirder, render,
         is_column ? column : girder);
   }
-  for (const auto& [name, f] : {std::pair{"cluttered column", &column}, {"cluttered girder", &girder}}) {
+  for (const auto& [name, f] :
+       {std::pair{"cluttered column", &column}, {"cluttered girder", &girder}}) {
     printFigures(name, *f);
     std::printf("%s: %d valid fixes filtered more than 0.5 deg worse than their scan; largest "
                 "error filtered %.2f deg, one scan %.2f deg\n",

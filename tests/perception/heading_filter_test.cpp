@@ -63,7 +63,8 @@ TEST(HeadingFilter, GivenScansOfAFixedBearingWhenFusedThenConvergesFarBelowOneSc
     raw.add(scan - truth);
     filtered.add(err(filter, yaw) - truth);
   }
-  std::printf("fixed bearing, 10 Hz: one scan %.3f deg RMS, filtered %.3f deg RMS, sigma %.3f deg\n",
+  std::printf("fixed bearing, 10 Hz: one scan %.3f deg RMS, filtered %.3f deg RMS, "
+              "sigma %.3f deg\n",
               radToDeg(raw.value()), radToDeg(filtered.value()), radToDeg(filter.sigma()));
   EXPECT_GT(raw.value(), degToRad(0.12));
   EXPECT_LT(filtered.value(), degToRad(0.06));
@@ -241,6 +242,13 @@ bi::msg::SensorFrame columnFrame(std::mt19937_64& rng, double t, double yaw, con
   return frame;
 }
 
+// `scans` column scans at 10 Hz from t = 0, the drone yawed 0.3 rad.
+void warm(Perception& perception, std::mt19937_64& rng, const Drone& d, int scans) {
+  for (int k = 0; k < scans; ++k) {
+    perception.step(columnFrame(rng, 0.1 * k, 0.3, d), SurfaceKind::kColumn);
+  }
+}
+
 TEST(HeadingFilterStep, GivenColumnScansWhenSteppedThenFilteredAndTheScanValueKept) {
   std::mt19937_64 rng(21);
   Perception perception;
@@ -273,7 +281,7 @@ TEST(HeadingFilterStep, GivenAKindChangeResetCuesOrSingleShotWhenSteppedThenStar
   std::mt19937_64 rng(22);
   Perception perception;
   const Drone d;
-  for (int k = 0; k < 5; ++k) perception.step(columnFrame(rng, 0.1 * k, 0.3, d), SurfaceKind::kColumn);
+  warm(perception, rng, d, 5);
   EXPECT_EQ(perception.headingFilter().fusedScans(), 5);
 
   // The girder's routine on the same scans: another surface kind, another filter.
@@ -302,7 +310,7 @@ TEST(HeadingFilterStep, GivenNoGyroYawWhenSteppedThenTheScansOwnHeading) {
   std::mt19937_64 rng(23);
   Perception perception;
   const Drone d;
-  for (int k = 0; k < 5; ++k) perception.step(columnFrame(rng, 0.1 * k, 0.3, d), SurfaceKind::kColumn);
+  warm(perception, rng, d, 5);
   auto frame = columnFrame(rng, 0.5, 0.3, d);
   frame.imu.yaw_integrated = std::nan("");
   const auto& r = perception.step(frame, SurfaceKind::kColumn);
@@ -319,7 +327,7 @@ TEST(HeadingFilterStep, GivenTheFaceLostBrieflyOrLongWhenSeenAgainThenKeptOrStar
   std::mt19937_64 rng(24);
   Perception perception;
   const Drone d;
-  for (int k = 0; k < 5; ++k) perception.step(columnFrame(rng, 0.1 * k, 0.3, d), SurfaceKind::kColumn);
+  warm(perception, rng, d, 5);
   auto lost = [&](double t) {
     auto frame = columnFrame(rng, t, 0.3, d);
     for (float& r : frame.horizontal.ranges) r = std::numeric_limits<float>::infinity();
@@ -341,7 +349,7 @@ TEST(HeadingFilterStep, GivenAStaleScanWhenTheDroneYawedThenTheFilteredHeadingFo
   std::mt19937_64 rng(25);
   Perception perception;
   const Drone d;
-  for (int k = 0; k < 10; ++k) perception.step(columnFrame(rng, 0.1 * k, 0.3, d), SurfaceKind::kColumn);
+  warm(perception, rng, d, 10);
   auto frame = columnFrame(rng, 1.0, 0.3, d);
   const double before = perception.step(frame, SurfaceKind::kColumn).fix.heading_error_rad;
   const double scan_before = perception.result().fix.heading_error_scan_rad;
