@@ -20,52 +20,6 @@ double longest(const LineSet& lines) {
 
 double clamp01(double v) { return std::clamp(v, 0.0, 1.0); }
 
-// Moves the k-th smallest of v[lo, hi) to v[k], the smaller ones before it and the larger after
-// (std::nth_element's contract). A quickselect whose partitions are branchless: on the cone's
-// few dozen distances std::nth_element's comparisons mispredict half the time, and the cues
-// spent more on three of them than on the rest of their work. Equal values are split off in a
-// second partition, so quantised ranges cannot stall it; past its depth budget (an adversarial
-// order) it hands over to std::nth_element.
-void selectNth(double* v, std::size_t lo, std::size_t hi, std::size_t k) {
-  auto partition = [v](std::size_t from, std::size_t to, double pivot, bool or_equal) {
-    std::size_t store = from;
-    for (std::size_t i = from; i < to; ++i) {
-      const double x = v[i];
-      const bool left = or_equal ? x <= pivot : x < pivot;
-      v[i] = v[store];
-      v[store] = x;
-      store += left ? 1 : 0;
-    }
-    return store;
-  };
-  int depth = 0;
-  while (hi - lo > 16) {
-    if (++depth > 64) {
-      std::nth_element(v + lo, v + k, v + hi);
-      return;
-    }
-    const double a = v[lo];
-    const double b = v[lo + (hi - lo) / 2];
-    const double c = v[hi - 1];
-    const double pivot = std::max(std::min(a, b), std::min(std::max(a, b), c));
-    const std::size_t less = partition(lo, hi, pivot, false);  // [lo, less) < pivot
-    if (k < less) {
-      hi = less;
-      continue;
-    }
-    const std::size_t equal = partition(less, hi, pivot, true);  // [less, equal) == pivot
-    if (k < equal) return;
-    lo = equal;
-  }
-  // A few left: insertion sort (the order statistic lands in place).
-  for (std::size_t i = lo + 1; i < hi; ++i) {
-    const double x = v[i];
-    std::size_t j = i;
-    for (; j > lo && v[j - 1] > x; --j) v[j] = v[j - 1];
-    v[j] = x;
-  }
-}
-
 }  // namespace
 
 CueTracker::CueTracker(const CueConfig& config) : config_(config) {}
@@ -135,16 +89,17 @@ ConeStats CueTracker::cone(const ScanPoints& points, double bearing, double half
   stats.count = static_cast<int>(n);
   if (n == 0) return stats;
   // Three order statistics: selections, not a sort; the quartiles are each searched for only
-  // on their side of the median.
+  // on their side of the median (a third of the work of three whole selections; measured
+  // faster than a branchless quickselect too).
   double* v = distances;
   const std::size_t mid = n / 2;
   const std::size_t q1 = n / 4;
   const std::size_t q3 = (3 * n) / 4;
-  selectNth(v, 0, n, mid);
+  std::nth_element(v, v + mid, v + n);
   stats.median_m = v[mid];
-  if (q3 > mid) selectNth(v, mid + 1, n, q3);
+  if (q3 > mid) std::nth_element(v + mid + 1, v + q3, v + n);
   const double upper = v[q3];
-  if (q1 < mid) selectNth(v, 0, mid, q1);
+  if (q1 < mid) std::nth_element(v, v + q1, v + mid);
   stats.spread_m = upper - v[q1];
   return stats;
 }

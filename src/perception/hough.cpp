@@ -21,6 +21,7 @@ constexpr int kMaxVoters = 240;
 // A line with its normal computed once (the edge and gap tests evaluate it ray by ray).
 struct FastLine {
   explicit FastLine(const geometry::Line2& l) : rho(l.rho), normal(l.normal()) {}
+  FastLine(double r, const geometry::Vec2& n) : rho(r), normal(n) {}
   double rho;
   geometry::Vec2 normal;
   double signedDistance(const geometry::Vec2& p) const { return normal.dot(p) - rho; }
@@ -276,10 +277,9 @@ bool realGap(const ScanPoints& points, const FastLine& line, double band, int a,
   return false;
 }
 
-}  // namespace
-
-geometry::Vec2 offsetDirection(const geometry::Line2& line) {
-  geometry::Vec2 dir = line.direction();
+// The offset axis of a line from its unit normal (see LineSegment::direction).
+geometry::Vec2 offsetAxis(const geometry::Vec2& normal) {
+  geometry::Vec2 dir(-normal.y(), normal.x());  // Line2::direction()
   if (std::abs(dir.y()) >= std::abs(dir.x())) {
     if (dir.y() < 0.0) dir = -dir;
   } else if (dir.x() < 0.0) {
@@ -288,6 +288,10 @@ geometry::Vec2 offsetDirection(const geometry::Line2& line) {
   return dir;
 }
 
+}  // namespace
+
+geometry::Vec2 offsetDirection(const geometry::Line2& line) { return offsetAxis(line.normal()); }
+
 void describeSegment(const ScanPoints& points, const geometry::Line2& line, const int* members,
                      int count, double inlier_band_m, double corner_distance_m,
                      LineSegment& out) {
@@ -295,18 +299,37 @@ void describeSegment(const ScanPoints& points, const geometry::Line2& line, cons
                   corner_distance_m, out);
 }
 
-void describeSegment(const ScanPoints& points, const geometry::Line2& line, const int* members,
-                     int count, double inlier_band_m, double start_corner_distance_m,
-                     double end_corner_distance_m, LineSegment& out) {
+namespace {
+
+// A segment's description from its extreme returns along its offset axis `dir` (normal
+// `normal`, both from one sine and cosine of the line's angle).
+void describeExtent(const ScanPoints& points, const geometry::Line2& line,
+                    const geometry::Vec2& normal, const geometry::Vec2& dir, int count, double lo,
+                    double hi, int lo_member, int hi_member, double inlier_band_m,
+                    double start_corner_distance_m, double end_corner_distance_m,
+                    LineSegment& out) {
   out.line = line;
-  out.direction = offsetDirection(line);
+  out.direction = dir;
   out.support = count;
-  double lo = std::numeric_limits<double>::infinity();
-  double hi = -lo;
-  int lo_member = members[0];
-  int hi_member = members[0];
-  for (int k = 0; k < count; ++k) {
-    const double t = out.direction.dot(points.plane[members[k]]);
+  const geometry::Vec2 foot = line.rho * normal;  // Line2::foot()
+  out.start_offset_m = lo;
+  out.end_offset_m = hi;
+  out.start = foot + lo * out.direction;
+  out.end = foot + hi * out.direction;
+  out.start_ray = points.index[lo_member];
+  out.end_ray = points.index[hi_member];
+  const FastLine fast(line.rho, normal);
+  findEdge(points, fast, out.direction, out.start_ray, lo, -1.0, inlier_band_m,
+           start_corner_distance_m, out.start_edge_seen, out.start_edge_m);
+  findEdge(points, fast, out.direction, out.end_ray, hi, 1.0, inlier_band_m,
+           end_corner_distance_m, out.end_edge_seen, out.end_edge_m);
+}
+
+// The extreme offsets along `dir` of members[k] for k in [from, to), the first one on ties.
+void extremes(const ScanPoints& points, const geometry::Vec2& dir, const int* members, int from,
+              int to, double& lo, double& hi, int& lo_member, int& hi_member) {
+  for (int k = from; k < to; ++k) {
+    const double t = dir.dot(points.plane[members[k]]);
     if (t < lo) {
       lo = t;
       lo_member = members[k];
@@ -316,18 +339,23 @@ void describeSegment(const ScanPoints& points, const geometry::Line2& line, cons
       hi_member = members[k];
     }
   }
-  const geometry::Vec2 foot = line.foot();
-  out.start_offset_m = lo;
-  out.end_offset_m = hi;
-  out.start = foot + lo * out.direction;
-  out.end = foot + hi * out.direction;
-  out.start_ray = points.index[lo_member];
-  out.end_ray = points.index[hi_member];
-  const FastLine fast(line);
-  findEdge(points, fast, out.direction, out.start_ray, lo, -1.0, inlier_band_m,
-           start_corner_distance_m, out.start_edge_seen, out.start_edge_m);
-  findEdge(points, fast, out.direction, out.end_ray, hi, 1.0, inlier_band_m,
-           end_corner_distance_m, out.end_edge_seen, out.end_edge_m);
+}
+
+}  // namespace
+
+void describeSegment(const ScanPoints& points, const geometry::Line2& line, const int* members,
+                     int count, double inlier_band_m, double start_corner_distance_m,
+                     double end_corner_distance_m, LineSegment& out) {
+  // One sine and cosine for the normal, the offset axis and the foot.
+  const geometry::Vec2 normal = line.normal();
+  const geometry::Vec2 dir = offsetAxis(normal);
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -lo;
+  int lo_member = members[0];
+  int hi_member = members[0];
+  extremes(points, dir, members, 0, count, lo, hi, lo_member, hi_member);
+  describeExtent(points, line, normal, dir, count, lo, hi, lo_member, hi_member, inlier_band_m,
+                 start_corner_distance_m, end_corner_distance_m, out);
 }
 
 LineExtractor::LineExtractor(const LineSearch& search)
@@ -462,8 +490,8 @@ int LineExtractor::collect(const ScanPoints& points, const geometry::Line2& line
 }
 
 void LineExtractor::finishSegment(const ScanPoints& points, const int* members, int count,
-                                  double hint_theta, LineSet& out,
-                                  const LineMoments* moments) const {
+                                  double hint_theta, LineSet& out, const LineMoments* moments,
+                                  const Ordered* seed, const geometry::Vec2& seed_dir) const {
   if (count < search_.min_support || out.count >= search_.max_lines) return;
   const auto fit = moments != nullptr ? fitLineTls(*moments, hint_theta)
                                       : fitLineTls(points.plane.data(), members, count, hint_theta);
@@ -473,8 +501,34 @@ void LineExtractor::finishSegment(const ScanPoints& points, const int* members, 
   const double start_corner = search_.start_corner_distance_m < 0.0
                                   ? search_.corner_distance_m
                                   : search_.start_corner_distance_m;
-  describeSegment(points, fit->line, members, count, search_.inlier_band_m, start_corner,
-                  search_.corner_distance_m, segment);
+  const geometry::Vec2 normal = fit->line.normal();
+  const geometry::Vec2 dir = offsetAxis(normal);
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -lo;
+  int lo_member = members[0];
+  int hi_member = members[0];
+  // With the members' offsets along the seed line, monotone, only those near either end can
+  // be extreme along the refitted line: u_fit = c·u_seed + s·n_seed, and the members lie within
+  // the band of the seed line, so offsets along u_fit keep the seed's order except within
+  // 2·band·|s|/|c| (and rounding) of each other.
+  const double c = dir.dot(seed_dir);
+  const double sine = std::abs(dir.x() * seed_dir.y() - dir.y() * seed_dir.x());
+  if (seed != nullptr && std::abs(c) >= 0.5) {
+    const double first = seed[0].offset;
+    const double last = seed[count - 1].offset;
+    const double margin = (2.0 * search_.inlier_band_m * sine +
+                           1e-12 * (1.0 + std::abs(first) + std::abs(last))) / std::abs(c) + 1e-9;
+    int head = 1;  // members [0, head) lie within the margin of the first one
+    while (head < count && std::abs(seed[head].offset - first) <= margin) ++head;
+    int tail = count - 1;  // and [tail, count) of the last one
+    while (tail > head && std::abs(seed[tail - 1].offset - last) <= margin) --tail;
+    extremes(points, dir, members, 0, head, lo, hi, lo_member, hi_member);
+    extremes(points, dir, members, std::max(head, tail), count, lo, hi, lo_member, hi_member);
+  } else {
+    extremes(points, dir, members, 0, count, lo, hi, lo_member, hi_member);
+  }
+  describeExtent(points, fit->line, normal, dir, count, lo, hi, lo_member, hi_member,
+                 search_.inlier_band_m, start_corner, search_.corner_distance_m, segment);
   segment.rms_m = fit->rms_m;
   // A near-duplicate of a line already found (the leftovers of its band) is not a new line.
   for (int i = 0; i < out.count; ++i) {
@@ -483,9 +537,9 @@ void LineExtractor::finishSegment(const ScanPoints& points, const int* members, 
         std::abs(wrapTurn(other.line.theta - segment.line.theta)) < 2.0 * search_.theta_step_rad;
     const bool close = std::abs(other.line.rho - segment.line.rho) < 2.0 * search_.inlier_band_m;
     const double a = other.direction.dot(segment.direction) >= 0.0 ? 1.0 : -1.0;
-    const double lo = std::min(a * other.start_offset_m, a * other.end_offset_m);
-    const double hi = std::max(a * other.start_offset_m, a * other.end_offset_m);
-    const bool overlaps = segment.end_offset_m >= lo && segment.start_offset_m <= hi;
+    const double lo_other = std::min(a * other.start_offset_m, a * other.end_offset_m);
+    const double hi_other = std::max(a * other.start_offset_m, a * other.end_offset_m);
+    const bool overlaps = segment.end_offset_m >= lo_other && segment.start_offset_m <= hi_other;
     if (parallel && close && overlaps) return;
   }
   ++out.count;
@@ -493,47 +547,47 @@ void LineExtractor::finishSegment(const ScanPoints& points, const int* members, 
 
 void LineExtractor::addSegments(const ScanPoints& points, const geometry::Line2& line,
                                 LineSet& out) {
-  const geometry::Vec2 dir = offsetDirection(line);
-  const geometry::Vec2 normal = line.normal();
-  const geometry::Vec2* p = points.plane.data();
   const int count = n_inliers_;
   if (count == 0) return;
+  const geometry::Vec2 normal = line.normal();
+  const geometry::Vec2 dir = offsetAxis(normal);
+  const geometry::Vec2* p = points.plane.data();
+  const int* members = inliers_.data();
   Ordered* order = order_.data();  // room for every return
   // Returns on a line come in scan order, which runs along it one way or the other (a full
   // circle's seam aside): sort only when they are not already ordered, and split only when
   // some step along the line is wider than a gap can be (both seen in this pass). The sums
-  // for the refit are gathered in the same pass (two interleaved sets, so that the additions
-  // do not wait on each other): an unsplit line, the usual case, needs no other.
+  // for the refit are gathered in the same pass: an unsplit line, the usual case, needs no
+  // other. Two interleaved sets of sums and widest steps, so that the additions and
+  // comparisons do not each wait on the last.
+  struct Pass {
+    double sx = 0.0, sy = 0.0, sxx = 0.0, syy = 0.0, sxy = 0.0;
+    double widest_up = 0.0;    // the largest step to a larger offset
+    double widest_down = 0.0;  // ... and to a smaller one
+  };
+  Pass even;
+  Pass odd;
   bool ascending = true;
   bool descending = true;
-  double widest_up = 0.0;    // the largest step to a larger offset
-  double widest_down = 0.0;  // ... and to a smaller one
-  struct Sums {
-    double sx = 0.0, sy = 0.0, sxx = 0.0, syy = 0.0, sxy = 0.0;
-    void add(double x, double y) {
-      sx += x;
-      sy += y;
-      sxx += x * x;
-      syy += y * y;
-      sxy += x * y;
-    }
-  };
-  Sums even;
-  Sums odd;
-  const geometry::Vec2 origin = p[inliers_[0]];
-  auto visit = [&](int k, Sums& sums) {
-    const int member = inliers_[static_cast<std::size_t>(k)];
+  const geometry::Vec2 origin = p[members[0]];
+  double previous = dir.dot(origin);
+  auto visit = [&](int k, Pass& pass) {
+    const int member = members[k];
     const geometry::Vec2& q = p[member];
     const double t = dir.dot(q);
     order[k] = {t, member};
-    if (k > 0) {
-      const double previous = order[k - 1].offset;
-      ascending = ascending && !(t < previous);
-      descending = descending && !(previous < t);
-      widest_up = std::max(widest_up, t - previous);
-      widest_down = std::max(widest_down, previous - t);
-    }
-    sums.add(q.x() - origin.x(), q.y() - origin.y());
+    ascending = ascending && !(t < previous);
+    descending = descending && !(previous < t);
+    pass.widest_up = std::max(pass.widest_up, t - previous);
+    pass.widest_down = std::max(pass.widest_down, previous - t);
+    previous = t;
+    const double x = q.x() - origin.x();
+    const double y = q.y() - origin.y();
+    pass.sx += x;
+    pass.sy += y;
+    pass.sxx += x * x;
+    pass.syy += y * y;
+    pass.sxy += x * y;
   };
   int k = 0;
   for (; k + 1 < count; k += 2) {
@@ -541,17 +595,19 @@ void LineExtractor::addSegments(const ScanPoints& points, const geometry::Line2&
     visit(k + 1, odd);
   }
   if (k < count) visit(k, even);
+  const double widest_up = std::max(even.widest_up, odd.widest_up);
+  const double widest_down = std::max(even.widest_down, odd.widest_down);
+  LineMoments moments;
+  moments.origin = origin;
+  moments.count = count;
+  moments.sx = even.sx + odd.sx;
+  moments.sy = even.sy + odd.sy;
+  moments.sxx = even.sxx + odd.sxx;
+  moments.syy = even.syy + odd.syy;
+  moments.sxy = even.sxy + odd.sxy;
   if ((ascending && widest_up <= search_.min_gap_m) ||
       (descending && widest_down <= search_.min_gap_m)) {
-    LineMoments moments;
-    moments.origin = origin;
-    moments.count = count;
-    moments.sx = even.sx + odd.sx;
-    moments.sy = even.sy + odd.sy;
-    moments.sxx = even.sxx + odd.sxx;
-    moments.syy = even.syy + odd.syy;
-    moments.sxy = even.sxy + odd.sxy;
-    finishSegment(points, inliers_.data(), count, line.theta, out, &moments);
+    finishSegment(points, members, count, line.theta, out, &moments, order, dir);
     return;
   }
   if (!ascending) {
@@ -561,10 +617,14 @@ void LineExtractor::addSegments(const ScanPoints& points, const geometry::Line2&
                 [](const Ordered& a, const Ordered& b) { return a.offset < b.offset; });
     }
   }
+  // The pieces between gaps, in order: spans of piece_.
   int* piece = piece_.data();  // room for every return
+  Span* spans = spans_.data();  // room for one per return
   int n_piece = 0;
+  int n_spans = 0;
+  int start = 0;
   for (k = 0; k < count; ++k) {
-    if (n_piece > 0) {
+    if (n_piece > start) {
       const double step = order[k].offset - order[k - 1].offset;
       bool split = false;
       if (step > search_.min_gap_m) {
@@ -579,18 +639,50 @@ void LineExtractor::addSegments(const ScanPoints& points, const geometry::Line2&
         }
         split = step > search_.gap_spacings * spacing;
         // ...or the rays between got past the surface.
-        split = split || realGap(points, FastLine(line), search_.inlier_band_m,
+        split = split || realGap(points, FastLine(line.rho, normal), search_.inlier_band_m,
                                  points.index[static_cast<std::size_t>(order[k - 1].member)],
                                  points.index[static_cast<std::size_t>(order[k].member)]);
       }
       if (split) {
-        finishSegment(points, piece, n_piece, line.theta, out);
-        n_piece = 0;
+        spans[n_spans++] = {start, n_piece - start};
+        start = n_piece;
       }
     }
     piece[n_piece++] = order[k].member;
   }
-  finishSegment(points, piece, n_piece, line.theta, out);
+  spans[n_spans++] = {start, n_piece - start};
+  // Often one piece has the support and the others are a stray return or two (where the
+  // ground meets the line's extension): its sums are the first pass's less theirs.
+  int supported = 0;
+  int chosen = -1;
+  for (int j = 0; j < n_spans; ++j) {
+    if (spans[j].count >= search_.min_support) {
+      ++supported;
+      chosen = j;
+    }
+  }
+  if (supported == 1) {
+    for (int j = 0; j < n_spans; ++j) {
+      if (j == chosen) continue;
+      for (int m = spans[j].first; m < spans[j].first + spans[j].count; ++m) {
+        const geometry::Vec2& q = p[piece[m]];
+        const double x = q.x() - origin.x();
+        const double y = q.y() - origin.y();
+        --moments.count;
+        moments.sx -= x;
+        moments.sy -= y;
+        moments.sxx -= x * x;
+        moments.syy -= y * y;
+        moments.sxy -= x * y;
+      }
+    }
+    finishSegment(points, piece + spans[chosen].first, spans[chosen].count, line.theta, out,
+                  &moments, order + spans[chosen].first, dir);
+    return;
+  }
+  for (int j = 0; j < n_spans; ++j) {
+    finishSegment(points, piece + spans[j].first, spans[j].count, line.theta, out);
+  }
 }
 
 bool LineExtractor::tryLine(const ScanPoints& points, geometry::Line2 line, double first_band,
@@ -634,6 +726,7 @@ void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
     near_.resize(static_cast<std::size_t>(n));
     order_.resize(static_cast<std::size_t>(n));
     piece_.resize(static_cast<std::size_t>(n));
+    spans_.resize(static_cast<std::size_t>(n));
   }
   std::fill(used_.begin(), used_.begin() + n, std::uint8_t{0});
 

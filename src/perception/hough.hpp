@@ -52,10 +52,17 @@ class LineExtractor {
   // returns the inliers' count.
   int collect(const ScanPoints& points, const geometry::Line2& line, double band, double near_band);
   void addSegments(const ScanPoints& points, const geometry::Line2& line, LineSet& out);
+  struct Ordered {
+    double offset;
+    int member;
+  };
   // Refits the members (from `moments` when given: their sums) and adds the segment unless it
-  // is a near-duplicate of one found before.
+  // is a near-duplicate of one found before. `seed`, when given: the members' offsets along
+  // `seed_dir` (the axis of the line they were collected by), monotone.
   void finishSegment(const ScanPoints& points, const int* members, int count,
-                     double hint_theta, LineSet& out, const LineMoments* moments = nullptr) const;
+                     double hint_theta, LineSet& out, const LineMoments* moments = nullptr,
+                     const Ordered* seed = nullptr,
+                     const geometry::Vec2& seed_dir = geometry::Vec2::UnitX()) const;
 
   LineSearch search_;
   int n_theta_ = 0;
@@ -85,12 +92,13 @@ class LineExtractor {
   std::vector<int> near_;     // within twice the band (explained once the line is taken)
   int n_inliers_ = 0;
   int n_near_ = 0;
-  struct Ordered {
-    double offset;
-    int member;
-  };
   std::vector<Ordered> order_;
   std::vector<int> piece_;
+  struct Span {
+    int first;  // in piece_
+    int count;
+  };
+  std::vector<Span> spans_;  // the pieces of a line between its gaps
   struct Candidate {
     std::int16_t score;
     std::uint32_t index;
