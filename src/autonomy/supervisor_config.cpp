@@ -52,7 +52,8 @@ std::optional<std::string> validate(const SupervisorConfig& c) {
                              {"column_pass_m", c.column_pass_m, 20.0},
                              {"descend_past_m", c.descend_past_m, 20.0},
                              {"yaw_anchor_gain", c.yaw_anchor_gain, 1.0},
-                             {"slab_search_m", c.slab_search_m, 100.0}};
+                             {"slab_search_m", c.slab_search_m, 100.0},
+                             {"face_search_m", c.face_search_m, 100.0}};
   for (const Field& f : fractions) {
     if (!std::isfinite(f.value) || f.value < 0.0 || f.value > f.max) {
       return std::string(f.name) + " must be within [0, " + std::to_string(f.max) + "]";

@@ -23,6 +23,11 @@ struct SupervisorConfig {
   // A soffit or deck sweep whose slab is not in view (a blind hop ended past the deck's end)
   // creeps along its sweep at half the nominal speed, at most this far, looking for it.
   double slab_search_m = 6.0;
+  // A girder or column sweep whose face is not in view when it starts (a long blind hop drifted
+  // out of the face's region of interest) creeps towards where the face should be, at half the
+  // nominal speed, at most this far. Not once the leg has followed its face: a face lost then
+  // is ambiguous or gone, and nearer is not safer.
+  double face_search_m = 8.0;
   double min_clearance_m = 2.5;      // any return closer → back away first
   double clearance_margin_m = 0.5;   // back away until every return is beyond min + margin
   // Without a surface fix (hops, descents, landing) returns nearer than this push the drone

@@ -47,6 +47,7 @@ void readSupervisorConfig(const MapReader& section, SupervisorConfig& c) {
       {"land_timeout_s", &c.land_timeout_s, Range::positive(3600.0)},
       {"yaw_anchor_gain", &c.yaw_anchor_gain, Range::nonNegative(1.0)},
       {"slab_search_m", &c.slab_search_m, Range::nonNegative(100.0)},
+      {"face_search_m", &c.face_search_m, Range::nonNegative(100.0)},
   };
   const std::vector<CountField> counts = {
       {"min_close_returns", &c.min_close_returns}, {"settle_steps", &c.settle_steps},

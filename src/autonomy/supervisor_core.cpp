@@ -331,6 +331,7 @@ void SupervisorCore::startCurrentLeg(std::string_view why, bool new_leg) {
     progress_m_ = 0.0;
     edge_waived_ = false;
     slab_seen_ = false;
+    followed_leg_ = false;
   }
   if (leg_ >= static_cast<int>(plan_.legs.size())) {
     const std::string flown = "all " + std::to_string(plan_.legs.size()) + " legs flown";
@@ -668,7 +669,9 @@ msg::VelocityCommand SupervisorCore::acquire(const perception::PerceptionResult&
             " s (" + std::string(perception::toString(fix_.status)) + ")");
       return command;
     }
-    return searchSlab(control::routineSpec(*routineOf(leg_)), dt);
+    const RoutineSpec& spec = control::routineSpec(*routineOf(leg_));
+    return spec.end_cue == control::EndCue::kObstacleAhead ? searchSlab(spec, dt)
+                                                            : searchFace(spec, dt);
   }
   if (!follow_out_.edge_valid && !edge_waived_ && waited > 0.5 * config_.acquire_timeout_s) {
     edge_waived_ = true;
@@ -701,6 +704,7 @@ msg::VelocityCommand SupervisorCore::follow(const perception::PerceptionResult&,
   const RoutineSpec& spec = control::routineSpec(*routineOf(leg_));
   const planning::Leg& l = plan_.legs[static_cast<std::size_t>(leg_)];
   progress_m_ += std::max(0.0, deadReckonedVelocity().dot(nominalDirection(spec))) * dt;
+  followed_leg_ = true;
   slab_seen_ = slab_seen_ ||
                (spec.surface == perception::SurfaceKind::kTop && cues_.deck_below.detected) ||
                (spec.surface == perception::SurfaceKind::kBottom && cues_.soffit_above.detected);
@@ -805,6 +809,23 @@ msg::VelocityCommand SupervisorCore::searchSlab(const RoutineSpec& spec, double 
   }
   searched_m_ += std::max(0.0, deadReckonedVelocity().dot(nominalDirection(spec))) * dt;
   command.linear_body = nominalDirection(spec) * (0.5 * config_.control.nominal_speed_mps);
+  return command;
+}
+
+// A side face not in view at the start of its leg: a blind hop drifts about a tenth of its
+// length (VTTI: 6.6 m out over a 32 m climb), which can put the face beyond the region of
+// interest. The face lies ahead (the hop arrived facing it), so creep that way, slowly and a
+// bounded distance, while nothing is seen there; the clearance failsafe still acts first. An
+// ambiguous face is in view: nearer would not tell which one it is.
+msg::VelocityCommand SupervisorCore::searchFace(const RoutineSpec& spec, double dt) {
+  msg::VelocityCommand command{t_, Vec3::Zero(), 0.0};
+  const bool unseen = fix_.status == perception::FixStatus::kNoPoints ||
+                      fix_.status == perception::FixStatus::kNoSurface;
+  if (!unseen || followed_leg_ || searched_m_ >= config_.face_search_m) return command;
+  Vec3 towards = Vec3::Zero();
+  towards[control::axisIndex(spec.standoff_axis)] = spec.surface_sign;
+  searched_m_ += std::max(0.0, deadReckonedVelocity().dot(towards)) * dt;
+  command.linear_body = towards * (0.5 * config_.control.nominal_speed_mps);
   return command;
 }
 

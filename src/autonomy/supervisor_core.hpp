@@ -75,6 +75,7 @@ class SupervisorCore {
   // Leg `next` sweeps on from where leg next − 1 ends, with the same routine.
   bool continuesOnto(int next) const;
   bool farEnough() const;
+  msg::VelocityCommand searchFace(const control::RoutineSpec& spec, double dt);
   msg::VelocityCommand searchSlab(const control::RoutineSpec& spec, double dt);
   std::optional<double> slabEdgeOffset(int leg) const;
   void aimGimbal();
@@ -130,6 +131,7 @@ class SupervisorCore {
   // Where the finished leg left the drone, from its planned exit (hopStartOffset): the next
   // hop starts there rather than at the exit node.
   geometry::Vec3 hop_start_offset_ = geometry::Vec3::Zero();
+  bool followed_leg_ = false;  // the current leg has followed its surface (searchFace)
   double hop_blind_since_t_ = 0.0;
 
   msg::SensorFrame const* frame_ = nullptr;  // the frame being decided on (valid during step)

@@ -23,7 +23,7 @@ void apply(const YAML::Node& root_node, const std::string& path, PlannerOptions&
   const auto section = root.optionalMap("planning");
   if (!section) return;
   section->allowKeys({"nominal_speed_mps", "lidar_range_m", "min_sample_step_m", "max_hop_m",
-                      "solver", "time_limit_s", "seed", "transits", "launch", "landing"});
+                      "long_hop_m", "solver", "time_limit_s", "seed", "transits", "launch", "landing"});
   options.nominal_speed_mps = section->number("nominal_speed_mps", options.nominal_speed_mps,
                                               yaml::Range::positive(20.0));
   options.reference.lidar_range_m = section->number(
@@ -32,6 +32,8 @@ void apply(const YAML::Node& root_node, const std::string& path, PlannerOptions&
       "min_sample_step_m", options.reference.min_sample_step_m, yaml::Range::positive(100.0));
   options.reference.max_hop_m = section->number("max_hop_m", options.reference.max_hop_m,
                                                 yaml::Range::nonNegative(100000.0));
+  options.reference.long_hop_m = section->number("long_hop_m", options.reference.long_hop_m,
+                                                 yaml::Range::nonNegative(100000.0));
   if (section->has("solver")) {
     options.solver = *gtsp::parseSolver(section->choice("solver", {"auto", "exact", "lns"}));
   }

@@ -12,9 +12,14 @@ constexpr double kHopPreference = 1e-6;  // relative; far below any length that 
 
 }  // namespace
 
+double ReferenceGraph::hopWeight(double length_m) const {
+  const double long_hop = long_hop_m_ > 0.0 ? std::max(0.0, length_m - long_hop_m_) : 0.0;
+  return length_m * (1.0 + kHopPreference) + long_hop;
+}
+
 ReferenceGraph::ReferenceGraph(const bridge::Surfaces& surfaces, const StructureView& view,
                                const std::vector<GraphNode>& extra)
-{
+    : long_hop_m_(view.rules().long_hop_m) {
   for (std::size_t s = 0; s < surfaces.surfaces.size(); ++s) {
     for (int k = 0; k < 2; ++k) {
       const auto& node = surfaces.surfaces[s].nodes[static_cast<std::size_t>(k)];
@@ -87,7 +92,7 @@ void ReferenceGraph::addEdge(GraphEdge edge) {
   const int id = static_cast<int>(edges_.size());
   for (const auto& [from, to] : {std::pair{edge.a, edge.b}, std::pair{edge.b, edge.a}}) {
     const std::size_t k = index(from, to);
-    const double weight = edge.length_m * (edge.kind == EdgeKind::Hop ? 1.0 + kHopPreference : 1.0);
+    const double weight = edge.kind == EdgeKind::Hop ? hopWeight(edge.length_m) : edge.length_m;
     if (weight < weight_[k]) {
       weight_[k] = weight;
       distance_[k] = edge.length_m;

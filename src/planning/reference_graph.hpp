@@ -50,7 +50,8 @@ class ReferenceGraph {
   const GraphNode& node(int index) const { return nodes_[static_cast<std::size_t>(index)]; }
   const std::vector<GraphEdge>& edges() const { return edges_; }
 
-  // Shortest flight between two nodes through the graph; +inf when none.
+  // Length of the flight chosen between two nodes through the graph: the shortest, except that
+  // a hop's metres beyond ReferenceRules::long_hop_m weigh double in the choice; +inf when none.
   double distance(int from, int to) const { return distance_[index(from, to)]; }
   // Length of the straight hop between two nodes (the paper's D with its pruning); +inf when
   // that flight loses the reference.
@@ -63,6 +64,9 @@ class ReferenceGraph {
   int component(int node) const { return component_[static_cast<std::size_t>(node)]; }
 
  private:
+  // What a hop weighs when the way between two nodes is chosen (long hops weigh more).
+  double hopWeight(double length_m) const;
+  double long_hop_m_ = 0.0;
   std::size_t index(int from, int to) const {
     return static_cast<std::size_t>(from) * nodes_.size() + static_cast<std::size_t>(to);
   }

@@ -24,6 +24,12 @@ struct ReferenceRules {
   // of it at the routines' speed in the simulator's default drift). Longer flights follow a
   // surface instead (a transit), or are not planned. 0: no limit (the paper's pruning alone).
   double max_hop_m = 40.0;
+  // Where a way between two nodes is chosen, a hop's metres beyond this weigh double: a
+  // transit along a surface of about the same length wins over a long blind hop (VTTI's 26 m
+  // and 32 m hops up beside a column drifted 6–7 m out on one seed in five), while a bridge
+  // whose only way is a long hop still gets it. The plan's lengths stay true lengths.
+  // 0: no such weighting.
+  double long_hop_m = 20.0;
 };
 
 enum class LossReason { None, OutOfRange, ThroughSolid, ThroughSurface };

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "../control/kinematic_plant.hpp"
@@ -42,6 +43,8 @@ class ScriptedWorld {
       : plant_(Scene{}, {start, yaw, geometry::Vec3::Zero()}) {}
 
   const geometry::Vec3& position() const { return plant_.state().position; }
+  // Farther than this from the face, perception has no points of it (its region of interest).
+  void setFaceRange(double range_m) { face_range_m_ = range_m; }
   double yaw() const { return plant_.state().yaw; }
   void apply(const msg::VelocityCommand& command, double dt) { plant_.apply(command, dt); }
   void teleport(const geometry::Vec3& p) {
@@ -69,7 +72,9 @@ class ScriptedWorld {
     fix.kind = kind;
     fix.status = perception::FixStatus::kNoSurface;
     const double heading = geometry::wrapAngle(0.5 * geometry::kPi - yaw());
-    if (kind == perception::SurfaceKind::kColumn && p.z() < kGirderBottom + 0.5 &&
+    if (standoff > face_range_m_) {
+      fix.status = perception::FixStatus::kNoPoints;
+    } else if (kind == perception::SurfaceKind::kColumn && p.z() < kGirderBottom + 0.5 &&
         onColumn(p.x(), 2.5)) {
       const double c = nearestColumn(p.x());
       fix.valid = true;
@@ -133,6 +138,7 @@ class ScriptedWorld {
 
  private:
   KinematicPlant plant_;
+  double face_range_m_ = std::numeric_limits<double>::infinity();
 };
 
 inline planning::Leg surfaceLeg(const char* surface, bridge::Routine routine,

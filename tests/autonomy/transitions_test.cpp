@@ -138,6 +138,31 @@ TEST(Transitions, ADeckSweepStartingPastTheDecksEndFindsTheDeckAlongItsWay) {
   EXPECT_TRUE(stuck.aborted());
 }
 
+// A long blind hop drifts out of the face's region of interest: the girder sweep creeps towards
+// where the face should be (face_search_m), instead of hovering until the acquisition times out.
+TEST(Transitions, AGirderSweepStartingBeyondTheFacesRegionCreepsTowardsItAndFollowsIt) {
+  planning::Plan plan;
+  plan.legs.push_back(test::surfaceLeg("B", Routine::GL, {10, -4.5, 17.5}, {25, -4.5, 17.5}));
+  auto flyFrom14m = [&](const SupervisorConfig& config) {
+    ScriptedWorld world({10.0, -14.0, 17.5});
+    world.setFaceRange(12.0);
+    Supervisor supervisor(plan, config, perception::defaultPerceptionConfig());
+    double nearest = 1e9;
+    for (double t = 0.0; t < 300.0 && !supervisor.finished() && !supervisor.aborted(); t += kDt) {
+      world.apply(supervisor.stepWith(world.frame(t), world.perceive(supervisor.expectedSurface())),
+                  kDt);
+      nearest = std::min(nearest, -world.position().y());
+    }
+    return std::make_pair(supervisor.finished(), nearest);
+  };
+  const auto [finished, nearest] = flyFrom14m(defaultSupervisorConfig());
+  EXPECT_TRUE(finished);
+  EXPECT_GT(nearest, 4.0);  // it approached to the standoff, not into the face
+  SupervisorConfig no_search = defaultSupervisorConfig();
+  no_search.face_search_m = 0.0;
+  EXPECT_FALSE(flyFrom14m(no_search).first);
+}
+
 TEST(Transitions, DeckSweepEndsOnStructureAhead) {
   planning::Plan plan;
   plan.legs.push_back(test::surfaceLeg("T", Routine::TL, {0, -1, 26.5}, {-20, -1, 26.5}));

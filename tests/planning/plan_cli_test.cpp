@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -63,6 +64,34 @@ TEST(PlanCli, TablePrintsRoutinesSurfacesAndNodes) {
 // Speed is measured in bench/planning (BM_VttiAllFacesWholePlan, about 0.2 s); here the plan
 // must come out whole and the same from the same seed, and the time is only a hang guard
 // (the sanitizer build runs this too, several times slower).
+// Metres of hop beyond 20 m: what long_hop_m weighs double when the way between two nodes is
+// chosen. Without the weighting VTTI's plan climbs 32 m blind beside a column it just swept.
+double longHopExcess(const nlohmann::json& plan) {
+  double excess = 0.0;
+  for (const auto& leg : plan.at("legs")) {
+    if (leg.at("kind") == "hop") excess += std::max(0.0, leg.at("length_m").get<double>() - 20.0);
+  }
+  return excess;
+}
+
+TEST(PlanCli, VttiPlanFliesLongWaysBesideColumnsAsTransitsNotAsLongHops) {
+  const auto weighted = runCli("plan " + example("vtti-smart-road.yaml") + " --json");
+  ASSERT_EQ(weighted.exit_code, 0) << weighted.err;
+  const std::string unweighted_settings = ::testing::TempDir() + "long_hop_0.yaml";
+  {
+    std::ofstream out(unweighted_settings);
+    out << "planning:\n  long_hop_m: 0\n";
+  }
+  const auto unweighted =
+      runCli("plan " + example("vtti-smart-road.yaml") + " --mission " + unweighted_settings + " --json");
+  ASSERT_EQ(unweighted.exit_code, 0) << unweighted.err;
+  const auto a = nlohmann::json::parse(weighted.out);
+  const auto b = nlohmann::json::parse(unweighted.out);
+  EXPECT_LT(longHopExcess(a), longHopExcess(b) - 5.0);
+  // The way is about as long: the transit follows the column the hop would have flown beside.
+  EXPECT_LT(a.at("length_m").get<double>(), 1.01 * b.at("length_m").get<double>());
+}
+
 TEST(PlanCli, VttiAllFacesIsPlannedWholeAndReproducibly) {
   const auto result = runCli("plan " + example("vtti-smart-road.yaml") + " --json");
   if (result.exit_code == 2 && result.err.find("the bridge description puts it there") !=
