@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <cstdlib>
 #include <new>
 #include <random>
@@ -72,6 +73,56 @@ TEST(Allocation, GivenWarmedUpPerceptionWhenSteppingThenNoAllocation) {
   }
   EXPECT_EQ(g_allocations.load() - before, 0);
   EXPECT_GT(valid, 0);  // it did real work
+}
+
+// In flight each frame carries the gyro's heading and the attitude stream: the deskew and the
+// heading filter run too, and must not allocate either.
+TEST(Allocation, GivenFlightFramesWithTheAttitudeStreamWhenSteppingThenNoAllocation) {
+  std::mt19937_64 rng(11);
+  std::vector<bi::msg::SensorFrame> frames;
+  for (int i = 0; i < 12; ++i) {
+    bi::test::GirderTruth truth;
+    truth.standoff_m = 4.5 + 0.05 * i;
+    const auto girder = bi::test::makeGirderScene(truth, {}, rng);
+    bi::test::ScanSpec spec;
+    spec.rays = i % 2 == 0 ? 1000 : 360;
+    const double t = 0.5 * (i + 1);
+    bi::msg::SensorFrame frame;
+    frame.stamp_s = t;
+    frame.horizontal = bi::test::renderScan(girder.horizontal, spec, rng);
+    frame.vertical = bi::test::renderScan(girder.vertical, spec, rng);
+    for (bi::msg::LaserScan* scan : {&frame.horizontal, &frame.vertical}) {
+      scan->stamp_s = t - 0.5;
+      scan->time_increment = 0.5 / static_cast<double>(scan->ranges.size());
+    }
+    frame.horizontal_fresh = frame.vertical_fresh = true;
+    frame.imu.stamp_s = t;
+    frame.imu.yaw_integrated = 0.01 * t;
+    bi::msg::AttitudeHistory& history = frame.attitude;
+    for (int k = 0; k < 60; ++k) {
+      bi::msg::AttitudeSample& sample = history.samples[static_cast<std::size_t>(k)];
+      sample.stamp_s = t - 1.18 + 0.02 * k;
+      sample.pitch = 0.02 * std::sin(3.0 * sample.stamp_s);
+      sample.yaw = 0.01 * sample.stamp_s;
+    }
+    history.count = 60;
+    frames.push_back(frame);
+  }
+  bi::perception::Perception perception;
+  for (const auto& frame : frames) perception.step(frame, SurfaceKind::kGirder);  // warm up
+  const long before = g_allocations.load();
+  int valid = 0;
+  int deskewed = 0;
+  for (int round = 0; round < 3; ++round) {
+    for (const auto& frame : frames) {
+      valid += perception.step(frame, SurfaceKind::kGirder).fix.valid ? 1 : 0;
+      // A deskewed scan's bearings are no longer an even grid.
+      deskewed += std::isnan(perception.verticalPoints().bearing_step) ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_GT(valid, 0);
+  EXPECT_EQ(deskewed, 3 * static_cast<int>(frames.size()));
 }
 
 }  // namespace
