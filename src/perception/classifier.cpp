@@ -43,12 +43,15 @@ enum class Match : std::uint8_t { kNone, kWhole, kContinued, kOpenStart };
 
 // Where the line really starts when collinear pieces continue it beyond its unseen start (a
 // line broken by dropouts or by something in front of it): the start of the lowest piece.
-double chainedStart(const LineSet& lines, const LineSegment& s, const SurfaceExpectation& e) {
+// `open`, when given: whether that start is hidden too.
+double chainedStart(const LineSet& lines, const LineSegment& s, const SurfaceExpectation& e,
+                    bool* still_open = nullptr) {
   constexpr double kMaxChainGap = 1.5;
   const double band = 2.0 * e.primary_search.inlier_band_m;
   const double tilt = 2.0 * e.primary_search.theta_step_rad;
   double start = s.start_offset_m;
   bool open = !s.start_edge_seen;
+  bool lowest_open = open;
   for (int pass = 0; open && pass < 3; ++pass) {
     open = false;
     for (const LineSegment& o : lines) {
@@ -57,9 +60,11 @@ double chainedStart(const LineSet& lines, const LineSegment& s, const SurfaceExp
       if (o.start_offset_m < start) {
         start = o.start_offset_m;
         open = !o.start_edge_seen;
+        lowest_open = open;
       }
     }
   }
+  if (still_open != nullptr) *still_open = lowest_open;
   return start;
 }
 
@@ -76,10 +81,19 @@ Match matchPrimary(const LineSet& lines, const LineSegment& s, const SurfaceExpe
   }
   // Continued: only beside the surface part (the upper end above the scanner by no more than
   // the extent), so that a tall wall the scanner sees from its middle is not taken for it.
+  // A line whose lower end is seen must run on past the surface's extent by the margin; one
+  // whose lower end is hidden (vegetation, ground, dropouts in front of the surface below)
+  // goes on beyond what is seen, so its returns alone, from the lowest to the highest (not the
+  // upper edge, which a sparse scan brackets coarsely), spanning more than the extent prove it
+  // longer than the surface.
   if (e.allow_continuation_below && s.end_edge_seen && s.end_edge_m >= 0.0 &&
-      s.end_edge_m <= e.max_extent_m &&
-      s.end_edge_m - chainedStart(lines, s, e) >= e.max_extent_m + e.continuation_min_m) {
-    return Match::kContinued;
+      s.end_edge_m <= e.max_extent_m) {
+    bool open = false;
+    const double start = chainedStart(lines, s, e, &open);
+    if (s.end_edge_m - start >= e.max_extent_m + e.continuation_min_m ||
+        (open && s.end_offset_m - start > e.max_extent_m)) {
+      return Match::kContinued;
+    }
   }
   // Upper end seen and the scanner beside the surface (not below it, where a column behind
   // the web ends at the soffit): the extent from the lowest return up is the surface's

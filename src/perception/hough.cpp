@@ -13,6 +13,8 @@ namespace {
 constexpr int kMaxThetaBins = 1440;
 // Up to this many consecutive silent rays on a surface are dropouts, not a gap or an end.
 constexpr int kMaxDropoutRun = 8;
+// tan 1°: how far a fitted line may drift off its surface per metre along it.
+constexpr double kDriftSlope = 0.0175;
 constexpr int kMaxRhoBins = 8192;
 // Dense scans vote with a subsample of at most this many returns.
 constexpr int kMaxVoters = 240;
@@ -132,13 +134,30 @@ void findEdge(const ScanPoints& points, const FastLine& line, const geometry::Ve
         // something in front of it end the silence (then the silence may be dropouts on a
         // surface that goes on behind that thing).
         bool miss = !hits || range <= points.max_range;
+        // Silence alone proves the miss only if some silent ray went out free (not a failed
+        // measurement: a run of dropouts up to the scan's limit says nothing) where the surface
+        // would have been in range.
+        auto failed = [&points](int ray_index) {
+          const auto i = static_cast<std::size_t>(ray_index);
+          return i < points.failed.size() && points.failed[i] != 0U;  // hand-built points: none
+        };
+        bool proof = miss && !failed(j);
+        bool ended = false;  // a measured ray ended the silence
         bool at_corner = false;
         double corner_edge = last;
         int k = j;
         for (int n = 0; miss && n < kMaxDropoutRun; ++n) {
           k = neighbourRay(points, k, chosen_step);
           if (k < 0 || k == ray) break;
-          if (points.state[k] == RayState::kNoReturn) continue;
+          if (points.state[k] == RayState::kNoReturn) {
+            if (!proof && !failed(k)) {
+              double o = 0.0;
+              double r = 0.0;
+              proof = rayHit(points, k, line, dir, o, r) && r <= points.max_range;
+            }
+            continue;
+          }
+          ended = true;
           if (!measured(k)) {
             miss = false;
             break;
@@ -160,9 +179,16 @@ void findEdge(const ScanPoints& points, const FastLine& line, const geometry::Ve
                               : ((projected - last) * outward > 0.0 ? projected : last);
           }
           if (std::abs(behind) <= band) miss = false;
+          // Behind, far along the line past a long dropout run: the fitted line's tilt (a few
+          // returns of a sparse scan) grows with the distance, so the surface coming back is
+          // judged with a band widening by kDriftSlope (a flush column below the web, several
+          // metres on, is still the same line).
+          if (behind > band && behind <= band + kDriftSlope * std::abs(dir.dot(p) - last)) {
+            miss = false;
+          }
           break;
         }
-        if (!miss) return;
+        if (!miss || (!ended && !proof)) return;
         seen = true;
         edge = at_corner ? corner_edge : (hits ? 0.5 * (last + offset) : last);
         return;

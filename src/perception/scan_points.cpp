@@ -87,6 +87,7 @@ void ScanConverter::convert(const msg::LaserScan& scan, const RegionOfInterest& 
   out.plane.clear();
   out.state.resize(rays);
   out.range.resize(rays);
+  out.failed.resize(rays);
   const geometry::Vec3& t = mount_.sensor_to_body.translation();
   out.origin = geometry::Vec2(t.x(), t(axis_b_));
 
@@ -99,6 +100,7 @@ void ScanConverter::convert(const msg::LaserScan& scan, const RegionOfInterest& 
     for (std::size_t i = 0; i < rays; ++i) {
       out.state[i] = RayState::kNoReturn;
       out.range[i] = std::numeric_limits<float>::quiet_NaN();
+      out.failed[i] = 0;
     }
     out.counts.no_return = static_cast<int>(rays);
     out.full_circle = false;
@@ -142,6 +144,7 @@ void ScanConverter::convert(const msg::LaserScan& scan, const RegionOfInterest& 
                           state == RayState::kOutsideWindow ||
                           (state == RayState::kTooNear && std::isfinite(r) && r > kZeroRange);
     out.range[i] = measured ? r : std::numeric_limits<float>::quiet_NaN();
+    out.failed[i] = std::isnan(r) ? 1 : 0;
     switch (state) {
       case RayState::kReturn:
         ++out.counts.returns;

@@ -34,6 +34,9 @@ struct ScanCounts {
 struct ScanPoints {
   std::vector<RayState> state;          // per ray (size = rays)
   std::vector<float> range;             // per ray: the measured range, NaN when no return
+  // Per ray: the range was NaN, a failed measurement (REP 117), which says nothing about what
+  // is there; +inf (nothing in range), 0 and the rest of kNoReturn say the ray went out free.
+  std::vector<std::uint8_t> failed;
   std::vector<geometry::Vec2> ray_dir;  // per ray: unit direction in the plane frame
   geometry::Vec2 origin = geometry::Vec2::Zero();  // the sensor in the plane frame
   std::vector<int> index;               // per return: ray index

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <random>
 
@@ -74,9 +75,11 @@ TEST(FlushColumn, GivenSeededFlushScenesWhenFlyingAlongThenWebFixValidAndColumnB
               bi::geometry::radToDeg(heading_rms.value()), 1e3 * top_rms.value(), top_rms.n);
   EXPECT_EQ(tally.wrong, 0);
   EXPECT_EQ(bottom_claimed, 0);
-  // Measured 97.4% (the goal is 98%): the misses are webs whose lower part is hidden by
-  // vegetation, so web and column together look no longer than a web.
-  EXPECT_GE(tally.plain_valid, 0.97 * tally.plain);
+  // Measured 99.4% (310/312; was 97.8% before a line with a hidden lower end whose returns
+  // alone span more than a web counted as a web over a column). The two misses: a 2.5 m piece
+  // of vegetation-broken line in front (ambiguous), a 50-ray scan with 30% dropouts and no
+  // edge seen.
+  EXPECT_GE(tally.plain_valid, 0.98 * tally.plain);
   EXPECT_GT(tally.plain, 250);
   EXPECT_GE(column_below, tally.valid * 98 / 100);
 }
@@ -138,6 +141,62 @@ TEST(FlushColumn, GivenLineJustPastTheWebHeightWhenFlyingAlongThenNoFix) {
   const auto& r = perception.process(render(horizontal, 720, 3), render(vertical, 1000, 4),
                                      SurfaceKind::kGirder);
   EXPECT_FALSE(r.fix.valid);
+}
+
+TEST(FlushColumn, GivenWebOverFlushColumnWithTheLowerPartHiddenWhenFlyingAlongThenWebFix) {
+  // Web and column one line from 2.0 m down; a low growth in front (a slab at −3.5 m) hides
+  // everything below it. The returns span 5.5 m: more than any web, and the line goes on out
+  // of sight, so it is the web over something flush, although the margin past the web's
+  // height (continuation_min_m) is not seen. A whole 5.6 m line is no fix (the test above).
+  std::vector<Wall> vertical{{{4.5, -12.0}, {4.5, 2.0}}, {{1.0, -3.5}, {4.4, -3.5}}};
+  std::vector<Wall> horizontal{{{4.5, -30.0}, {4.5, 30.0}}};
+  for (const int rays : {360, 1000}) {
+    Perception perception;
+    const auto& r = perception.process(render(horizontal, 720, 11), render(vertical, rays, 12),
+                                       SurfaceKind::kGirder);
+    ASSERT_TRUE(r.fix.valid) << rays << ": " << bi::perception::toString(r.fix.status);
+    EXPECT_NEAR(r.fix.standoff_m, 4.5, 0.01);
+    ASSERT_TRUE(r.fix.top.valid);
+    EXPECT_NEAR(r.fix.top.offset_m, 2.0, 0.05);
+    EXPECT_FALSE(r.fix.bottom.valid);  // the web's lower edge is not seen
+    EXPECT_TRUE(r.fix.continuation_below.seen);
+  }
+  // The same line ending in the open at −3.6 m (both ends seen, 5.6 m): neither a web nor a
+  // web over a column.
+  std::vector<Wall> whole{{{4.5, -3.6}, {4.5, 2.0}}};
+  Perception perception;
+  EXPECT_FALSE(perception.process(render(horizontal, 720, 13), render(whole, 1000, 14),
+                                  SurfaceKind::kGirder).fix.valid);
+}
+
+TEST(FlushColumn, GivenOnlyDropoutsBelowTheWebWhenFlyingAlongThenNoLowerEdgeClaimed) {
+  // The column under the web returns nothing but failed measurements (NaN): silence made of
+  // dropouts proves no edge, however long, so the web's lower end stays unseen (a bottom edge
+  // at the last return would be wrong: the column goes on).
+  std::vector<Wall> vertical{{{4.5, -12.0}, {4.5, 2.5}}};
+  std::vector<Wall> horizontal{{{4.5, -30.0}, {4.5, 30.0}}};
+  for (const int rays : {50, 360, 1000}) {
+    auto scan = render(vertical, rays, 21);
+    for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+      const double angle = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+      if (std::sin(angle) * static_cast<double>(scan.ranges[i]) < -1.6) {
+        scan.ranges[i] = std::numeric_limits<float>::quiet_NaN();
+      }
+    }
+    Perception perception;
+    const auto& r = perception.process(render(horizontal, 720, 22), scan, SurfaceKind::kGirder);
+    ASSERT_TRUE(r.fix.valid) << rays << ": " << bi::perception::toString(r.fix.status);
+    EXPECT_NEAR(r.fix.standoff_m, 4.5, 0.02) << rays;
+    EXPECT_FALSE(r.fix.bottom.valid) << rays;
+    EXPECT_FALSE(r.vertical.lines.lines[0].start_edge_seen) << rays;
+    // With free rays (+inf) below instead, the same silence is an edge.
+    for (float& range : scan.ranges) {
+      if (std::isnan(range)) range = std::numeric_limits<float>::infinity();
+    }
+    const auto& seen = perception.process(render(horizontal, 720, 22), scan, SurfaceKind::kGirder);
+    ASSERT_TRUE(seen.fix.valid) << rays;
+    EXPECT_TRUE(seen.fix.bottom.valid) << rays;
+  }
 }
 
 TEST(FlushColumn, GivenTallWallSeenFromItsMiddleWhenFlyingAlongThenNoFix) {
