@@ -15,6 +15,10 @@ constexpr std::size_t kMaxCells = 20'000'000;
 // inside the solid; a hit within kVisibilitySlack of the cell counts as the cell itself.
 constexpr double kCellLift = 0.02;
 constexpr double kVisibilitySlack = 0.05;
+// A polygon whose vertices stay this close to its plane is flat: its cells stay on the plane.
+constexpr double kFlatEnough = 0.05;  // m
+// How far beyond the polygon's spread off its plane the face is looked for.
+constexpr double kLiftSearchMargin = 0.5;  // m
 
 }  // namespace
 
@@ -79,7 +83,8 @@ CameraFrame cameraFrame(const CameraConfig& config, const geometry::Isometry3& b
   return frame;
 }
 
-CameraCoverage::CameraCoverage(const CameraConfig& config, const bridge::Surfaces& surfaces)
+CameraCoverage::CameraCoverage(const CameraConfig& config, const bridge::Surfaces& surfaces,
+                               const World* world)
     : config_(config) {
   validate(config_);
   tan_half_h_ = std::tan(0.5 * geometry::degToRad(config_.horizontal_fov_deg));
@@ -139,6 +144,7 @@ CameraCoverage::CameraCoverage(const CameraConfig& config, const bridge::Surface
         }
       }
     }
+    if (world != nullptr && grid.cells > 0) liftOntoFace(*world, ring, grid);
     total += grid.cells;
     if (total > kMaxCells) {
       throw InputError({}, "camera.cell_size_m",
@@ -146,6 +152,31 @@ CameraCoverage::CameraCoverage(const CameraConfig& config, const bridge::Surface
                            " gives more than 20 million coverage cells in all");
     }
     grids_.push_back(std::move(grid));
+  }
+}
+
+void CameraCoverage::liftOntoFace(const World& world, const std::vector<Vec3>& ring, Grid& grid) {
+  double off_plane = 0.0;
+  for (const Vec3& p : ring) off_plane = std::max(off_plane, std::abs((p - ring[0]).dot(grid.normal)));
+  if (off_plane < kFlatEnough) return;
+  // Look for the face from outside, down the normal, a little beyond the polygon's own spread;
+  // a hit farther off than that is other structure (a pier under the soffit), not this face.
+  const double start = off_plane + kLiftSearchMargin;
+  const double cell = config_.cell_size_m;
+  grid.lift.assign(grid.state.size(), 0.0F);
+  for (int j = 0; j < grid.nv; ++j) {
+    for (int i = 0; i < grid.nu; ++i) {
+      const std::size_t k = static_cast<std::size_t>(j * grid.nu + i);
+      if (grid.state[k] == 0) continue;
+      const Vec3 planar = grid.origin + (i + 0.5) * cell * grid.u + (j + 0.5) * cell * grid.v;
+      const geometry::Ray ray{planar + start * grid.normal, -grid.normal};
+      const auto hit = world.castRay(ray, 2.0 * start);
+      if (!hit) continue;
+      const double lift = start - hit->distance;
+      if (std::abs(lift) > off_plane + 0.5 * kLiftSearchMargin) continue;
+      grid.lift[k] = static_cast<float>(lift);
+      grid.max_lift = std::max(grid.max_lift, std::abs(lift));
+    }
   }
 }
 
@@ -160,9 +191,10 @@ std::size_t CameraCoverage::capture(const World& world, const geometry::Isometry
     if (grid.covered == grid.cells) continue;
     const Vec3 rel = frame.position - grid.origin;
     const double height = rel.dot(grid.normal);  // in front of the face?
-    if (height <= 0.0 || height > max_range_) continue;
+    if (height <= -grid.max_lift || height - grid.max_lift > max_range_) continue;
     // Only cells within max_range_ of the camera can qualify: a disc on the plane.
-    const double radius = std::sqrt(max_range_ * max_range_ - height * height);
+    const double nearest = std::max(0.0, height - grid.max_lift);
+    const double radius = std::sqrt(max_range_ * max_range_ - nearest * nearest);
     const double cu = rel.dot(grid.u);
     const double cv = rel.dot(grid.v);
     const int i0 = std::max(0, static_cast<int>(std::floor((cu - radius) / cell)));
@@ -171,10 +203,12 @@ std::size_t CameraCoverage::capture(const World& world, const geometry::Isometry
     const int j1 = std::min(grid.nv - 1, static_cast<int>(std::floor((cv + radius) / cell)));
     for (int j = j0; j <= j1; ++j) {
       for (int i = i0; i <= i1; ++i) {
-        std::uint8_t& state = grid.state[static_cast<std::size_t>(j * grid.nu + i)];
+        const std::size_t k = static_cast<std::size_t>(j * grid.nu + i);
+        std::uint8_t& state = grid.state[k];
         if (state != 1) continue;
+        const double lift = grid.lift.empty() ? 0.0 : static_cast<double>(grid.lift[k]);
         const Vec3 point = grid.origin + (i + 0.5) * cell * grid.u + (j + 0.5) * cell * grid.v +
-                           kCellLift * grid.normal;
+                           (kCellLift + lift) * grid.normal;
         const Vec3 view = point - frame.position;
         const double z = view.dot(frame.forward);
         if (z <= 0.0) continue;

@@ -72,7 +72,11 @@ CameraFrame cameraFrame(const CameraConfig& config, const geometry::Isometry3& b
 class CameraCoverage {
  public:
   // Validates the config; throws InputError when the grids would exceed 20 million cells.
-  CameraCoverage(const CameraConfig& config, const bridge::Surfaces& surfaces);
+  // A surface's cells lie on its polygon's plane; with `world`, the cells of a polygon that is
+  // not flat (a haunched soffit follows the girder's curve, up to metres off its best plane)
+  // are moved along the normal onto the structure's face, where the camera really sees it.
+  CameraCoverage(const CameraConfig& config, const bridge::Surfaces& surfaces,
+                 const World* world = nullptr);
 
   // One frame from the body pose and gimbal state; returns how many cells it newly covered.
   std::size_t capture(const World& world, const geometry::Isometry3& body_pose,
@@ -96,9 +100,15 @@ class CameraCoverage {
     int nu = 0;
     int nv = 0;
     std::vector<std::uint8_t> state;  // 0 outside the polygon, 1 not yet covered, 2 covered
+    // Per cell, how far the face lies off the plane along the normal (empty: flat), and the
+    // largest such distance.
+    std::vector<float> lift;
+    double max_lift = 0.0;
     std::size_t cells = 0;
     std::size_t covered = 0;
   };
+
+  void liftOntoFace(const World& world, const std::vector<geometry::Vec3>& ring, Grid& grid);
 
   CameraConfig config_;
   std::vector<Grid> grids_;

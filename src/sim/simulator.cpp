@@ -45,7 +45,7 @@ Simulator::Simulator(std::shared_ptr<const World> world, const bridge::Surfaces&
       wind_(config_.wind, streamSeed(config_.sim.seed, 1)),
       horizontal_(config_.horizontal, streamSeed(config_.sim.seed, 2)),
       vertical_(config_.vertical, streamSeed(config_.sim.seed, 3)),
-      camera_(config_.camera, surfaces),
+      camera_(config_.camera, surfaces, world_.get()),
       gimbal_(config_.camera) {
   if (!world_) throw std::invalid_argument("Simulator: no world");
   if (!start.position.allFinite() || !std::isfinite(start.yaw)) {

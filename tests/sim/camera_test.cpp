@@ -126,6 +126,40 @@ TEST(CameraCoverage, TheGimbalKeepsTheCameraLevelAndCanLookUp) {
   EXPECT_EQ(coverageOf(CameraConfig{}, solids, surfaces, tilted), 0.0);  // looking forward
 }
 
+// A soffit that is not flat (a haunched girder's: its polygon follows the curve, metres off its
+// best plane): here a step, 1 m deeper over x < 0. On the polygon's plane, which is the
+// shallow half's, that half's cells lie inside the girder and no camera sees them; lifted onto
+// the structure's face, they are imaged like the rest.
+TEST(CameraCoverage, CellsOfASurfaceThatIsNotFlatLieOnTheStructuresFace) {
+  bridge::Solids solids;
+  solids.parts.push_back({bridge::SolidKind::Girder, "girder"});
+  geometry::appendBox(solids.mesh, {-2, -2, 14}, {0, 2, 16}, 0);  // the deep half
+  geometry::appendBox(solids.mesh, {0, -2, 15}, {2, 2, 16}, 0);
+  bridge::Surfaces surfaces;
+  bridge::Surface soffit;
+  soffit.id = "S";
+  soffit.kind = bridge::SurfaceKind::Bottom;
+  soffit.outward_normal = -Vec3::UnitZ();
+  // Counter-clockwise seen from below, starting on the shallow half (the plane's reference).
+  soffit.polygon.vertices = {{2, -2, 15}, {2, 2, 15},  {0, 2, 15},   {0, 2, 14},
+                             {-2, 2, 14}, {-2, -2, 14}, {0, -2, 14}, {0, -2, 15}};
+  surfaces.surfaces.push_back(soffit);
+  CameraConfig up;
+  up.gimbal = GimbalMode::Up;
+  up.max_gsd_mm = 100.0;  // no GSD limit: only where the cells are matters
+  const auto below = geometry::poseFromYaw({-0.15, 0, 9.1}, 0.0);  // the camera at (0, 0, 9)
+  const World world(solids);
+
+  CameraCoverage on_plane(up, surfaces);
+  on_plane.capture(world, below);
+  EXPECT_NEAR(on_plane.coverage()[0].coverage_pct, 50.0, 5.0);
+
+  CameraCoverage on_face(up, surfaces, &world);
+  EXPECT_EQ(on_face.totalCells(), on_plane.totalCells());
+  on_face.capture(world, below);
+  EXPECT_GT(on_face.coverage()[0].coverage_pct, 95.0);
+}
+
 TEST(CameraCoverage, AbsurdCellCountsAreRefused) {
   CameraConfig config;
   config.cell_size_m = 0.05;
