@@ -135,11 +135,11 @@ void findEdge(const ScanPoints& points, const FastLine& line, const geometry::Ve
         // surface that goes on behind that thing).
         bool miss = !hits || range <= points.max_range;
         // Silence alone proves the miss only if some silent ray went out free (not a failed
-        // measurement: a run of dropouts up to the scan's limit says nothing) where the surface
-        // would have been in range.
+        // measurement, ScanPoints::nan_is_failure: a run of dropouts up to the walk's limit
+        // says nothing) where the surface would have been in range.
         auto failed = [&points](int ray_index) {
-          const auto i = static_cast<std::size_t>(ray_index);
-          return i < points.failed.size() && points.failed[i] != 0U;  // hand-built points: none
+          return points.nan_is_failure &&
+                 std::isnan(points.range[static_cast<std::size_t>(ray_index)]);
         };
         bool proof = miss && !failed(j);
         bool ended = false;  // a measured ray ended the silence
@@ -788,9 +788,11 @@ void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
     if (attempt >= attempts || out.count >= search_.max_lines) break;
     // A piece a line found before already explains is no new seed.
     const ScanPiece& piece = pieces[static_cast<std::size_t>(seed.piece)];
-    int unused = 0;
-    for (int i = piece.first; i <= piece.last; ++i) unused += used_[static_cast<std::size_t>(i)] == 0U ? 1 : 0;
-    if (unused < search_.min_support) continue;
+    if (out.count > 0) {  // before the first line nothing is explained
+      int unused = 0;
+      for (int i = piece.first; i <= piece.last; ++i) unused += used_[static_cast<std::size_t>(i)] == 0U ? 1 : 0;
+      if (unused < search_.min_support) continue;
+    }
     ++attempt;
     // The piece's TLS line is as good as a Hough seed after its refits (its returns lie within
     // the inlier band of their chord): it collects the inliers directly. A coarser band would
@@ -802,13 +804,18 @@ void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
   // dropouts broke into pieces too small to count. Its voters are the unexplained returns of
   // every piece but the straight ones outside the window (each is a line of its own there).
   if (out.count >= search_.max_lines) return;
-  voters_.clear();
+  voters_.resize(static_cast<std::size_t>(n));  // within the reserved capacity
+  int* voter = voters_.data();
+  const std::uint8_t* used = used_.data();
+  int n_voters = 0;
   for (std::size_t k = 0; k < pieces.size(); ++k) {
     if (outside_[k] != 0U) continue;
     for (int i = pieces[k].first; i <= pieces[k].last; ++i) {
-      if (used_[static_cast<std::size_t>(i)] == 0U) voters_.push_back(i);
+      voter[n_voters] = i;  // branchless: written, counted when unexplained
+      n_voters += used[i] == 0U ? 1 : 0;
     }
   }
+  voters_.resize(static_cast<std::size_t>(n_voters));
   if (static_cast<int>(voters_.size()) >= search_.min_support) houghSearch(points, out);
 }
 

@@ -35,26 +35,25 @@ void PieceSplitter::split(const ScanPoints& points) {
     factor_increment_ = points.angle_increment;
     for (int r = 1; r <= kCachedRays; ++r) factor_[static_cast<std::size_t>(r)] = stepFactor(r);
   }
-  const auto& factor = factor_;
-  constexpr int kCached = kCachedRays;
+  const double* factor = factor_.data();
+  // Locals: splitRun() writes memory, which would make the compiler reload every vector's
+  // data pointer on each return.
+  const geometry::Vec2* plane = points.plane.data();
+  const int* index = points.index.data();
+  const float* range = points.range.data();
+  const double band = band_m_;
   int first = 0;
-  for (int k = 1; k <= n; ++k) {
-    bool jump = k == n;
-    if (!jump) {
-      const auto& p = points.plane[static_cast<std::size_t>(k - 1)];
-      const auto& q = points.plane[static_cast<std::size_t>(k)];
-      const int ray = points.index[static_cast<std::size_t>(k - 1)];
-      const int rays = points.index[static_cast<std::size_t>(k)] - ray;
-      const double f = rays >= 1 && rays <= kCached ? factor[static_cast<std::size_t>(rays)]
-                                                    : stepFactor(rays);
-      const double limit = static_cast<double>(points.range[static_cast<std::size_t>(ray)]) * f + band_m_;
-      jump = f < 0.0 || (q - p).squaredNorm() > limit * limit;
-    }
-    if (jump) {
+  for (int k = 1; k < n; ++k) {
+    const int ray = index[k - 1];
+    const int rays = index[k] - ray;
+    const double f = rays >= 1 && rays <= kCachedRays ? factor[rays] : stepFactor(rays);
+    const double limit = static_cast<double>(range[ray]) * f + band;
+    if (f < 0.0 || (plane[k] - plane[k - 1]).squaredNorm() > limit * limit) {
       splitRun(points, first, k - 1);
       first = k;
     }
   }
+  splitRun(points, first, n - 1);
 }
 
 void PieceSplitter::splitRun(const ScanPoints& points, int first, int last) {

@@ -82,12 +82,12 @@ void ScanConverter::convert(const msg::LaserScan& scan, const RegionOfInterest& 
                             ScanPoints& out) {
   const std::size_t rays = scan.ranges.size();
   out.counts = ScanCounts{};
+  out.nan_is_failure = false;
   out.counts.rays = static_cast<int>(rays);
   out.index.clear();
   out.plane.clear();
   out.state.resize(rays);
   out.range.resize(rays);
-  out.failed.resize(rays);
   const geometry::Vec3& t = mount_.sensor_to_body.translation();
   out.origin = geometry::Vec2(t.x(), t(axis_b_));
 
@@ -99,8 +99,7 @@ void ScanConverter::convert(const msg::LaserScan& scan, const RegionOfInterest& 
   if (!geometry_ok || !limits_ok) {
     for (std::size_t i = 0; i < rays; ++i) {
       out.state[i] = RayState::kNoReturn;
-      out.range[i] = std::numeric_limits<float>::quiet_NaN();
-      out.failed[i] = 0;
+      out.range[i] = std::numeric_limits<float>::infinity();
     }
     out.counts.no_return = static_cast<int>(rays);
     out.full_circle = false;
@@ -143,8 +142,7 @@ void ScanConverter::convert(const msg::LaserScan& scan, const RegionOfInterest& 
     const bool measured = state == RayState::kReturn || state == RayState::kBeyondRegion ||
                           state == RayState::kOutsideWindow ||
                           (state == RayState::kTooNear && std::isfinite(r) && r > kZeroRange);
-    out.range[i] = measured ? r : std::numeric_limits<float>::quiet_NaN();
-    out.failed[i] = std::isnan(r) ? 1 : 0;
+    out.range[i] = measured || std::isnan(r) ? r : std::numeric_limits<float>::infinity();
     switch (state) {
       case RayState::kReturn:
         ++out.counts.returns;
@@ -152,7 +150,10 @@ void ScanConverter::convert(const msg::LaserScan& scan, const RegionOfInterest& 
         out.plane[returns] = out.origin + static_cast<double>(r) * out.ray_dir[i];
         ++returns;
         break;
-      case RayState::kNoReturn: ++out.counts.no_return; break;
+      case RayState::kNoReturn:
+        ++out.counts.no_return;
+        out.nan_is_failure = out.nan_is_failure || !std::isnan(r);
+        break;
       case RayState::kTooNear: ++out.counts.too_near; break;
       case RayState::kBeyondRegion: ++out.counts.beyond_region; break;
       case RayState::kOutsideWindow: ++out.counts.outside_window; break;

@@ -33,10 +33,14 @@ struct ScanCounts {
 // The returns of one scan. Arrays of `returns` entries, in scan order.
 struct ScanPoints {
   std::vector<RayState> state;          // per ray (size = rays)
-  std::vector<float> range;             // per ray: the measured range, NaN when no return
-  // Per ray: the range was NaN, a failed measurement (REP 117), which says nothing about what
-  // is there; +inf (nothing in range), 0 and the rest of kNoReturn say the ray went out free.
-  std::vector<std::uint8_t> failed;
+  // Per ray: the measured range; not finite when there is none: NaN where the range was NaN,
+  // +inf for the rest (+inf: nothing in range, 0, beyond range_max, −inf).
+  std::vector<float> range;
+  // The scan marks rays that went out free apart from NaN (some no-return is +inf, 0 or beyond
+  // range_max): its NaNs are then failed measurements (REP 117), which say nothing about what
+  // is there. A source that writes every no-return as NaN (rosbridge's null) cannot tell them
+  // apart, and its NaNs count as free rays.
+  bool nan_is_failure = false;
   std::vector<geometry::Vec2> ray_dir;  // per ray: unit direction in the plane frame
   geometry::Vec2 origin = geometry::Vec2::Zero();  // the sensor in the plane frame
   std::vector<int> index;               // per return: ray index
