@@ -2,12 +2,15 @@
 // the same run (docs/benchmarks.md, "Perception"):
 //   BM_PerceptionStep/N       the full step: both scans filtered, lines, classified, cues
 //   BM_Lines/<method>/N       filter → lines → classify, both scans, for each line method
+// Aggregates over the repetitions: mean, median, stddev, cv and min (the fastest one).
 // Counters: the accuracy of the fix over the same frames (standoff, heading, top edge RMS;
 // valid and wrong fixes in percent).
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <vector>
 
 #include "bench_common.hpp"
 #include "perception/perception.hpp"
@@ -85,7 +88,13 @@ void BM_Lines_OpenCvHoughPointSet(benchmark::State& state) { runMethod(state, &b
 void BM_Lines_PclRansac(benchmark::State& state) { runMethod(state, &bi::bench::makePclRansac); }
 #endif
 
-#define BI_SIZES Arg(360)->Arg(1000)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true)
+// Besides the median, the fastest repetition: on a machine others load, the median of one
+// method can swing by a third between runs a minute apart, the minimum much less.
+double fastest(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
+
+#define BI_SIZES                                                                         \
+  Arg(360)->Arg(1000)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true) \
+      ->ComputeStatistics("min", fastest)
 BENCHMARK(BM_PerceptionStep)->BI_SIZES;
 BENCHMARK(BM_Lines_Ours)->BI_SIZES;
 BENCHMARK(BM_Lines_SplitAndMerge)->BI_SIZES;
