@@ -300,9 +300,16 @@ void SupervisorCore::startHop() {
   hop_travelled_m_ = 0.0;
   hop_blind_ = false;
   // Face the next surface on arrival: the first horizontal sweep before the next hop says how.
+  // A way through another surface's node is several hops in a row: look past them, or the last
+  // one (VTTI: 0.5 m) would have to turn the drone round on its own.
   hop_yaw_.reset();
+  bool past_hops = false;
   for (int i = leg_ + 1; i < static_cast<int>(plan_.legs.size()); ++i) {
-    if (!routineOf(i)) break;
+    if (!routineOf(i)) {
+      if (past_hops) break;
+      continue;
+    }
+    past_hops = true;
     if ((hop_yaw_ = facingYaw(i))) break;
   }
   const Vec3 d = l.exit.position - hop_points_.front();

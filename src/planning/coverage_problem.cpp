@@ -41,6 +41,9 @@ std::string describeLoss(const ReferenceLoss& loss, double range) {
       return fmt::format("it passes through {} at {}", loss.what, formatPoint(loss.where));
     case LossReason::ThroughSurface:
       return fmt::format("it passes through {}", loss.what);
+    case LossReason::NearSupport:
+      return fmt::format("it passes {:.1f} m from {} at {}, nearer than support_clearance_m", loss.distance_m,
+                         loss.what, formatPoint(loss.where));
     case LossReason::None:
       break;
   }

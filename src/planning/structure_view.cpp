@@ -95,6 +95,20 @@ StructureView::StructureView(const bridge::Surfaces& surfaces, const bridge::Sol
       triangle.part = i < mesh.tags.size() ? mesh.tags[i] : 0;
       triangles_.push_back(triangle);
     }
+    // Columns and abutments are boxes: their bounds are their shape.
+    std::vector<std::optional<geometry::Aabb>> boxes(solids->parts.size());
+    for (const SolidTriangle& triangle : triangles_) {
+      if (triangle.part >= solids->parts.size()) continue;
+      const bridge::SolidKind kind = solids->parts[triangle.part].kind;
+      if (kind != bridge::SolidKind::Column && kind != bridge::SolidKind::Abutment) continue;
+      auto& box = boxes[triangle.part];
+      if (!box) box = geometry::Aabb{};
+      box->extend(triangle.bounds.min);
+      box->extend(triangle.bounds.max);
+    }
+    for (std::size_t part = 0; part < boxes.size(); ++part) {
+      if (boxes[part]) supports_.push_back({*boxes[part], solids->parts[part].name});
+    }
   }
 }
 
@@ -174,6 +188,39 @@ std::optional<ReferenceLoss> StructureView::throughSolid(const Vec3& a, const Ve
   return std::nullopt;
 }
 
+std::optional<ReferenceLoss> StructureView::nearSupport(const Vec3& a, const Vec3& b) const {
+  const double clearance = rules_.support_clearance_m;
+  if (!(clearance > 0.0) || supports_.empty()) return std::nullopt;
+  const double length = (b - a).norm();
+  constexpr double kStep = 0.2;  // m: the distance is sampled, to within half a step
+  const int steps = std::max(1, static_cast<int>(std::ceil(length / kStep)));
+  for (const SupportBox& support : supports_) {
+    // A node may sit nearer than the clearance (a girder's end beside an abutment): the flight
+    // must then come no nearer than its ends are.
+    const double allowed =
+        std::min({clearance, distanceToBox(support.box, a), distanceToBox(support.box, b)});
+    if (distanceToBox(support.box, a) > clearance + length &&
+        distanceToBox(support.box, b) > clearance + length) {
+      continue;  // too far for any point between to come near
+    }
+    // Report the closest pass, not the first sample inside the limit.
+    double closest = kInfinity;
+    Vec3 where = a;
+    for (int k = 1; k < steps; ++k) {
+      const Vec3 point = a + (b - a) * (static_cast<double>(k) / steps);
+      const double distance = distanceToBox(support.box, point);
+      if (distance < closest) {
+        closest = distance;
+        where = point;
+      }
+    }
+    if (closest < allowed - 0.5 * kStep) {
+      return ReferenceLoss{LossReason::NearSupport, where, closest, support.name};
+    }
+  }
+  return std::nullopt;
+}
+
 std::optional<ReferenceLoss> StructureView::checkFlight(const Vec3& a, const Vec3& b) const {
   if (!a.allFinite() || !b.allFinite()) {
     return ReferenceLoss{LossReason::OutOfRange, a, kInfinity, "a non-finite position"};
@@ -194,7 +241,8 @@ std::optional<ReferenceLoss> StructureView::checkFlight(const Vec3& a, const Vec
       return ReferenceLoss{LossReason::ThroughSurface, a, 0.0, "surface " + polygon.name};
     }
   }
-  return throughSolid(a, b);
+  if (auto loss = throughSolid(a, b)) return loss;
+  return nearSupport(a, b);
 }
 
 std::optional<std::string> StructureView::containingStructure(const Vec3& point) const {

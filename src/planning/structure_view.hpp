@@ -30,15 +30,22 @@ struct ReferenceRules {
   // whose only way is a long hop still gets it. The plan's lengths stay true lengths.
   // 0: no such weighting.
   double long_hop_m = 20.0;
+  // A hop passes no nearer than this to a column or an abutment (their boxes), nor nearer than
+  // its own ends are. Without it the plan checks a hop only for passing through structure:
+  // VTTI's hops from a pier's top to the soffit pass 1.8 m from the pier's corner. Girders are
+  // left out: hops start and end at their standoff. Off by default: on VTTI, 3 m raised the
+  // closest approach over 20 seeds from 1.52 to 1.89 m but completed 15 missions instead of
+  // 18 (docs/planning.md). 0: no such check.
+  double support_clearance_m = 0.0;
 };
 
-enum class LossReason { None, OutOfRange, ThroughSolid, ThroughSurface };
+enum class LossReason { None, OutOfRange, ThroughSolid, ThroughSurface, NearSupport };
 
 // Why a straight flight loses its reference, and where.
 struct ReferenceLoss {
   LossReason reason = LossReason::None;
   geometry::Vec3 where = geometry::Vec3::Zero();
-  double distance_m = 0.0;  // OutOfRange: distance to the nearest surface there
+  double distance_m = 0.0;  // OutOfRange: distance to the nearest surface there; NearSupport: to it
   std::string what;         // the solid part or surface crossed
 };
 
@@ -75,11 +82,17 @@ class StructureView {
   bool crossesInterior(const FlatPolygon& polygon, const geometry::Vec3& a,
                        const geometry::Vec3& b) const;
   std::optional<ReferenceLoss> throughSolid(const geometry::Vec3& a, const geometry::Vec3& b) const;
+  std::optional<ReferenceLoss> nearSupport(const geometry::Vec3& a, const geometry::Vec3& b) const;
 
   ReferenceRules rules_;
   std::vector<FlatPolygon> polygons_;
   std::vector<SolidTriangle> triangles_;
   std::vector<std::string> part_names_;
+  struct SupportBox {
+    geometry::Aabb box;
+    std::string name;
+  };
+  std::vector<SupportBox> supports_;  // columns and abutments
 };
 
 }  // namespace bi::planning

@@ -336,6 +336,29 @@ TEST(Supervisor, HopFliesTheNetDisplacementByDeadReckoning) {
   EXPECT_NEAR(world.position().x(), 30.0, 0.3);
 }
 
+// A way through another surface's node is two hops in a row; the first must already turn the
+// drone to face the surface after them, which the last, short hop could not do on its own.
+TEST(Supervisor, HopsInARowFaceTheSurfaceAfterTheLastOne) {
+  ScriptedWorld world({0.0, -4.5, 3.0}, -0.5 * geometry::kPi);  // facing away from the face
+  planning::Plan plan;
+  plan.legs.push_back(test::hopLeg("B", {0, -4.5, 3.0}, {29.5, -4.5, 3.0}));
+  plan.legs.push_back(test::hopLeg("C", {29.5, -4.5, 3.0}, {30, -4.5, 3.0}));
+  plan.legs.push_back(test::surfaceLeg("C", Routine::CU, {30, -4.5, 3.0}, {30, -4.5, 16.0}));
+  SupervisorConfig config = defaultSupervisorConfig();
+  config.initial_yaw_rad = -0.5 * geometry::kPi;  // it knows how it stands at launch
+  Supervisor supervisor(plan, config, perception::defaultPerceptionConfig());
+  double yaw_on_arrival = std::nan("");
+  for (double t = 0.0; t < 120.0 && std::isnan(yaw_on_arrival) && !supervisor.aborted(); t += kDt) {
+    msg::SensorFrame frame = world.frame(t);
+    frame.imu.yaw_integrated = world.yaw();  // the autopilot's heading, for the turn
+    world.apply(supervisor.stepWith(frame, world.perceive(supervisor.expectedSurface())), kDt);
+    if (supervisor.switches().size() >= 2) yaw_on_arrival = world.yaw();
+  }
+  ASSERT_FALSE(std::isnan(yaw_on_arrival));
+  EXPECT_EQ(supervisor.switches()[1].to, "CU C");
+  EXPECT_NEAR(geometry::wrapAngle(yaw_on_arrival - 0.5 * geometry::kPi), 0.0, 0.2);
+}
+
 TEST(Supervisor, HopWaitsWhileTheStructureIsOutOfView) {
   ScriptedWorld world({0.0, -4.5, 3.0});
   planning::Plan plan;

@@ -45,6 +45,26 @@ TEST(StructureView, AFlightThroughASolidIsPruned) {
   EXPECT_NE(through_column->reason, LossReason::None);
 }
 
+// support_clearance_m: a hop may not pass nearer a column or abutment than this, nor nearer
+// than its own ends are (a node may sit close to a support it belongs beside).
+TEST(StructureView, AHopPassingCloseToAColumnIsPrunedWhenTheClearanceIsAsked) {
+  const auto bridge = test::paperSideFace();
+  const double off_face = -test::PaperBridge::kHalfDepth - 1.5;  // 1.5 m off column E's face
+  const Vec3 a(80.0, off_face, 8.0);
+  const Vec3 b(100.0, off_face, 8.0);
+  EXPECT_FALSE(StructureView(bridge.surfaces, &bridge.solids, {}).checkFlight(a, b));
+  ReferenceRules rules;
+  rules.support_clearance_m = 3.0;
+  const StructureView view(bridge.surfaces, &bridge.solids, rules);
+  const auto loss = view.checkFlight(a, b);
+  ASSERT_TRUE(loss);
+  EXPECT_EQ(loss->reason, LossReason::NearSupport);
+  EXPECT_EQ(loss->what, "column E");
+  EXPECT_NEAR(loss->distance_m, 1.5, 0.15);
+  // Starting 1.5 m off the face and moving away is fine: never nearer than its start.
+  EXPECT_FALSE(view.checkFlight(Vec3(90.0, off_face, 8.0), Vec3(90.0, off_face - 6.0, 8.0)));
+}
+
 TEST(StructureView, SolidCrossingNamesThePart) {
   auto bridge = test::paperSideFace();
   bridge::Surfaces only_a;
