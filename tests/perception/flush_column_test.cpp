@@ -199,6 +199,30 @@ TEST(FlushColumn, GivenOnlyDropoutsBelowTheWebWhenFlyingAlongThenNoLowerEdgeClai
   }
 }
 
+TEST(FlushColumn, GivenDropoutsThenTheColumnFarBelowWhenSparseThenNoLowerEdgeClaimed) {
+  // A 50-ray scan: the web's few returns, five dropouts, then the column 8 m further down,
+  // 8 cm behind the web's line (the column leans back 0.45°, as a fit of a few noisy returns
+  // may tilt). The surface comes back there: the silence was dropouts, not the web's end.
+  std::vector<Wall> vertical{{{4.5, -1.8}, {4.5, 2.0}}, {{4.5, -1.8}, {4.6, -14.0}}};
+  std::vector<Wall> horizontal{{{4.5, -30.0}, {4.5, 30.0}}};
+  int valid = 0;
+  for (std::uint64_t seed = 0; seed < 10; ++seed) {
+    auto scan = render(vertical, 50, 30 + seed);
+    for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+      const double angle = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+      const double z = std::sin(angle) * static_cast<double>(scan.ranges[i]);
+      if (z < -2.0 && z > -9.0) scan.ranges[i] = std::numeric_limits<float>::quiet_NaN();
+    }
+    Perception perception;
+    const auto& r = perception.process(render(horizontal, 720, 40 + seed), scan, SurfaceKind::kGirder);
+    if (!r.fix.valid) continue;
+    ++valid;
+    EXPECT_NEAR(r.fix.standoff_m, 4.5, 0.05) << seed;
+    EXPECT_FALSE(r.fix.bottom.valid) << seed << ": " << r.fix.bottom.offset_m;
+  }
+  EXPECT_GE(valid, 8);  // the web's upper edge and the horizontal scan make it a fix
+}
+
 TEST(FlushColumn, GivenTallWallSeenFromItsMiddleWhenFlyingAlongThenNoFix) {
   // Its upper end is 6 m above the drone: the drone is not beside a web's upper part.
   std::vector<Wall> vertical{{{4.5, -10.0}, {4.5, 6.0}}};
