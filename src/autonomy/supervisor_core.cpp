@@ -267,9 +267,9 @@ State SupervisorCore::resumeState() const {
 // A climb ends where the horizontal scan first holds the girder: at the pier's head, which
 // the plan puts metres below the column's top node (that node is at the girder's sweep height,
 // where a girder sweep would begin). A blind hop to the soffit or the deck must start from
-// where the drone really is. Every other end cue fires at the
-// planned exit (a column below, the ground at the foot's height, a slab's end), where dead
-// reckoning would only add its own drift.
+// where the drone really is. Every other end cue fires at the planned exit (a column below,
+// the ground at the foot's height, a slab's end), where dead reckoning would only add its own
+// drift.
 geometry::Vec3 SupervisorCore::hopStartOffset(std::string_view cue) const {
   const planning::Leg& l = plan_.legs[static_cast<std::size_t>(leg_)];
   const auto routine = routineOf(leg_);
