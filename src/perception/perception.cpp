@@ -95,8 +95,10 @@ void Perception::runScan(const msg::LaserScan& scan, SurfaceKind kind, ScanRole 
   ScanPoints& points = role == ScanRole::kHorizontal ? horizontal_points_ : vertical_points_;
   ScanResult& out = role == ScanRole::kHorizontal ? result_.horizontal : result_.vertical;
   LineExtractor& lines = extractor(kind, role);
+  ScanDeskew& deskew = role == ScanRole::kHorizontal ? horizontal_deskew_ : vertical_deskew_;
+  deskew.restore(points);
   converter.convert(scan, lines.search().roi, points);
-  const bool deskewed = attitude != nullptr && deskewScan(scan, role, *attitude, points);
+  const bool deskewed = attitude != nullptr && deskew.apply(scan, role, *attitude, points);
   if (role == ScanRole::kHorizontal) {
     horizontal_body_at_s_ =
         deskewed ? attitude->samples[static_cast<std::size_t>(attitude->count - 1)].stamp_s : kNaN;
@@ -163,6 +165,11 @@ void Perception::classify(SurfaceKind kind, bool use_secondary) {
   result_.fix = fix;
 }
 
+void Perception::resetHeading() {
+  heading_filter_.reset();
+  heading_held_back_ = false;
+}
+
 void Perception::filterHeading(const msg::SensorFrame& frame, SurfaceKind kind, bool fresh) {
   SurfaceFix& fix = result_.fix;
   const double yaw = frame.imu.yaw_integrated;
@@ -170,7 +177,7 @@ void Perception::filterHeading(const msg::SensorFrame& frame, SurfaceKind kind, 
   if (!heading_filter_.config().enabled || !filtersHeading(kind) || !std::isfinite(yaw) ||
       !std::isfinite(frame.stamp_s)) {
     // No gyro, no filter: the scan's own heading stands.
-    heading_filter_.reset();
+    resetHeading();
     return;
   }
   if (fresh && fix.valid && fix.heading_valid) {
@@ -192,12 +199,20 @@ void Perception::filterHeading(const msg::SensorFrame& frame, SurfaceKind kind, 
     m.start_offset_m = line.start_offset_m;
     m.end_offset_m = line.end_offset_m;
     result_.heading_update = heading_filter_.update(m);
+    heading_held_back_ = result_.heading_update == HeadingUpdate::kGated;
   }
   if (heading_filter_.hasEstimate() &&
       !(frame.stamp_s - heading_filter_.lastStamp() <= heading_filter_.config().max_gap_s)) {
-    heading_filter_.reset();  // too long without a scan of the face: it may have changed
+    resetHeading();  // too long without a scan of the face: it may have changed
   }
   if (!fix.valid || !fix.heading_valid) return;
+  // The last scan disagreed with the estimate: an outlier, or the face really turned (the
+  // next scan tells). Until then neither heading is trusted: a wrong heading is worse than
+  // none, and the heading loop holds.
+  if (heading_held_back_) {
+    fix.heading_valid = false;
+    return;
+  }
   const std::optional<double> filtered = heading_filter_.headingError(yaw);
   if (!filtered) return;
   fix.heading_error_rad = *filtered;
@@ -210,7 +225,7 @@ const PerceptionResult& Perception::process(const msg::LaserScan& horizontal,
   runScan(horizontal, kind, ScanRole::kHorizontal);
   runScan(vertical, kind, ScanRole::kVertical);
   classify(kind, true);
-  heading_filter_.reset();
+  resetHeading();
   result_.heading_update = HeadingUpdate::kNone;
   cues_.compute(horizontal_points_, result_.horizontal.lines, vertical_points_,
                 result_.vertical.lines, result_.fix, kind, result_.cues);
@@ -229,7 +244,7 @@ const PerceptionResult& Perception::step(const msg::SensorFrame& frame, SurfaceK
   }
   classify(kind, true);
   result_.heading_update = HeadingUpdate::kNone;
-  if (!same_kind) heading_filter_.reset();
+  if (!same_kind) resetHeading();
   filterHeading(frame, kind, frame.horizontal_fresh || !same_kind);
   cues_.compute(horizontal_points_, result_.horizontal.lines, vertical_points_,
                 result_.vertical.lines, result_.fix, kind, result_.cues);
@@ -241,7 +256,7 @@ const PerceptionResult& Perception::processSingle(const msg::LaserScan& scan,
                                                   std::optional<SurfaceKind> kind) {
   result_ = PerceptionResult{};
   last_kind_.reset();
-  heading_filter_.reset();
+  resetHeading();
   if (kind) {
     const SurfaceExpectation& e = config_.expectation(*kind);
     runScan(scan, *kind, e.primary);

@@ -17,6 +17,7 @@
 #include "core/messages.hpp"
 #include "perception/config.hpp"
 #include "perception/cues.hpp"
+#include "perception/deskew.hpp"
 #include "perception/heading_filter.hpp"
 #include "perception/hough.hpp"
 #include "perception/scan_points.hpp"
@@ -66,7 +67,7 @@ class Perception {
   // after a routine switch).
   void resetCues() {
     cues_.reset();
-    heading_filter_.reset();
+    resetHeading();
   }
   const HeadingFilter& headingFilter() const { return heading_filter_; }
 
@@ -81,6 +82,7 @@ class Perception {
   void runScan(const msg::LaserScan& scan, SurfaceKind kind, ScanRole role,
                const msg::AttitudeHistory* attitude = nullptr);
   void classify(SurfaceKind kind, bool use_secondary);
+  void resetHeading();
   void filterHeading(const msg::SensorFrame& frame, SurfaceKind kind, bool fresh);
 
   PerceptionConfig config_;
@@ -88,6 +90,8 @@ class Perception {
   ScanConverter vertical_converter_;
   ScanPoints horizontal_points_;
   ScanPoints vertical_points_;
+  ScanDeskew horizontal_deskew_;
+  ScanDeskew vertical_deskew_;
   std::array<std::unique_ptr<LineExtractor>, 2 * kSurfaceKindCount> extractors_;
   std::unique_ptr<LineExtractor> generic_;
   CueTracker cues_;
@@ -96,6 +100,7 @@ class Perception {
   // When the horizontal scan's body frame was: its newest attitude sample when deskewed, NaN
   // when not (each ray is then in the body of its own instant).
   double horizontal_body_at_s_ = kNaN;
+  bool heading_held_back_ = false;  // the last fresh scan was gated (filterHeading)
   PerceptionResult result_;
   std::optional<SurfaceKind> last_kind_;
 };

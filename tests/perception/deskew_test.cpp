@@ -93,7 +93,8 @@ TEST_P(Deskew, GivenABodyTurningDuringTheScanWhenDeskewedThenTheSurfaceIsStraigh
   const double skewed = worstOff(points, c.offset);
   EXPECT_GT(skewed, 0.3) << "the turn must bend the raw scan for this test to mean anything";
 
-  ASSERT_TRUE(bi::perception::deskewScan(scan, c.role, stream(c.role, turn, kScanTime), points));
+  bi::perception::ScanDeskew deskew;
+  ASSERT_TRUE(deskew.apply(scan, c.role, stream(c.role, turn, kScanTime), points));
   EXPECT_LT(worstOff(points, c.offset), 0.01);
   // Every ray turned with its return: the reconstruction from range and direction agrees.
   for (std::size_t k = 0; k < points.plane.size(); ++k) {
@@ -103,11 +104,17 @@ TEST_P(Deskew, GivenABodyTurningDuringTheScanWhenDeskewedThenTheSurfaceIsStraigh
   }
   EXPECT_TRUE(std::isnan(points.bearing_step));
 
-  // The next conversion of an ordinary scan rebuilds the table: no leftover turn.
+  // The plain table is put back before the next conversion (not rebuilt): no leftover turn.
   auto still = [](double) { return 0.0; };
   const bi::msg::LaserScan level = spinScan(still, range_at);
+  deskew.restore(points);
+  EXPECT_FALSE(std::isnan(points.bearing_step));
   converter.convert(level, roi, points);
-  EXPECT_LT(worstOff(points, c.offset), 1e-4);
+  EXPECT_LT(worstOff(points, c.offset), 1e-5);  // float ranges
+  // A still body leaves the points as they are, and says they are in the body of now.
+  const auto before = points.plane;
+  ASSERT_TRUE(deskew.apply(level, c.role, stream(c.role, still, kScanTime), points));
+  EXPECT_EQ(points.plane, before);
 }
 
 INSTANTIATE_TEST_SUITE_P(BothScanners, Deskew,
@@ -123,18 +130,20 @@ TEST(DeskewRefusal, GivenNoStreamOrAStreamThatDoesNotCoverTheScanWhenDeskewedThe
   converter.convert(scan, {}, points);
   const auto before = points.plane;
 
-  EXPECT_FALSE(bi::perception::deskewScan(scan, ScanRole::kHorizontal, {}, points));
+  bi::perception::ScanDeskew deskew;
+  EXPECT_FALSE(deskew.apply(scan, ScanRole::kHorizontal, {}, points));
   // The stream ends 0.2 s before the scan does.
-  EXPECT_FALSE(bi::perception::deskewScan(
-      scan, ScanRole::kHorizontal, stream(ScanRole::kHorizontal, turn, kScanTime - 0.2), points));
+  EXPECT_FALSE(deskew.apply(scan, ScanRole::kHorizontal,
+                            stream(ScanRole::kHorizontal, turn, kScanTime - 0.2), points));
   // A scan without timing cannot be placed in the stream.
   bi::msg::LaserScan untimed = scan;
   untimed.time_increment = 0.0;
-  EXPECT_FALSE(bi::perception::deskewScan(
-      untimed, ScanRole::kHorizontal, stream(ScanRole::kHorizontal, turn, kScanTime), points));
+  EXPECT_FALSE(deskew.apply(untimed, ScanRole::kHorizontal,
+                            stream(ScanRole::kHorizontal, turn, kScanTime), points));
   untimed.time_increment = std::nan("");
-  EXPECT_FALSE(bi::perception::deskewScan(
-      untimed, ScanRole::kHorizontal, stream(ScanRole::kHorizontal, turn, kScanTime), points));
+  EXPECT_FALSE(deskew.apply(untimed, ScanRole::kHorizontal,
+                            stream(ScanRole::kHorizontal, turn, kScanTime), points));
+  deskew.restore(points);  // nothing was turned: nothing to put back
   EXPECT_EQ(points.plane, before);
 }
 
@@ -149,8 +158,9 @@ TEST(DeskewWrap, GivenAYawStreamCrossingPiWhenDeskewedThenTheTurnIsTheShortWayRo
   roi.max_range_m = 40.0;
   bi::perception::ScanPoints points;
   converter.convert(scan, roi, points);
-  ASSERT_TRUE(bi::perception::deskewScan(scan, ScanRole::kHorizontal,
-                                         stream(ScanRole::kHorizontal, turn, kScanTime), points));
+  bi::perception::ScanDeskew deskew;
+  ASSERT_TRUE(deskew.apply(scan, ScanRole::kHorizontal,
+                           stream(ScanRole::kHorizontal, turn, kScanTime), points));
   EXPECT_LT(worstOff(points, 3.0), 0.01);
 }
 
