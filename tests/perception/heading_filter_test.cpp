@@ -277,6 +277,26 @@ TEST(HeadingFilterStep, GivenColumnScansWhenSteppedThenFilteredAndTheScanValueKe
   EXPECT_EQ(perception.headingFilter().fusedScans(), 60);
 }
 
+// A scan the gate holds back may be an outlier or the face really turned; until the next scan
+// says which, the fix carries no heading rather than the stale estimate (a wrong heading is
+// worse than none). Here the face did turn, by 5°, with the gyro still: the scan after it
+// follows the turn.
+TEST(HeadingFilterStep, GivenAScanHeldBackAtTheGateWhenSteppedThenNoHeadingUntilTheNextScan) {
+  std::mt19937_64 rng(23);
+  Perception perception;
+  Drone d;
+  warm(perception, rng, d, 20);
+  d.facing += degToRad(5.0);
+  const auto& held = perception.step(columnFrame(rng, 2.0, 0.3, d), SurfaceKind::kColumn);
+  EXPECT_EQ(held.heading_update, HeadingUpdate::kGated);
+  EXPECT_TRUE(held.fix.valid);           // the standoff and edges still stand
+  EXPECT_FALSE(held.fix.heading_valid);  // the heading does not
+  const auto& next = perception.step(columnFrame(rng, 2.1, 0.3, d), SurfaceKind::kColumn);
+  EXPECT_EQ(next.heading_update, HeadingUpdate::kFollowed);
+  ASSERT_TRUE(next.fix.heading_valid);
+  EXPECT_NEAR(next.fix.heading_error_rad, wrapAngle(d.facing - 0.3), degToRad(0.5));
+}
+
 TEST(HeadingFilterStep, GivenAKindChangeResetCuesOrSingleShotWhenSteppedThenStartsAgain) {
   std::mt19937_64 rng(22);
   Perception perception;
