@@ -91,16 +91,22 @@ std::vector<bi::msg::SensorFrame> flightFrames(const std::vector<Frame>& f, doub
   return out;
 }
 
-void BM_PerceptionStepInFlight(benchmark::State& state) {
-  const auto& f = frames(static_cast<int>(state.range(0)));
-  const std::vector<bi::msg::SensorFrame> flight = flightFrames(f);
-  bi::perception::Perception perception;
+// Warms `perception` up on the flight's frames, then times step() over them.
+void timeSteps(benchmark::State& state, bi::perception::Perception& perception,
+               const std::vector<bi::msg::SensorFrame>& flight) {
   for (const auto& frame : flight) perception.step(frame, bi::perception::SurfaceKind::kGirder);
   std::size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(
         perception.step(flight[i++ % flight.size()], bi::perception::SurfaceKind::kGirder));
   }
+}
+
+void BM_PerceptionStepInFlight(benchmark::State& state) {
+  const auto& f = frames(static_cast<int>(state.range(0)));
+  const std::vector<bi::msg::SensorFrame> flight = flightFrames(f);
+  bi::perception::Perception perception;
+  timeSteps(state, perception, flight);
   std::size_t k = 0;
   setAccuracy(state, bi::bench::score(f, [&](const Frame&) -> const bi::perception::SurfaceFix& {
                 return perception.step(flight[k++], bi::perception::SurfaceKind::kGirder).fix;
@@ -110,15 +116,10 @@ void BM_PerceptionStepInFlight(benchmark::State& state) {
 // The same with the body pitching at 0.1 rad/s and yawing at half that, as under the 2 Hz
 // corrections: every ray of both scans is turned back. Timing only.
 void BM_PerceptionStepInFlightTurning(benchmark::State& state) {
-  const auto& f = frames(static_cast<int>(state.range(0)));
-  const std::vector<bi::msg::SensorFrame> flight = flightFrames(f, 0.1);
+  const std::vector<bi::msg::SensorFrame> flight =
+      flightFrames(frames(static_cast<int>(state.range(0))), 0.1);
   bi::perception::Perception perception;
-  for (const auto& frame : flight) perception.step(frame, bi::perception::SurfaceKind::kGirder);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(
-        perception.step(flight[i++ % flight.size()], bi::perception::SurfaceKind::kGirder));
-  }
+  timeSteps(state, perception, flight);
 }
 
 class OursHough final : public bi::bench::LineMethod {
