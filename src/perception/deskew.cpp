@@ -85,6 +85,8 @@ bool ScanDeskew::apply(const msg::LaserScan& scan, ScanRole role,
     relative[i] = k == count - 1 ? 0.0
                                  : relative[i + 1] + geometry::wrapAngle(planeAngle(samples[i], role) -
                                                                          planeAngle(samples[i + 1], role));
+    // A corrupt sample (a NaN angle or stamp from the stream) leaves the scan as it was.
+    if (!std::isfinite(relative[i]) || !std::isfinite(samples[i].stamp_s)) return false;
     if (samples[i].stamp_s >= first_t - period) largest = std::max(largest, std::abs(relative[i]));
   }
   if (largest < kNoTurn_rad) return true;  // nothing to undo: already the body of now

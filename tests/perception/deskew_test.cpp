@@ -143,6 +143,13 @@ TEST(DeskewRefusal, GivenNoStreamOrAStreamThatDoesNotCoverTheScanWhenDeskewedThe
   untimed.time_increment = std::nan("");
   EXPECT_FALSE(deskew.apply(untimed, ScanRole::kHorizontal,
                             stream(ScanRole::kHorizontal, turn, kScanTime), points));
+  // A corrupt sample in the stream: a NaN angle, or a NaN stamp.
+  for (const bool bad_stamp : {false, true}) {
+    auto corrupt = stream(ScanRole::kHorizontal, turn, kScanTime);
+    auto& sample = corrupt.samples[static_cast<std::size_t>(corrupt.count / 2)];
+    (bad_stamp ? sample.stamp_s : sample.yaw) = std::nan("");
+    EXPECT_FALSE(deskew.apply(scan, ScanRole::kHorizontal, corrupt, points)) << bad_stamp;
+  }
   deskew.restore(points);  // nothing was turned: nothing to put back
   EXPECT_EQ(points.plane, before);
 }
