@@ -810,12 +810,19 @@ msg::VelocityCommand SupervisorCore::lost(const perception::PerceptionResult&, d
 // and a bounded distance, rather than hover until the timeout; anything else (no slab
 // routine, the search used up) holds. The clearance failsafe still acts first.
 msg::VelocityCommand SupervisorCore::searchSlab(const RoutineSpec& spec, double dt) {
-  msg::VelocityCommand command{t_, Vec3::Zero(), 0.0};
-  if (spec.end_cue != control::EndCue::kObstacleAhead || searched_m_ >= config_.slab_search_m) {
-    return command;
+  if (spec.end_cue != control::EndCue::kObstacleAhead) {
+    return msg::VelocityCommand{t_, Vec3::Zero(), 0.0};
   }
-  searched_m_ += std::max(0.0, deadReckonedVelocity().dot(nominalDirection(spec))) * dt;
-  command.linear_body = nominalDirection(spec) * (0.5 * config_.control.nominal_speed_mps);
+  return creep(nominalDirection(spec), config_.slab_search_m, dt);
+}
+
+// At half the nominal speed along `direction` (body), while the leg's search has flown less
+// than `budget_m` that way; a hold once it has.
+msg::VelocityCommand SupervisorCore::creep(const Vec3& direction, double budget_m, double dt) {
+  msg::VelocityCommand command{t_, Vec3::Zero(), 0.0};
+  if (searched_m_ >= budget_m) return command;
+  searched_m_ += std::max(0.0, deadReckonedVelocity().dot(direction)) * dt;
+  command.linear_body = direction * (0.5 * config_.control.nominal_speed_mps);
   return command;
 }
 
@@ -825,15 +832,12 @@ msg::VelocityCommand SupervisorCore::searchSlab(const RoutineSpec& spec, double 
 // bounded distance, while nothing is seen there; the clearance failsafe still acts first. An
 // ambiguous face is in view: nearer would not tell which one it is.
 msg::VelocityCommand SupervisorCore::searchFace(const RoutineSpec& spec, double dt) {
-  msg::VelocityCommand command{t_, Vec3::Zero(), 0.0};
   const bool unseen = fix_.status == perception::FixStatus::kNoPoints ||
                       fix_.status == perception::FixStatus::kNoSurface;
-  if (!unseen || followed_leg_ || searched_m_ >= config_.face_search_m) return command;
+  if (!unseen || followed_leg_) return msg::VelocityCommand{t_, Vec3::Zero(), 0.0};
   Vec3 towards = Vec3::Zero();
   towards[control::axisIndex(spec.standoff_axis)] = spec.surface_sign;
-  searched_m_ += std::max(0.0, deadReckonedVelocity().dot(towards)) * dt;
-  command.linear_body = towards * (0.5 * config_.control.nominal_speed_mps);
-  return command;
+  return creep(towards, config_.face_search_m, dt);
 }
 
 msg::VelocityCommand SupervisorCore::passColumn(const perception::PerceptionResult&, double dt) {

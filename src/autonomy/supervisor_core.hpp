@@ -76,6 +76,7 @@ class SupervisorCore {
   bool continuesOnto(int next) const;
   bool farEnough() const;
   msg::VelocityCommand searchFace(const control::RoutineSpec& spec, double dt);
+  msg::VelocityCommand creep(const geometry::Vec3& direction, double budget_m, double dt);
   msg::VelocityCommand searchSlab(const control::RoutineSpec& spec, double dt);
   std::optional<double> slabEdgeOffset(int leg) const;
   void aimGimbal();

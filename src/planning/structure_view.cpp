@@ -197,12 +197,12 @@ std::optional<ReferenceLoss> StructureView::nearSupport(const Vec3& a, const Vec
   for (const SupportBox& support : supports_) {
     // A node may sit nearer than the clearance (a girder's end beside an abutment): the flight
     // must then come no nearer than its ends are.
-    const double allowed =
-        std::min({clearance, distanceToBox(support.box, a), distanceToBox(support.box, b)});
-    if (distanceToBox(support.box, a) > clearance + length &&
-        distanceToBox(support.box, b) > clearance + length) {
+    const double from_a = distanceToBox(support.box, a);
+    const double from_b = distanceToBox(support.box, b);
+    if (from_a > clearance + length && from_b > clearance + length) {
       continue;  // too far for any point between to come near
     }
+    const double allowed = std::min({clearance, from_a, from_b});
     // Report the closest pass, not the first sample inside the limit.
     double closest = kInfinity;
     Vec3 where = a;
