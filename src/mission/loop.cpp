@@ -140,7 +140,7 @@ MissionRun runMission(const MissionSetup& setup, Autopilot& autopilot,
 
   sim::Simulator simulator(setup.world, *setup.surfaces, setup.simulator,
                            startState(plan, *setup.surfaces));
-  const LegTracker tracker(plan, *setup.surfaces);
+  const LegTracker tracker(plan, *setup.surfaces, &simulator.world());
   const double limit = timeLimit(plan, setup.loop);
   const double control_dt = 1.0 / setup.loop.control_rate_hz;
   const double log_dt = 1.0 / setup.loop.log_rate_hz;

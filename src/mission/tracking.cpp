@@ -5,7 +5,17 @@
 
 namespace bi::mission {
 
-LegTracker::LegTracker(const planning::Plan& plan, const bridge::Surfaces& surfaces) {
+namespace {
+
+// A face is looked for along the normal this far beyond the leg's standoff: a haunch's curve
+// is metres off the sweep line, a face's end (or the gap beside it) is not a face.
+constexpr double kFaceSearchBeyond_m = 6.0;
+
+}  // namespace
+
+LegTracker::LegTracker(const planning::Plan& plan, const bridge::Surfaces& surfaces,
+                       const sim::World* world)
+    : world_(world) {
   lines_.resize(plan.legs.size());
   for (std::size_t i = 0; i < plan.legs.size(); ++i) {
     const auto& leg = plan.legs[i];
@@ -21,6 +31,7 @@ LegTracker::LegTracker(const planning::Plan& plan, const bridge::Surfaces& surfa
     line.kind = surface->kind;
     line.entry = leg.entry.position;
     line.normal = normal;
+    line.standoff_m = leg.standoff_m;
     // One sign whatever the sweep's direction, so a plot reads the same both ways.
     line.across = across.normalized();
     const bool flip = line.across.z() < -1e-9 ||
@@ -34,7 +45,14 @@ std::optional<TrackingError> LegTracker::error(std::size_t leg,
   if (leg >= lines_.size() || !lines_[leg].valid) return std::nullopt;
   const Line& line = lines_[leg];
   const geometry::Vec3 offset = position - line.entry;
-  return TrackingError{offset.dot(line.normal), offset.dot(line.across)};
+  TrackingError error{offset.dot(line.normal), offset.dot(line.across)};
+  if (world_ != nullptr && line.standoff_m > 0.0) {
+    const geometry::Ray ray{position, -line.normal};
+    if (const auto hit = world_->castRay(ray, line.standoff_m + kFaceSearchBeyond_m)) {
+      error.standoff_m = hit->distance - line.standoff_m;
+    }
+  }
+  return error;
 }
 
 std::optional<bridge::SurfaceKind> LegTracker::kind(std::size_t leg) const {

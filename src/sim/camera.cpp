@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/input_error.hpp"
 
@@ -21,6 +22,23 @@ constexpr double kFlatEnough = 0.05;  // m
 constexpr double kLiftSearchMargin = 0.5;  // m
 
 }  // namespace
+
+double groundSampleDistance(const CameraFrame& frame, double ifov, const Vec3& point,
+                            const Vec3& normal) {
+  const Vec3 view = point - frame.position;
+  const double depth = view.dot(frame.forward);
+  const double facing = view.dot(normal);
+  if (!(depth > 0.0) || !(std::abs(facing) > 1e-12 * view.squaredNorm())) {
+    return std::numeric_limits<double>::infinity();
+  }
+  // Image point (u, v) = (right·w, down·w) / (forward·w); the surface point seen at (u, v) is
+  // P = C + s·r with r = forward + u·right + v·down and s = n·(P − C) / n·r. Differentiating,
+  // one step of ifov along an image axis e moves P by ifov · depth · (e − (n·e / n·w) · w).
+  const auto side = [&](const Vec3& axis) {
+    return (axis - (normal.dot(axis) / facing) * view).norm();
+  };
+  return ifov * depth * std::max(side(frame.right), side(frame.down));
+}
 
 Gimbal::Gimbal(const CameraConfig& config)
     : commanded_(config.gimbal == GimbalMode::Commanded),
@@ -91,7 +109,12 @@ CameraCoverage::CameraCoverage(const CameraConfig& config, const bridge::Surface
   tan_half_v_ = tan_half_h_ * config_.height_px / config_.width_px;
   ifov_ = 2.0 * tan_half_h_ / config_.width_px;
   cos_incidence_ = std::cos(geometry::degToRad(config_.max_incidence_deg));
-  max_range_ = config_.max_gsd_mm * 1e-3 / ifov_;
+  // The finest a pixel can image a face at distance d is ifov · d · cos^1.5 of its angle off
+  // the optical axis: its footprint's area is (ifov · depth)² · cos(off-axis) / cos(incidence),
+  // and the longer side is at least the root of that. The frame's corner bounds the angle.
+  const double cos_corner =
+      1.0 / std::sqrt(1.0 + tan_half_h_ * tan_half_h_ + tan_half_v_ * tan_half_v_);
+  max_range_ = config_.max_gsd_mm * 1e-3 / (ifov_ * std::pow(cos_corner, 1.5));
 
   const double cell = config_.cell_size_m;
   std::size_t total = 0;
@@ -217,9 +240,9 @@ std::size_t CameraCoverage::capture(const World& world, const geometry::Isometry
         const double distance = view.norm();
         const double cos_incidence = -view.dot(grid.normal) / distance;
         if (cos_incidence < cos_incidence_) continue;
-        // Ground sample distance at the cell: the centre pixel's angle at this distance,
-        // stretched by the incidence.
-        if (distance * ifov_ / cos_incidence > config_.max_gsd_mm * 1e-3) continue;
+        if (groundSampleDistance(frame, ifov_, point, grid.normal) > config_.max_gsd_mm * 1e-3) {
+          continue;
+        }
         geometry::Ray ray{frame.position, view / distance};
         ++ray_casts_;
         const auto hit = world.castRay(ray, distance);

@@ -69,6 +69,15 @@ struct CameraFrame {
 CameraFrame cameraFrame(const CameraConfig& config, const geometry::Isometry3& body_pose,
                         const GimbalState& gimbal = {});
 
+// Ground sample distance, m, where a pinhole camera (the config's linear field of view) with
+// `ifov` rad per pixel at the image centre images `point` on a surface with unit normal
+// `normal`: the longer side of one pixel's footprint there. Looking straight at a flat face it
+// is ifov · depth everywhere in the frame (a linear lens maps a parallel plane uniformly);
+// obliquely, the side along the tilt stretches. +inf for a point behind the camera or seen
+// edge-on.
+double groundSampleDistance(const CameraFrame& frame, double ifov, const geometry::Vec3& point,
+                            const geometry::Vec3& normal);
+
 class CameraCoverage {
  public:
   // Validates the config; throws InputError when the grids would exceed 20 million cells.
@@ -87,7 +96,8 @@ class CameraCoverage {
   std::size_t totalCovered() const;
   const CameraConfig& config() const { return config_; }
   std::uint64_t rayCasts() const { return ray_casts_; }
-  // The farthest a cell can be and still meet max_gsd_mm (head-on, at the image centre).
+  // The farthest a cell can be and still meet max_gsd_mm anywhere in the frame (at the
+  // frame's corner a face turned towards the ray images finer than at the centre).
   double maxRange() const { return max_range_; }
 
  private:

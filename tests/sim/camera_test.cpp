@@ -64,30 +64,81 @@ TEST(CameraCoverage, TheIncidenceLimitCutsACircleAroundTheFootPoint) {
   EXPECT_NEAR(pct * 480.0 / 100.0, expected, 2.0);  // the cell lift shifts borderline cells
 }
 
-TEST(CameraCoverage, TheGsdRequirementLimitsTheRange) {
-  CameraConfig config;
-  // GSD = d · ifov / cos(incidence) with ifov = 2 tan(42.9°) / 3840; for a point at lateral
-  // offset r on the wall, d = √(4.5² + r²) and cos = 4.5 / d: GSD = d² ifov / 4.5.
+TEST(CameraCoverage, LookingStraightAtAWallTheGsdIsTheSameAcrossTheFrame) {
+  // A linear lens maps a parallel plane uniformly: GSD = ifov · 4.5 m everywhere, with
+  // ifov = 2 tan(42.9°) / 3840. Just above that requirement the frame is covered as far as the
+  // field of view and the incidence limit allow; just below it, nothing is.
   const double ifov = 2.0 * std::tan(geometry::degToRad(85.8 / 2)) / 3840.0;
-  config.max_gsd_mm = 2.5;
-  const double r_max = std::sqrt(2.5e-3 * 4.5 / ifov - 4.5 * 4.5);
-  int expected = 0;
-  for (int i = 0; i < 60; ++i) {
-    for (int j = 0; j < 8; ++j) {
-      const double y = -15 + 0.25 + 0.5 * i;
-      const double z = 8 + 0.25 + 0.5 * j - 10.0;
-      if (y * y + z * z < r_max * r_max) ++expected;
-    }
-  }
-  const double pct = coverageOf(config, test::wallSolids(5.0, -15, 15, 8, 12),
-                                test::wallFace(5.0, -15, 15, 8, 12), kFacingWall);
-  EXPECT_GT(expected, 10);
-  EXPECT_NEAR(pct * 480.0 / 100.0, expected, 2.0);
-  // Too far for the requirement: nothing.
-  const geometry::Isometry3 far = geometry::poseFromYaw({-5.0, 0, 10.1}, 0.0);
+  const double gsd_mm = 1e3 * ifov * (4.5 - 0.02);  // cells sit 2 cm in front of the face
+  CameraConfig unlimited;
+  unlimited.max_gsd_mm = 100.0;
+  const auto solids = test::wallSolids(5.0, -15, 15, 8, 12);
+  const auto surfaces = test::wallFace(5.0, -15, 15, 8, 12);
+  const double everything = coverageOf(unlimited, solids, surfaces, kFacingWall);
+  EXPECT_GT(everything, 20.0);
+  CameraConfig loose;
+  loose.max_gsd_mm = gsd_mm * 1.001;
+  EXPECT_DOUBLE_EQ(coverageOf(loose, solids, surfaces, kFacingWall), everything);
+  CameraConfig strict;
+  strict.max_gsd_mm = gsd_mm * 0.999;
+  EXPECT_EQ(coverageOf(strict, solids, surfaces, kFacingWall), 0.0);
+}
+
+TEST(CameraCoverage, FartherAwayTheGsdRequirementLeavesNothing) {
+  CameraConfig config;  // 3 mm: 6.2 m head-on
+  const geometry::Isometry3 far = geometry::poseFromYaw({-5.0, 0, 10.1}, 0.0);  // 9.5 m
   EXPECT_EQ(coverageOf(config, test::wallSolids(5.0, -15, 15, 8, 12),
                        test::wallFace(5.0, -15, 15, 8, 12), far),
             0.0);
+}
+
+// The footprint of one pixel, found the long way: the rays through the pixel's neighbours,
+// intersected with the surface's plane.
+double footprintByRays(const CameraFrame& frame, double ifov, const Vec3& point,
+                       const Vec3& normal) {
+  const Vec3 view = point - frame.position;
+  const double depth = view.dot(frame.forward);
+  const double u = view.dot(frame.right) / depth;
+  const double v = view.dot(frame.down) / depth;
+  const auto onPlane = [&](double du, double dv) -> Vec3 {
+    const Vec3 ray = frame.forward + (u + du) * frame.right + (v + dv) * frame.down;
+    return frame.position + ray * (normal.dot(point - frame.position) / normal.dot(ray));
+  };
+  const double h = 1e-3;  // a thousandth of a pixel: the map is smooth at that scale
+  const double along_u = (onPlane(h * ifov, 0) - onPlane(-h * ifov, 0)).norm() / (2 * h);
+  const double along_v = (onPlane(0, h * ifov) - onPlane(0, -h * ifov)).norm() / (2 * h);
+  return std::max(along_u, along_v);
+}
+
+TEST(CameraCoverage, TheGsdOfAnObliqueFaceIsThePixelsFootprintThere) {
+  const double ifov = 2.0 * std::tan(geometry::degToRad(85.8 / 2)) / 3840.0;
+  CameraFrame frame;
+  frame.position = Vec3(0.3, -0.2, 10.0);
+  const double yaw = 0.3;
+  const double pitch = -0.4;
+  frame.forward = Vec3(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw),
+                       std::sin(pitch));
+  frame.right = Vec3(std::sin(yaw), -std::cos(yaw), 0.0);
+  frame.down = frame.forward.cross(frame.right);
+  const struct {
+    Vec3 point, normal;
+  } cases[] = {
+      {{5.0, 1.0, 9.0}, Vec3(-1.0, 0.0, 0.0)},                 // a wall, off-axis
+      {{4.0, -2.0, 6.0}, Vec3(-0.3, 0.2, 1.0).normalized()},  // a sloping deck
+      {{6.0, 2.5, 8.0}, Vec3(-1.0, -0.6, 0.4).normalized()},  // turned towards the ray
+  };
+  for (const auto& c : cases) {
+    const double expected = footprintByRays(frame, ifov, c.point, c.normal);
+    EXPECT_NEAR(groundSampleDistance(frame, ifov, c.point, c.normal), expected, 1e-6 * expected);
+    // At least the centre pixel's figure times cos^1.5 of the angle off the axis (the bound
+    // the coverage grid uses to skip cells).
+    const Vec3 view = c.point - frame.position;
+    const double off_axis_cos = view.normalized().dot(frame.forward);
+    EXPECT_GE(expected, ifov * view.norm() * std::pow(off_axis_cos, 1.5));
+  }
+  // Behind the camera or edge-on: no footprint.
+  EXPECT_TRUE(std::isinf(groundSampleDistance(frame, ifov, frame.position - frame.forward,
+                                              Vec3::UnitX())));
 }
 
 TEST(CameraCoverage, AnOccluderCastsAShadowOfUncoveredCells) {
