@@ -41,9 +41,10 @@ std::string describeLoss(const ReferenceLoss& loss, double range) {
       return fmt::format("it passes through {} at {}", loss.what, formatPoint(loss.where));
     case LossReason::ThroughSurface:
       return fmt::format("it passes through {}", loss.what);
-    case LossReason::NearSupport:
-      return fmt::format("it passes {:.1f} m from {} at {}, nearer than support_clearance_m", loss.distance_m,
-                         loss.what, formatPoint(loss.where));
+    case LossReason::TooClose:
+      return fmt::format("it passes {:.2f} m from {} at {}, where the clearance rule allows no "
+                         "nearer than {:.2f} m (planning.hop_clearance_m, less near a hop's ends)",
+                         loss.distance_m, loss.what, formatPoint(loss.where), loss.allowed_m);
     case LossReason::None:
       break;
   }
@@ -327,7 +328,8 @@ void CoverageProblem::appendTransition(int from, int to, std::vector<Leg>& legs)
     } else {
       leg.kind = LegKind::Hop;
       if (b.surface >= 0) leg.surface = surfaces_.surfaces[static_cast<std::size_t>(b.surface)].id;
-      if (edge.corner) leg.waypoints.push_back(*edge.corner);
+      leg.waypoints = edge.corners;  // listed from edge.a to edge.b
+      if (step.from == edge.b) std::reverse(leg.waypoints.begin(), leg.waypoints.end());
     }
     legs.push_back(std::move(leg));
   }

@@ -23,7 +23,8 @@ void apply(const YAML::Node& root_node, const std::string& path, PlannerOptions&
   const auto section = root.optionalMap("planning");
   if (!section) return;
   section->allowKeys({"nominal_speed_mps", "lidar_range_m", "min_sample_step_m", "max_hop_m",
-                      "long_hop_m", "support_clearance_m", "solver", "time_limit_s", "seed", "transits", "launch", "landing"});
+                      "long_hop_m", "hop_clearance_m", "support_clearance_m", "solver", "time_limit_s",
+                      "seed", "transits", "launch", "landing"});
   options.nominal_speed_mps = section->number("nominal_speed_mps", options.nominal_speed_mps,
                                               yaml::Range::positive(20.0));
   options.reference.lidar_range_m = section->number(
@@ -34,6 +35,9 @@ void apply(const YAML::Node& root_node, const std::string& path, PlannerOptions&
                                                 yaml::Range::nonNegative(100000.0));
   options.reference.long_hop_m = section->number("long_hop_m", options.reference.long_hop_m,
                                                  yaml::Range::nonNegative(100000.0));
+  options.reference.hop_clearance_m =
+      section->number("hop_clearance_m", options.reference.hop_clearance_m,
+                      yaml::Range::nonNegative(100.0));
   options.reference.support_clearance_m =
       section->number("support_clearance_m", options.reference.support_clearance_m,
                       yaml::Range::nonNegative(100.0));

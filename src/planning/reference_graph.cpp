@@ -1,6 +1,7 @@
 #include "planning/reference_graph.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace bi::planning {
@@ -9,6 +10,60 @@ namespace {
 using geometry::Vec3;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr double kHopPreference = 1e-6;  // relative; far below any length that matters
+// How far out the ways round a blocked hop go when no clearance is asked for: the
+// supervisor's back-away distance, about.
+constexpr double kDefaultWayOut_m = 2.5;
+
+// A way round a blocked hop p → q: its corners and its length.
+struct Candidate {
+  std::vector<Vec3> corners;
+  double length_m = 0.0;
+};
+
+// The ways round tried when the straight hop from p (leaving along the normal np) to q
+// (arriving along nq) is blocked, shortest first (ties in the order built). One corner: along
+// q's normal to its level, or from q along p's normal to p's (rounds a girder's corner from the
+// side to the soffit or the deck); vertical then horizontal, either way round; out along one
+// end's normal, then straight. Two corners: out from p along its normal, along q's normal to
+// q's level, then in (out from under the deck's overhang, up past its edge, over to the deck
+// node), the same mirrored, and out along both normals with a straight flight between. "Out"
+// is the clearance and twice it, so a way round an obstacle that far in exists.
+std::vector<Candidate> waysRound(const Vec3& p, const Vec3& np, const Vec3& q, const Vec3& nq,
+                                 double clearance_m) {
+  std::vector<Candidate> ways;
+  const auto add = [&](std::vector<Vec3> corners) {
+    double length = 0.0;
+    Vec3 at = p;
+    for (const Vec3& corner : corners) {
+      length += (corner - at).norm();
+      at = corner;
+    }
+    length += (q - at).norm();
+    if (!std::isfinite(length)) return;
+    ways.push_back({std::move(corners), length});
+  };
+  const auto level = [](const Vec3& point, const Vec3& normal, const Vec3& target) {
+    return Vec3(point + normal * (target - point).dot(normal));
+  };
+  add({level(p, nq, q)});
+  add({level(q, np, p)});
+  add({Vec3(p.x(), p.y(), q.z())});
+  add({Vec3(q.x(), q.y(), p.z())});
+  const double out = clearance_m > 0.0 ? clearance_m : kDefaultWayOut_m;
+  for (const double distance : {out, 2.0 * out}) {
+    const Vec3 from_p = p + np * distance;
+    const Vec3 to_q = q + nq * distance;
+    add({from_p});
+    add({to_q});
+    add({from_p, level(from_p, nq, q)});
+    add({level(to_q, np, p), to_q});
+    add({from_p, to_q});
+  }
+  std::stable_sort(ways.begin(), ways.end(), [](const Candidate& x, const Candidate& y) {
+    return x.length_m < y.length_m;
+  });
+  return ways;
+}
 
 }  // namespace
 
@@ -40,14 +95,16 @@ ReferenceGraph::ReferenceGraph(const bridge::Surfaces& surfaces, const Structure
   for (std::size_t s = 0; s < surfaces.surfaces.size(); ++s) {
     const int a = static_cast<int>(2 * s);
     const double length = (nodes_[2 * s].position - nodes_[2 * s + 1].position).norm();
-    addEdge({a, a + 1, EdgeKind::Sweep, static_cast<int>(s), length, std::nullopt});
+    addEdge({a, a + 1, EdgeKind::Sweep, static_cast<int>(s), length, {}});
   }
 
   const double max_hop = view.rules().max_hop_m;
-  const auto normalOf = [&](const GraphNode& node) -> std::optional<Vec3> {
-    if (node.surface < 0) return std::nullopt;
+  // Which way a node leaves its surface: the launch and landing points sit on the ground.
+  const auto normalOf = [&](const GraphNode& node) -> Vec3 {
+    if (node.surface < 0) return Vec3::UnitZ();
     return surfaces.surfaces[static_cast<std::size_t>(node.surface)].outward_normal;
   };
+  std::vector<Vec3> points;
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j) {
       const GraphNode& p = nodes_[i];
@@ -59,30 +116,21 @@ ReferenceGraph::ReferenceGraph(const bridge::Surfaces& surfaces, const Structure
       if (max_hop > 0.0 && straight > max_hop) continue;  // no detour can be shorter
       if (!view.checkFlight(p.position, q.position)) {
         straight_[index(a, b)] = straight_[index(b, a)] = straight;
-        addEdge({a, b, EdgeKind::Hop, -1, straight, std::nullopt});
+        addEdge({a, b, EdgeKind::Hop, -1, straight, {}});
         continue;
       }
-      // Blocked: try turning once. Moving first along the other surface's normal to its level
-      // (or along an axis) rounds a girder's corner from the side to the soffit or the deck.
-      std::vector<Vec3> corners;
-      if (const auto nq = normalOf(q)) {
-        corners.push_back(p.position + *nq * (q.position - p.position).dot(*nq));
+      // Blocked: the shortest way round that passes, if any.
+      std::vector<Candidate> candidates = waysRound(p.position, normalOf(p), q.position,
+                                                    normalOf(q), view.rules().hop_clearance_m);
+      for (const Candidate& candidate : candidates) {
+        if (max_hop > 0.0 && candidate.length_m > max_hop) break;  // sorted: none shorter
+        points.assign({p.position});
+        points.insert(points.end(), candidate.corners.begin(), candidate.corners.end());
+        points.push_back(q.position);
+        if (view.checkHop(points)) continue;
+        addEdge({a, b, EdgeKind::Hop, -1, candidate.length_m, candidate.corners});
+        break;
       }
-      if (const auto np = normalOf(p)) {
-        corners.push_back(q.position + *np * (p.position - q.position).dot(*np));
-      }
-      corners.emplace_back(p.position.x(), p.position.y(), q.position.z());
-      corners.emplace_back(q.position.x(), q.position.y(), p.position.z());
-      std::optional<Vec3> best_corner;
-      double best_length = kInfinity;
-      for (const auto& corner : corners) {
-        const double length = (corner - p.position).norm() + (q.position - corner).norm();
-        if (length >= best_length || (max_hop > 0.0 && length > max_hop)) continue;
-        if (view.checkFlight(p.position, corner) || view.checkFlight(corner, q.position)) continue;
-        best_length = length;
-        best_corner = corner;
-      }
-      if (best_corner) addEdge({a, b, EdgeKind::Hop, -1, best_length, best_corner});
     }
   }
   solveShortestPaths();
@@ -146,7 +194,7 @@ void ReferenceGraph::solveShortestPaths() {
 std::optional<int> ReferenceGraph::straightHopEdge(int from, int to) const {
   for (std::size_t e = 0; e < edges_.size(); ++e) {
     const auto& edge = edges_[e];
-    if (edge.kind == EdgeKind::Hop && !edge.corner &&
+    if (edge.kind == EdgeKind::Hop && edge.corners.empty() &&
         ((edge.a == from && edge.b == to) || (edge.a == to && edge.b == from))) {
       return static_cast<int>(e);
     }

@@ -2,8 +2,8 @@
 // The reference graph: where the drone can fly without losing its LiDAR reference. Its nodes
 // are the surfaces' entry/exit nodes (plus the launch and landing points); its edges are the
 // sweeps along surfaces (flown with the surface's routine) and hops, short flights between
-// nodes that keep the structure in view (straight, or turning once at a corner when the
-// straight line would cut through structure). The planner's transition cost between two nodes
+// nodes that keep the structure in view and clear of it (straight, or turning at one or two
+// corners when the straight line would cut through structure or pass too near it). The planner's transition cost between two nodes
 // is the shortest path here; a path that uses a sweep is a transit leg.
 
 #include <optional>
@@ -30,7 +30,7 @@ struct GraphEdge {
   EdgeKind kind = EdgeKind::Hop;
   int surface = -1;  // the swept surface (Sweep only)
   double length_m = 0.0;
-  std::optional<geometry::Vec3> corner;  // Hop only: where a non-straight hop turns
+  std::vector<geometry::Vec3> corners;  // Hop only: where a non-straight hop turns, in order a → b
 };
 
 // One step of a path, oriented in the direction flown.

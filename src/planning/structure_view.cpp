@@ -1,19 +1,29 @@
 #include "planning/structure_view.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
+#include "geometry/distance.hpp"
 #include "geometry/polygon.hpp"
 #include "geometry/ray.hpp"
 
 namespace bi::planning {
 namespace {
 
+using geometry::distanceToBox;
 using geometry::Vec2;
 using geometry::Vec3;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// The clearance is sampled along a hop: the next sample is as far on as the slack allows (the
+// distance is 1-Lipschitz, the limit grows at kClearanceGrowth), but never closer than this,
+// so a pass between two samples can dip below the limit by at most (1 + growth) / 2 of it.
+constexpr double kClearanceStep_m = 0.1;
+// Slack beyond this is not looked for: it bounds the step (and the work per sample) in the open.
+constexpr double kClearanceSlackCap_m = 10.0;
+constexpr std::size_t kChunkTriangles = 16;
 
 double distanceToSegment2(const Vec2& p, const Vec2& a, const Vec2& b) {
   const Vec2 ab = b - a;
@@ -32,12 +42,6 @@ double distanceToRing(const std::vector<Vec2>& ring, const Vec2& p) {
 
 bool ringContains(const std::vector<Vec2>& ring, const Vec2& p) {
   return geometry::Polygon2{ring}.contains(p);
-}
-
-double distanceToBox(const geometry::Aabb& box, const Vec3& p) {
-  const Vec3 below = (box.min - p).cwiseMax(0.0);
-  const Vec3 above = (p - box.max).cwiseMax(0.0);
-  return (below + above).norm();
 }
 
 bool boxesOverlap(const geometry::Aabb& a, const geometry::Aabb& b) {
@@ -95,19 +99,21 @@ StructureView::StructureView(const bridge::Surfaces& surfaces, const bridge::Sol
       triangle.part = i < mesh.tags.size() ? mesh.tags[i] : 0;
       triangles_.push_back(triangle);
     }
-    // Columns and abutments are boxes: their bounds are their shape.
-    std::vector<std::optional<geometry::Aabb>> boxes(solids->parts.size());
-    for (const SolidTriangle& triangle : triangles_) {
-      if (triangle.part >= solids->parts.size()) continue;
-      const bridge::SolidKind kind = solids->parts[triangle.part].kind;
-      if (kind != bridge::SolidKind::Column && kind != bridge::SolidKind::Abutment) continue;
-      auto& box = boxes[triangle.part];
-      if (!box) box = geometry::Aabb{};
-      box->extend(triangle.bounds.min);
-      box->extend(triangle.bounds.max);
+    part_clearance_.assign(part_names_.size() + 1, std::max(0.0, rules_.hop_clearance_m));
+    for (std::size_t part = 0; part < solids->parts.size(); ++part) {
+      const bridge::SolidKind kind = solids->parts[part].kind;
+      if (kind == bridge::SolidKind::Column || kind == bridge::SolidKind::Abutment) {
+        part_clearance_[part] = std::max(part_clearance_[part], rules_.support_clearance_m);
+      }
     }
-    for (std::size_t part = 0; part < boxes.size(); ++part) {
-      if (boxes[part]) supports_.push_back({*boxes[part], solids->parts[part].name});
+    for (std::size_t i = 0; i < triangles_.size(); ++i) {
+      const std::size_t part = std::min(triangles_[i].part, part_names_.size());
+      if (chunks_.empty() || chunks_.back().part != part ||
+          chunks_.back().end - chunks_.back().begin >= kChunkTriangles) {
+        chunks_.push_back({geometry::Aabb{}, part, i, i});
+      }
+      chunks_.back().bounds.extend(triangles_[i].bounds);
+      chunks_.back().end = i + 1;
     }
   }
 }
@@ -181,50 +187,91 @@ std::optional<ReferenceLoss> StructureView::throughSolid(const Vec3& a, const Ve
       ReferenceLoss loss;
       loss.reason = LossReason::ThroughSolid;
       loss.where = a + *t * ray.direction;
-      loss.what = triangle.part < part_names_.size() ? part_names_[triangle.part] : "structure";
+      loss.what = partName(triangle.part);
       return loss;
     }
   }
   return std::nullopt;
 }
 
-std::optional<ReferenceLoss> StructureView::nearSupport(const Vec3& a, const Vec3& b) const {
-  const double clearance = rules_.support_clearance_m;
-  if (!(clearance > 0.0) || supports_.empty()) return std::nullopt;
-  const double length = (b - a).norm();
-  constexpr double kStep = 0.2;  // m: the distance is sampled, to within half a step
-  const int steps = std::max(1, static_cast<int>(std::ceil(length / kStep)));
-  for (const SupportBox& support : supports_) {
-    // A node may sit nearer than the clearance (a girder's end beside an abutment): the flight
-    // must then come no nearer than its ends are.
-    const double from_a = distanceToBox(support.box, a);
-    const double from_b = distanceToBox(support.box, b);
-    if (from_a > clearance + length && from_b > clearance + length) {
-      continue;  // too far for any point between to come near
-    }
-    const double allowed = std::min({clearance, from_a, from_b});
-    // Report the closest pass, not the first sample inside the limit.
-    double closest = kInfinity;
-    Vec3 where = a;
-    for (int k = 1; k < steps; ++k) {
-      const Vec3 point = a + (b - a) * (static_cast<double>(k) / steps);
-      const double distance = distanceToBox(support.box, point);
-      if (distance < closest) {
-        closest = distance;
-        where = point;
-      }
-    }
-    if (closest < allowed - 0.5 * kStep) {
-      return ReferenceLoss{LossReason::NearSupport, where, closest, support.name};
+const std::string& StructureView::partName(std::size_t part) const {
+  static const std::string kUntagged = "structure";
+  return part < part_names_.size() ? part_names_[part] : kUntagged;
+}
+
+double StructureView::clearance(const Vec3& point) const {
+  double best = kInfinity;
+  for (const Chunk& chunk : chunks_) {
+    if (distanceToBox(chunk.bounds, point) >= best) continue;
+    for (std::size_t i = chunk.begin; i < chunk.end; ++i) {
+      const SolidTriangle& t = triangles_[i];
+      best = std::min(best, geometry::distanceToTriangle(point, t.a, t.b, t.c));
     }
   }
+  return best;
+}
+
+std::optional<ReferenceLoss> StructureView::tooClose(std::span<const Vec3> points) const {
+  const bool any = std::any_of(part_clearance_.begin(), part_clearance_.end(),
+                               [](double c) { return c > 0.0; });
+  if (!any || chunks_.empty() || points.size() < 2) return std::nullopt;
+  double total = 0.0;
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) total += (points[i + 1] - points[i]).norm();
+  // How near the structure the ends are: the hop may come that near there, no nearer.
+  const double from_first = clearance(points.front());
+  const double from_last = clearance(points.back());
+  std::vector<double> allowed(part_clearance_.size());
+  double flown = 0.0;  // along the hop, from its first end to the current segment's start
+  ReferenceLoss worst;
+  double worst_slack = 0.0;
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    const Vec3& a = points[i];
+    const Vec3& b = points[i + 1];
+    const double length = (b - a).norm();
+    const Vec3 direction = length > 0.0 ? Vec3((b - a) / length) : Vec3::Zero();
+    for (double t = 0.0;;) {
+      const Vec3 point = a + t * direction;
+      const double s = flown + t;
+      for (std::size_t part = 0; part < allowed.size(); ++part) {
+        allowed[part] = std::min({part_clearance_[part], from_first + kClearanceGrowth * s,
+                                  from_last + kClearanceGrowth * (total - s)});
+      }
+      double slack = kClearanceSlackCap_m;
+      std::size_t nearest_part = 0;
+      double nearest = kInfinity;
+      for (const Chunk& chunk : chunks_) {
+        const double limit = allowed[chunk.part];
+        if (distanceToBox(chunk.bounds, point) - limit >= slack) continue;
+        for (std::size_t k = chunk.begin; k < chunk.end; ++k) {
+          const SolidTriangle& tri = triangles_[k];
+          const double d = geometry::distanceToTriangle(point, tri.a, tri.b, tri.c);
+          if (d - limit < slack) {
+            slack = d - limit;
+            nearest_part = chunk.part;
+            nearest = d;
+          }
+        }
+      }
+      // A hair of tolerance: at an end the distance and the limit are the same number.
+      if (slack < -1e-9 && slack < worst_slack) {
+        worst_slack = slack;
+        worst.reason = LossReason::TooClose;
+        worst.where = point;
+        worst.distance_m = nearest;
+        worst.allowed_m = allowed[nearest_part];
+        worst.what = partName(nearest_part);
+      }
+      if (t >= length) break;
+      t = std::min(length, t + std::max(slack / (1.0 + kClearanceGrowth), kClearanceStep_m));
+    }
+    flown += length;
+  }
+  // The worst pass, not the first: the one to act on.
+  if (worst.reason != LossReason::None) return worst;
   return std::nullopt;
 }
 
-std::optional<ReferenceLoss> StructureView::checkFlight(const Vec3& a, const Vec3& b) const {
-  if (!a.allFinite() || !b.allFinite()) {
-    return ReferenceLoss{LossReason::OutOfRange, a, kInfinity, "a non-finite position"};
-  }
+std::optional<ReferenceLoss> StructureView::checkSegment(const Vec3& a, const Vec3& b) const {
   const double length = (b - a).norm();
   const Vec3 direction = length > 0.0 ? Vec3((b - a) / length) : Vec3::Zero();
   const double range = rules_.lidar_range_m;
@@ -232,17 +279,36 @@ std::optional<ReferenceLoss> StructureView::checkFlight(const Vec3& a, const Vec
   for (double s = 0.0;;) {
     const Vec3 point = a + s * direction;
     const double distance = distanceToSurfaces(point);
-    if (!(distance <= range)) return ReferenceLoss{LossReason::OutOfRange, point, distance, {}};
+    if (!(distance <= range)) {
+      return ReferenceLoss{LossReason::OutOfRange, point, distance, 0.0, {}};
+    }
     if (s >= length) break;
     s = std::min(length, s + std::max(range - distance, min_step));
   }
   for (const auto& polygon : polygons_) {
     if (crossesInterior(polygon, a, b)) {
-      return ReferenceLoss{LossReason::ThroughSurface, a, 0.0, "surface " + polygon.name};
+      return ReferenceLoss{LossReason::ThroughSurface, a, 0.0, 0.0, "surface " + polygon.name};
     }
   }
-  if (auto loss = throughSolid(a, b)) return loss;
-  return nearSupport(a, b);
+  return throughSolid(a, b);
+}
+
+std::optional<ReferenceLoss> StructureView::checkFlight(const Vec3& a, const Vec3& b) const {
+  const std::array<Vec3, 2> points{a, b};
+  return checkHop(points);
+}
+
+std::optional<ReferenceLoss> StructureView::checkHop(std::span<const Vec3> points) const {
+  for (const Vec3& point : points) {
+    if (!point.allFinite()) {
+      return ReferenceLoss{LossReason::OutOfRange, points.front(), kInfinity, 0.0,
+                           "a non-finite position"};
+    }
+  }
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    if (auto loss = checkSegment(points[i], points[i + 1])) return loss;
+  }
+  return tooClose(points);
 }
 
 std::optional<std::string> StructureView::containingStructure(const Vec3& point) const {

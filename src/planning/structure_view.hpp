@@ -4,6 +4,7 @@
 // some inspection surface and it passes through no solid and no surface polygon's interior.
 
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -30,23 +31,37 @@ struct ReferenceRules {
   // whose only way is a long hop still gets it. The plan's lengths stay true lengths.
   // 0: no such weighting.
   double long_hop_m = 20.0;
-  // A hop passes no nearer than this to a column or an abutment (their boxes), nor nearer than
-  // its own ends are. Without it the plan checks a hop only for passing through structure:
-  // VTTI's hops from a pier's top to the soffit pass 1.8 m from the pier's corner. Girders are
-  // left out: hops start and end at their standoff. Off by default: on VTTI, 3 m raised the
-  // closest approach over 20 seeds from 1.52 to 1.89 m but completed 15 missions instead of
-  // 18 (docs/planning.md). 0: no such check.
+  // A hop (a blind flight between nodes) passes no nearer than this to any solid — girder,
+  // deck, column, abutment, terrain, clutter — except near its own ends, which may sit nearer
+  // (a girder sweep's end under the deck's overhang is 2.6 m from its edge, a launch point is
+  // on the ground). There the limit is as near as the end is, growing with the distance flown
+  // from it: at a point s metres along a hop of length L whose ends are e_a and e_b from the
+  // nearest solid, the hop keeps min(clearance, e_a + kClearanceGrowth s,
+  // e_b + kClearanceGrowth (L - s)) from every solid (docs/planning.md, "Clearance"). 3 m: above the 2.5 m at which the
+  // supervisor backs away, below the 4.5 m standoff at which hops start and end; without it
+  // VTTI's hops passed 1.3-1.5 m from a pier's edge and the deck's. 0: no such check.
+  double hop_clearance_m = 3.0;
+  // A stricter clearance from columns and abutments alone (max of the two applies to them);
+  // the same end rule. 0: hop_clearance_m for them too. Kept from before hop_clearance_m,
+  // when it was the only clearance check.
   double support_clearance_m = 0.0;
 };
 
-enum class LossReason { None, OutOfRange, ThroughSolid, ThroughSurface, NearSupport };
+// How fast the allowed distance grows with the distance flown from an end nearer than the
+// clearance: a hop must leave at least a quarter as fast as it flies. Slow enough that flying
+// straight out from under the deck's overhang (away from its edge at about 0.4 m per metre)
+// passes; fast enough that a launch point on the ground exempts only its own climb.
+inline constexpr double kClearanceGrowth = 0.25;
 
-// Why a straight flight loses its reference, and where.
+enum class LossReason { None, OutOfRange, ThroughSolid, ThroughSurface, TooClose };
+
+// Why a hop loses its reference or its clearance, and where.
 struct ReferenceLoss {
   LossReason reason = LossReason::None;
   geometry::Vec3 where = geometry::Vec3::Zero();
-  double distance_m = 0.0;  // OutOfRange: distance to the nearest surface there; NearSupport: to it
-  std::string what;         // the solid part or surface crossed
+  double distance_m = 0.0;  // OutOfRange: distance to the nearest surface there; TooClose: to `what`
+  double allowed_m = 0.0;   // TooClose: the nearest the clearance rule allows there
+  std::string what;         // the solid part or surface crossed, or passed too near
 };
 
 class StructureView {
@@ -59,8 +74,13 @@ class StructureView {
 
   // Distance to the nearest inspection surface polygon; +inf when there are none.
   double distanceToSurfaces(const geometry::Vec3& point) const;
-  // nullopt when the flight a → b keeps its reference.
+  // Distance to the nearest solid; +inf without solids.
+  double clearance(const geometry::Vec3& point) const;
+  // nullopt when the straight hop a → b keeps its reference and its clearance.
   std::optional<ReferenceLoss> checkFlight(const geometry::Vec3& a, const geometry::Vec3& b) const;
+  // The same for a hop turning at corners: `points` from the first end through the corners to
+  // the last end. Every segment keeps the reference; the clearance's ends are the hop's ends.
+  std::optional<ReferenceLoss> checkHop(std::span<const geometry::Vec3> points) const;
   // The solid part (or, without solids, the surface outline) containing the point.
   std::optional<std::string> containingStructure(const geometry::Vec3& point) const;
 
@@ -78,21 +98,30 @@ class StructureView {
     std::size_t part = 0;
   };
 
+  // Triangles of one part, consecutive in the mesh (so near each other), under one box: the
+  // clearance check skips whole chunks farther than what it looks for.
+  struct Chunk {
+    geometry::Aabb bounds;
+    std::size_t part = 0;
+    std::size_t begin = 0;
+    std::size_t end = 0;
+  };
+
   double distanceTo(const FlatPolygon& polygon, const geometry::Vec3& point) const;
   bool crossesInterior(const FlatPolygon& polygon, const geometry::Vec3& a,
                        const geometry::Vec3& b) const;
+  std::optional<ReferenceLoss> checkSegment(const geometry::Vec3& a, const geometry::Vec3& b) const;
   std::optional<ReferenceLoss> throughSolid(const geometry::Vec3& a, const geometry::Vec3& b) const;
-  std::optional<ReferenceLoss> nearSupport(const geometry::Vec3& a, const geometry::Vec3& b) const;
+  std::optional<ReferenceLoss> tooClose(std::span<const geometry::Vec3> points) const;
+  const std::string& partName(std::size_t part) const;
 
   ReferenceRules rules_;
   std::vector<FlatPolygon> polygons_;
   std::vector<SolidTriangle> triangles_;
   std::vector<std::string> part_names_;
-  struct SupportBox {
-    geometry::Aabb box;
-    std::string name;
-  };
-  std::vector<SupportBox> supports_;  // columns and abutments
+  // Per part, and one more for triangles without a part: hop_clearance_m, or more for supports.
+  std::vector<double> part_clearance_;
+  std::vector<Chunk> chunks_;
 };
 
 }  // namespace bi::planning

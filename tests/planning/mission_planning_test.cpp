@@ -14,6 +14,8 @@ TEST(MissionPlanning, ReadsEveryField) {
       "  nominal_speed_mps: 0.8\n"
       "  lidar_range_m: 25\n"
       "  min_sample_step_m: 0.5\n"
+      "  hop_clearance_m: 2.5\n"
+      "  support_clearance_m: 4\n"
       "  solver: exact\n"
       "  time_limit_s: 2\n"
       "  seed: 7\n"
@@ -24,6 +26,8 @@ TEST(MissionPlanning, ReadsEveryField) {
   EXPECT_EQ(options.nominal_speed_mps, 0.8);
   EXPECT_EQ(options.reference.lidar_range_m, 25.0);
   EXPECT_EQ(options.reference.min_sample_step_m, 0.5);
+  EXPECT_EQ(options.reference.hop_clearance_m, 2.5);
+  EXPECT_EQ(options.reference.support_clearance_m, 4.0);
   EXPECT_EQ(options.solver, gtsp::Solver::kExact);
   EXPECT_EQ(options.time_limit_s, 2.0);
   EXPECT_EQ(options.seed, 7U);
@@ -53,6 +57,7 @@ TEST(MissionPlanning, BadValuesPointAtTheirLine) {
   EXPECT_EQ(lineOf("planning:\n  x: 1\n  lidar_range_m: .nan\n"), 2);  // unknown key first
   EXPECT_EQ(lineOf("planning:\n  lidar_range_m: .nan\n"), 2);
   EXPECT_EQ(lineOf("planning:\n  solver: quick\n"), 2);
+  EXPECT_EQ(lineOf("planning:\n  seed: 3\n  hop_clearance_m: -1\n"), 3);
   EXPECT_EQ(lineOf("planning:\n  launch: {x_m: 1, y_m: 2}\n"), 2);
   EXPECT_EQ(lineOf("planning: [1, 2]\n"), 1);
 }

@@ -187,6 +187,9 @@ TEST(Planner, NoHopIsLongerThanMaxHopTheLongWayFollowsTheGirder) {
     return n;
   };
   options.reference.max_hop_m = 0.0;  // the paper's pruning alone
+  // The long flight is along the ground from A's foot, which the clearance forbids anyway:
+  // this test is about the length limit alone.
+  options.reference.hop_clearance_m = 0.0;
   const auto unlimited = planInspection(bridge.surfaces, &bridge.solids, options, "paper");
   ASSERT_TRUE(unlimited.plan) << unlimited.failure;
   EXPECT_GT(longestHop(*unlimited.plan), 40.0);  // a long straight flight under the girder

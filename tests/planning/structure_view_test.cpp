@@ -45,24 +45,35 @@ TEST(StructureView, AFlightThroughASolidIsPruned) {
   EXPECT_NE(through_column->reason, LossReason::None);
 }
 
-// support_clearance_m: a hop may not pass nearer a column or abutment than this, nor nearer
-// than its own ends are (a node may sit close to a support it belongs beside).
-TEST(StructureView, AHopPassingCloseToAColumnIsPrunedWhenTheClearanceIsAsked) {
+// hop_clearance_m (3 m by default): a hop may not pass nearer any solid than this, nor, near
+// its own ends, nearer than they are.
+TEST(StructureView, AHopPassingCloseToAColumnIsPruned) {
   const auto bridge = test::paperSideFace();
   const double off_face = -test::PaperBridge::kHalfDepth - 1.5;  // 1.5 m off column E's face
   const Vec3 a(80.0, off_face, 8.0);
   const Vec3 b(100.0, off_face, 8.0);
-  EXPECT_FALSE(StructureView(bridge.surfaces, &bridge.solids, {}).checkFlight(a, b));
-  ReferenceRules rules;
-  rules.support_clearance_m = 3.0;
-  const StructureView view(bridge.surfaces, &bridge.solids, rules);
+  ReferenceRules no_clearance;
+  no_clearance.hop_clearance_m = 0.0;
+  EXPECT_FALSE(StructureView(bridge.surfaces, &bridge.solids, no_clearance).checkFlight(a, b));
+  const StructureView view(bridge.surfaces, &bridge.solids, {});
   const auto loss = view.checkFlight(a, b);
   ASSERT_TRUE(loss);
-  EXPECT_EQ(loss->reason, LossReason::NearSupport);
+  EXPECT_EQ(loss->reason, LossReason::TooClose);
   EXPECT_EQ(loss->what, "column E");
-  EXPECT_NEAR(loss->distance_m, 1.5, 0.15);
+  EXPECT_LT(loss->distance_m, loss->allowed_m);
+  EXPECT_LE(loss->allowed_m, 3.0);
   // Starting 1.5 m off the face and moving away is fine: never nearer than its start.
   EXPECT_FALSE(view.checkFlight(Vec3(90.0, off_face, 8.0), Vec3(90.0, off_face - 6.0, 8.0)));
+  // support_clearance_m is stricter for supports alone: 5 m prunes a pass 4 m off the column.
+  const double four_off = -test::PaperBridge::kHalfDepth - 4.0;
+  EXPECT_FALSE(view.checkFlight(Vec3(80.0, four_off, 8.0), Vec3(100.0, four_off, 8.0)));
+  ReferenceRules supports;
+  supports.support_clearance_m = 5.0;
+  const auto near_support = StructureView(bridge.surfaces, &bridge.solids, supports)
+                                .checkFlight(Vec3(80.0, four_off, 8.0), Vec3(100.0, four_off, 8.0));
+  ASSERT_TRUE(near_support);
+  EXPECT_EQ(near_support->what, "column E");
+  EXPECT_NEAR(near_support->distance_m, 4.0, 0.1);
 }
 
 TEST(StructureView, SolidCrossingNamesThePart) {
