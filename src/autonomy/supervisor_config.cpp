@@ -38,6 +38,7 @@ std::optional<std::string> validate(const SupervisorConfig& c) {
       {"land_speed_mps", c.land_speed_mps, 3.0},
       {"ground_ignore_height_m", c.ground_ignore_height_m, 10.0},
       {"land_height_m", c.land_height_m, 10.0},
+      {"land_slow_height_m", c.land_slow_height_m, 20.0},
       {"land_timeout_s", c.land_timeout_s, 3600.0},
   };
   for (const Field& f : fields) {
@@ -53,7 +54,9 @@ std::optional<std::string> validate(const SupervisorConfig& c) {
                              {"descend_past_m", c.descend_past_m, 20.0},
                              {"yaw_anchor_gain", c.yaw_anchor_gain, 1.0},
                              {"slab_search_m", c.slab_search_m, 100.0},
-                             {"face_search_m", c.face_search_m, 100.0}};
+                             {"face_search_m", c.face_search_m, 100.0},
+                             {"hop_track_gain", c.hop_track_gain, 5.0},
+                             {"column_search_m", c.column_search_m, 20.0}};
   for (const Field& f : fractions) {
     if (!std::isfinite(f.value) || f.value < 0.0 || f.value > f.max) {
       return std::string(f.name) + " must be within [0, " + std::to_string(f.max) + "]";
@@ -69,6 +72,9 @@ std::optional<std::string> validate(const SupervisorConfig& c) {
       return "min_close_returns, settle_steps, reacquire_steps, cue_confirm_steps and "
              "hop_min_returns must be within [1, 1000]";
     }
+  }
+  if (c.land_slow_height_m < c.land_height_m) {
+    return "land_slow_height_m must not be below land_height_m";
   }
   if (!std::isfinite(c.initial_yaw_rad)) return "initial_yaw_rad must be finite";
   if (c.max_dt_s < c.scan_timeout_s * 0.5) return "max_dt_s must be at least scan_timeout_s / 2";

@@ -57,10 +57,19 @@ struct SupervisorConfig {
   double descend_speed_mps = 0.5;     // girder → column: descend until the column is fixed
   double descend_timeout_s = 20.0;
   double descend_past_m = 1.5;        // on down once the column is fixed, before acquiring it
+  // A descent that sees a column's face off to one side in the horizontal scan, below the web,
+  // but gets no fix creeps sideways towards its middle at half the nominal speed, at most this
+  // far (its time does not count towards descend_timeout_s).
+  double column_search_m = 4.0;
   double obstacle_ahead_m = 4.0;      // B*/T*: structure this close along the motion axis
 
   // Hops.
   double hop_speed_mps = 0.5;
+  // A hop dead-reckons its whole displacement, not only its progress along the way: whatever
+  // pushed the drone off the planned line (the soft repulsion near a pier's corner, a back-away)
+  // is flown back at this gain per metre off the line (at most hop_speed_mps), once no
+  // structure is within soft_clearance_m. 0: the line's offset is not corrected.
+  double hop_track_gain = 0.3;        // (m/s)/m
   int hop_min_returns = 5;            // returns in either scan: the structure still in view
   DeadReckoning dead_reckoning = DeadReckoning::kVelocityEstimate;
 
@@ -73,6 +82,10 @@ struct SupervisorConfig {
   bool land_at_end = false;
   double land_speed_mps = 0.5;
   double land_height_m = 0.6;     // landed with the ground (vertical scan, straight below) nearer
+  // With the ground this near the descent slows to 0.3 × land_speed_mps: at 2 Hz a full-speed
+  // step is a quarter metre, and the cue needs cue_confirm_steps scans, so at full speed the
+  // drone reaches the ground before the cue is confirmed. Not below land_height_m.
+  double land_slow_height_m = 2.0;
   double land_timeout_s = 120.0;  // no ground within this: stop and hover (finished)
 
   // The drone's yaw in the world frame at the first step (operators know which way it faces

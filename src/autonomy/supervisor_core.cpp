@@ -13,6 +13,10 @@ using control::RoutineId;
 using control::RoutineSpec;
 using geometry::Vec3;
 
+// A column face whose middle is this near the drone's line of sight is centred enough for
+// perception to fix (its vertical scan plane cuts the face).
+constexpr double kColumnCentred_m = 0.5;
+
 static_assert(static_cast<int>(bridge::Routine::GR) == static_cast<int>(RoutineId::kGR) &&
                   static_cast<int>(bridge::Routine::GL) == static_cast<int>(RoutineId::kGL) &&
                   static_cast<int>(bridge::Routine::CU) == static_cast<int>(RoutineId::kCU) &&
@@ -298,6 +302,7 @@ void SupervisorCore::startHop() {
   hop_points_.push_back(l.exit.position);
   hop_segment_ = 0;
   hop_travelled_m_ = 0.0;
+  hop_position_ = hop_points_.front();
   hop_blind_ = false;
   // Face the next surface on arrival: the first horizontal sweep before the next hop says how.
   // A way through another surface's node is several hops in a row: look past them, or the last
@@ -364,6 +369,8 @@ void SupervisorCore::startCurrentLeg(std::string_view why, bool new_leg) {
     // A column's top node is at the girder sweep's height, where the horizontal scan sees the
     // web, not the column: go down until it is fixed, as from a girder (after a hop, or first).
     column_fixed_ = false;
+    descend_search_s_ = 0.0;
+    searching_column_ = false;
     enter(State::kDescend, "descend",
           std::string(why) + ": descend at " + num(config_.descend_speed_mps) +
               " m/s until the horizontal scan fixes the column of " + label(leg_));
@@ -603,14 +610,8 @@ msg::VelocityCommand SupervisorCore::decide(const msg::SensorFrame& frame,
               " m/s): back away before anything else");
   }
   if (state_ == State::kBackAway) {
-    // Backing away during a hop moves the drone too: count it towards the hop's segment.
-    if (resume_ == State::kHop && hop_segment_ + 1 < hop_points_.size()) {
-      const Vec3 d = hop_points_[hop_segment_ + 1] - hop_points_[hop_segment_];
-      if (d.norm() > 1e-6) {
-        const Vec3 world_velocity = yawRotate(deadReckonedVelocity(), yaw_estimate_);
-        hop_travelled_m_ += std::max(0.0, world_velocity.dot(d.normalized())) * dt;
-      }
-    }
+    // Backing away during a hop moves the drone too: the hop's position estimate goes with it.
+    if (resume_ == State::kHop) trackHop(dt);
     if (clear.coherence >= config_.back_away_coherence) {
       // Closing in fast (a gust), the vehicle must first cancel that speed, then back away.
       hold.linear_body = clear.away_body * std::min(4.0 * config_.back_away_speed_mps,
@@ -703,6 +704,14 @@ msg::VelocityCommand SupervisorCore::acquire(const perception::PerceptionResult&
           label(leg_) + " acquired: standoff error " + num(follow_out_.standoff_error_m) +
               " m, edge error " + num(follow_out_.edge_error_m) + " m for " +
               std::to_string(config_.settle_steps) + " steps");
+    return command;
+  }
+  // A slab search that has begun goes on through fixes that come and go without settling: at
+  // a deck's end the scans flick between the deck and what lies past it (an abutment's seat),
+  // and the steady slab is further along the sweep.
+  const RoutineSpec& spec = control::routineSpec(*routineOf(leg_));
+  if (spec.end_cue == control::EndCue::kObstacleAhead && searched_m_ > 0.0) {
+    command.linear_body += searchSlab(spec, dt).linear_body;
   }
   return command;
 }
@@ -846,6 +855,9 @@ msg::VelocityCommand SupervisorCore::passColumn(const perception::PerceptionResu
   pass_m_ += std::max(0.0, deadReckonedVelocity().dot(nominalDirection(spec))) * dt;
   if (pass_m_ >= config_.column_pass_m) {
     column_fixed_ = false;
+    descend_search_s_ = 0.0;
+    searching_column_ = false;
+    searched_m_ = 0.0;
     enter(State::kDescend, "descend",
           "at the column's centre line (" + num(pass_m_) + " m past the cue): descend at " +
               num(config_.descend_speed_mps) + " m/s until the column is fixed");
@@ -860,7 +872,33 @@ msg::VelocityCommand SupervisorCore::passColumn(const perception::PerceptionResu
   return command;
 }
 
-msg::VelocityCommand SupervisorCore::descend(const perception::PerceptionResult&, double dt) {
+// Where a column's face is beside the drone in the horizontal scan: the middle (body y) of the
+// nearest line facing it, no longer than a column's face can be and short of perception's
+// range. A descent whose vertical scan plane misses the column (a hop or the pass ended off
+// its centre line) sees the face off to one side there and gets no fix: perception needs both
+// scans on it.
+std::optional<geometry::Vec2> SupervisorCore::columnAside(
+    const perception::PerceptionResult& perceived) const {
+  const perception::SurfaceExpectation& column =
+      perception_.config().expectation(perception::SurfaceKind::kColumn);
+  const double max_length = column.max_extent_m + 1.0;
+  const perception::LineSegment* best = nullptr;
+  for (const perception::LineSegment& line : perceived.horizontal.lines) {
+    const bool facing = std::abs(geometry::wrapAngle(line.line.theta)) < column.angle_tolerance_rad;
+    const bool in_range =
+        line.line.rho >= column.min_standoff_m && line.line.rho <= column.max_standoff_m;
+    const double length = (line.end - line.start).norm();
+    if (facing && in_range && length >= 1.0 && length <= max_length &&
+        (best == nullptr || line.line.rho < best->line.rho)) {
+      best = &line;
+    }
+  }
+  if (best == nullptr) return std::nullopt;
+  return geometry::Vec2(best->line.rho, 0.5 * (best->start.y() + best->end.y()));
+}
+
+msg::VelocityCommand SupervisorCore::descend(const perception::PerceptionResult& perceived,
+                                             double dt) {
   msg::VelocityCommand command{t_, Vec3::Zero(), 0.0};
   const bool column = fix_.valid && fix_.kind == perception::SurfaceKind::kColumn &&
                       std::isfinite(fix_.standoff_m);
@@ -881,29 +919,78 @@ msg::VelocityCommand SupervisorCore::descend(const perception::PerceptionResult&
       return command;
     }
   }
-  if (t_ - state_t_ > config_.descend_timeout_s) {
-    abort("no column fix within " + num(config_.descend_timeout_s) + " s of descending");
+  if (t_ - state_t_ - descend_search_s_ > config_.descend_timeout_s) {
+    abort("no column fix within " + num(config_.descend_timeout_s) + " s of descending" +
+          (searched_m_ > 0.0 ? ", after searching " + num(searched_m_) + " m sideways" : ""));
     return command;
   }
-  if (std::isfinite(cues_.ground_near.value) &&
-      cues_.ground_near.value < config_.column_foot_height_m) {
-    abort("ground " + num(cues_.ground_near.value) + " m below and still no column fix");
-    return command;
+  // Below the web, a column's face off to one side and no fix: stop the descent and creep
+  // sideways towards the face's middle (within column_search_m), holding its distance; the
+  // time spent searching does not count towards the timeout.
+  if (!column_fixed_ && valid_count_ == 0 && config_.column_search_m > 0.0) {
+    if (const auto aside = columnAside(perceived); aside && std::abs(aside->y()) > kColumnCentred_m) {
+      const msg::VelocityCommand sideways =
+          creep(Vec3(0.0, aside->y() > 0.0 ? 1.0 : -1.0, 0.0), config_.column_search_m, dt);
+      if (!sideways.linear_body.isZero()) {
+        if (!searching_column_) {
+          searching_column_ = true;
+          SupervisorEvent e;
+          e.t_s = t_;
+          e.state = state_;
+          e.leg = leg_;
+          e.decision = "search_column";
+          e.reason = "a column face " + num(std::abs(aside->y())) + " m to the " +
+                     (aside->y() > 0.0 ? "left" : "right") + ", " + num(aside->x()) +
+                     " m ahead in the horizontal scan and no column fix: creep towards it (at "
+                     "most " + num(config_.column_search_m) + " m)";
+          snapshot(e.cues);
+          events_.push_back(std::move(e));
+        }
+        descend_search_s_ += dt;
+        command.linear_body = sideways.linear_body;
+        command.linear_body.x() = standoffCorrection(aside->x());
+        return command;
+      }
+    }
   }
   command.linear_body.z() = -config_.descend_speed_mps;
   // Hold the distance to the column face the vertical scan sees below the web.
   if (cues_.column_below.detected && std::isfinite(cues_.column_below.value)) {
-    const control::PidGains& g = config_.control.standoff;
-    const double planned = plan_.legs[static_cast<std::size_t>(leg_)].standoff_m;
-    const double target = planned > 0.0 ? planned : config_.control.standoff_m;
-    command.linear_body.x() = std::clamp(g.kp * (cues_.column_below.value - target),
-                                         -g.output_limit, g.output_limit);
+    command.linear_body.x() = standoffCorrection(cues_.column_below.value);
   }
   return command;
 }
 
+// Towards the leg's standoff from a face `distance_m` ahead, on loop 1's proportional gain.
+double SupervisorCore::standoffCorrection(double distance_m) const {
+  const control::PidGains& g = config_.control.standoff;
+  const double planned = plan_.legs[static_cast<std::size_t>(leg_)].standoff_m;
+  const double target = planned > 0.0 ? planned : config_.control.standoff_m;
+  return std::clamp(g.kp * (distance_m - target), -g.output_limit, g.output_limit);
+}
+
+// The hop's dead-reckoned position, in the world through the yaw estimate, and its progress
+// along the current segment. Progress only grows: a push back off the way (the repulsion from
+// ground near the hop's end) must not hold the drone there, hovering, for ever.
+void SupervisorCore::trackHop(double dt) {
+  const Vec3 world_velocity = yawRotate(deadReckonedVelocity(), yaw_estimate_);
+  hop_position_ += world_velocity * dt;
+  while (hop_segment_ + 1 < hop_points_.size()) {
+    const Vec3 d = hop_points_[hop_segment_ + 1] - hop_points_[hop_segment_];
+    const double length = d.norm();
+    if (length < 1e-6 || hop_travelled_m_ >= length) {
+      hop_travelled_m_ = std::max(0.0, hop_travelled_m_ - length);
+      ++hop_segment_;
+      continue;
+    }
+    hop_travelled_m_ += std::max(0.0, world_velocity.dot(d / length)) * dt;
+    return;
+  }
+}
+
 msg::VelocityCommand SupervisorCore::hop(double dt) {
   msg::VelocityCommand command{t_, Vec3::Zero(), 0.0};
+  trackHop(dt);
   const Clearance& clear = clearance_.last();
   if (clear.returns < config_.hop_min_returns) {
     if (!hop_blind_) {
@@ -925,19 +1012,20 @@ msg::VelocityCommand SupervisorCore::hop(double dt) {
   }
   hop_blind_ = false;
 
-  // Progress along the current segment, in the world through the yaw estimate.
-  while (hop_segment_ + 1 < hop_points_.size()) {
-    const Vec3 d = hop_points_[hop_segment_ + 1] - hop_points_[hop_segment_];
-    const double length = d.norm();
-    if (length < 1e-6 || hop_travelled_m_ >= length) {
-      hop_travelled_m_ = std::max(0.0, hop_travelled_m_ - length);
-      ++hop_segment_;
-      continue;
+  if (hop_segment_ + 1 < hop_points_.size()) {
+    const Vec3& a = hop_points_[hop_segment_];
+    const Vec3 u = (hop_points_[hop_segment_ + 1] - a).normalized();
+    Vec3 world = u * config_.hop_speed_mps;
+    // Back onto the planned line (checked clear of the structure) once nothing is near: a push
+    // off it near a pier's corner would otherwise carry on to the hop's end, metres beside the
+    // surface the next leg looks for.
+    if (clear.soft_returns < config_.min_close_returns) {
+      const Vec3 off = (hop_position_ - a) - (hop_position_ - a).dot(u) * u;
+      Vec3 back = -config_.hop_track_gain * off;
+      if (back.norm() > config_.hop_speed_mps) back *= config_.hop_speed_mps / back.norm();
+      world += back;
     }
-    const Vec3 u = d / length;
-    const Vec3 world_velocity = yawRotate(deadReckonedVelocity(), yaw_estimate_);
-    hop_travelled_m_ += std::max(0.0, world_velocity.dot(u)) * dt;
-    command.linear_body = yawRotate(u * config_.hop_speed_mps, -yaw_estimate_);
+    command.linear_body = yawRotate(world, -yaw_estimate_);
     if (hop_yaw_) {
       const double error = geometry::wrapAngle(*hop_yaw_ - yaw_estimate_);
       const control::PidGains& g = config_.control.heading;
@@ -979,10 +1067,12 @@ msg::VelocityCommand SupervisorCore::land() {
               num(config_.land_timeout_s) + " s of descending: hover here");
     return command;
   }
-  // While the ground cue is being confirmed, sink slowly: at full speed the confirming step
-  // alone would carry the drone a quarter metre further down at a 2 Hz scan rate.
-  constexpr double kConfirmingSpeedFraction = 0.3;
-  command.linear_body.z() = -config_.land_speed_mps * (down ? kConfirmingSpeedFraction : 1.0);
+  // Near the ground, and while its cue is being confirmed, sink slowly: at full speed the
+  // confirming step alone would carry the drone a quarter metre further down at a 2 Hz scan
+  // rate, and the step before the cue fires as much again.
+  constexpr double kSlowSpeedFraction = 0.3;
+  const bool near = down || (std::isfinite(below) && below < config_.land_slow_height_m);
+  command.linear_body.z() = -config_.land_speed_mps * (near ? kSlowSpeedFraction : 1.0);
   return command;
 }
 

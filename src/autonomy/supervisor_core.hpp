@@ -46,7 +46,10 @@ class SupervisorCore {
   msg::VelocityCommand lost(const perception::PerceptionResult& perceived, double dt);
   msg::VelocityCommand passColumn(const perception::PerceptionResult& perceived, double dt);
   msg::VelocityCommand descend(const perception::PerceptionResult& perceived, double dt);
+  std::optional<geometry::Vec2> columnAside(const perception::PerceptionResult& perceived) const;
+  double standoffCorrection(double distance_m) const;
   msg::VelocityCommand hop(double dt);
+  void trackHop(double dt);
   msg::VelocityCommand land();
   // The ground's height below (vertical scan), bridging the last metre where its cue fails.
   double groundHeight() const;
@@ -120,13 +123,16 @@ class SupervisorCore {
   const char* pending_cue_ = nullptr;
   bool edge_waived_ = false;
   bool column_fixed_ = false;  // descending: the column has been fixed
+  bool searching_column_ = false;   // descending: creeping sideways towards a column's face
+  double descend_search_s_ = 0.0;   // of this descent, spent searching (not timed out)
   bool descended_ = false;     // the descent to the current CD leg's column is done
   bool slab_seen_ = false;     // B*/T*: the soffit or deck straight above or below this leg
   std::optional<control::RoutineId> transition_routine_;
 
   std::vector<geometry::Vec3> hop_points_;
   std::size_t hop_segment_ = 0;
-  double hop_travelled_m_ = 0.0;
+  double hop_travelled_m_ = 0.0;  // along the current segment
+  geometry::Vec3 hop_position_ = geometry::Vec3::Zero();  // dead reckoned, world
   std::optional<double> hop_yaw_;
   bool hop_blind_ = false;
   // Where the finished leg left the drone, from its planned exit (hopStartOffset): the next

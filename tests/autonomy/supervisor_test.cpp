@@ -336,6 +336,46 @@ TEST(Supervisor, HopFliesTheNetDisplacementByDeadReckoning) {
   EXPECT_NEAR(world.position().x(), 30.0, 0.3);
 }
 
+// Something near the hop's way (a pier's corner: returns 3 m ahead, inside soft_clearance_m,
+// for 10 s) pushes the drone off the planned line. Once it is clear again the hop flies back
+// onto the line, so it ends where the next leg's surface is; without hop_track_gain it would
+// arrive beside it by the whole push.
+TEST(Supervisor, HopFliesBackOntoItsLineAfterBeingPushedOff) {
+  planning::Plan plan;
+  plan.legs.push_back(test::hopLeg("C", {0, -4.5, 6.0}, {30, -4.5, 6.0}));
+  plan.legs.push_back(test::surfaceLeg("C", Routine::CU, {30, -4.5, 6.0}, {30, -4.5, 16.0}));
+  const Fault corner = [](double t, msg::SensorFrame& f, perception::PerceptionResult&) {
+    if (t < 10.0 || t > 20.0) return;
+    for (std::size_t i = 0; i < f.horizontal.ranges.size(); ++i) {
+      if (std::abs(test::bearing(f.horizontal, i)) < geometry::degToRad(5.0)) {
+        f.horizontal.ranges[i] = 3.0f;
+      }
+    }
+  };
+  auto arrival = [&](double gain) {
+    ScriptedWorld world({0.0, -4.5, 6.0});  // the ground out of the soft band
+    SupervisorConfig config = defaultSupervisorConfig();
+    config.hop_track_gain = gain;
+    Supervisor supervisor(plan, config, perception::defaultPerceptionConfig());
+    double pushed_to = 0.0;
+    for (double t = 0.0; t < 120.0 && supervisor.switches().empty() && !supervisor.aborted();
+         t += kDt) {
+      msg::SensorFrame frame = world.frame(t);
+      perception::PerceptionResult perceived = world.perceive(supervisor.expectedSurface());
+      corner(t, frame, perceived);
+      world.apply(supervisor.stepWith(frame, perceived), kDt);
+      pushed_to = std::min(pushed_to, world.position().y());
+    }
+    EXPECT_EQ(supervisor.switches().size(), 1U);
+    EXPECT_LT(pushed_to, -6.0);  // the push itself: over 1.5 m off the line
+    return world.position();
+  };
+  const Vec3 tracked = arrival(defaultSupervisorConfig().hop_track_gain);
+  EXPECT_NEAR(tracked.y(), -4.5, 0.3);
+  EXPECT_NEAR(tracked.x(), 30.0, 0.3);
+  EXPECT_LT(arrival(0.0).y(), -6.0);
+}
+
 // A way through another surface's node is two hops in a row; the first must already turn the
 // drone to face the surface after them, which the last, short hop could not do on its own.
 TEST(Supervisor, HopsInARowFaceTheSurfaceAfterTheLastOne) {
@@ -357,6 +397,68 @@ TEST(Supervisor, HopsInARowFaceTheSurfaceAfterTheLastOne) {
   ASSERT_FALSE(std::isnan(yaw_on_arrival));
   EXPECT_EQ(supervisor.switches()[1].to, "CU C");
   EXPECT_NEAR(geometry::wrapAngle(yaw_on_arrival - 0.5 * geometry::kPi), 0.0, 0.2);
+}
+
+// The landing after the last column's foot, at the paper's 2 Hz: within land_slow_height_m
+// of the ground it sinks at 0.3 × land_speed_mps, so the cue (confirmed over two scans) stops
+// it before the ground. At full speed a scan is a quarter metre.
+TEST(Supervisor, LandingSlowsNearTheGroundAndStopsAboveIt) {
+  constexpr double kScanDt = 0.5;
+  planning::Plan plan;
+  plan.legs.push_back(test::surfaceLeg("A", Routine::CD, {0, -4.5, 8.0}, {0, -4.5, 3.0}));
+  SupervisorConfig config = defaultSupervisorConfig();
+  config.land_at_end = true;
+  ScriptedWorld world({0.0, -4.5, 8.0});
+  Supervisor supervisor(plan, config, perception::defaultPerceptionConfig());
+  double fastest_near_ground = 0.0;
+  for (double t = 0.0; t < 200.0 && !supervisor.finished() && !supervisor.aborted();
+       t += kScanDt) {
+    const msg::VelocityCommand command =
+        supervisor.stepWith(world.frame(t), world.perceive(supervisor.expectedSurface()));
+    if (supervisor.state() == State::kLand && world.position().z() < config.land_slow_height_m) {
+      fastest_near_ground = std::min(fastest_near_ground, command.linear_body.z());
+    }
+    world.apply(command, kScanDt);
+  }
+  ASSERT_TRUE(supervisor.finished()) << toString(supervisor.state());
+  EXPECT_EQ(supervisor.events().back().decision, "landed");
+  EXPECT_GE(fastest_near_ground, -0.3 * config.land_speed_mps - 1e-9);
+  EXPECT_GT(world.position().z(), config.land_height_m - 0.2);
+  EXPECT_LT(world.position().z(), config.land_height_m);
+}
+
+// A descent to a column that ends beside it (x = 4 m, the 2 m column at x = 0): the vertical
+// scan misses the column, so no fix, but the horizontal scan sees its face off to the left. The
+// descent stops and creeps that way until the column is fixed, then descends along it.
+TEST(Supervisor, ADescentBesideTheColumnCreepsTowardsTheFaceItSeesAside) {
+  planning::Plan plan;
+  plan.legs.push_back(test::surfaceLeg("A", Routine::CD, {0, -4.5, 15.0}, {0, -4.5, 3.0}));
+  // The column's face (world x −1…1 at y = 0) in the horizontal scan: body y = world −x.
+  const auto faceAside = [](ScriptedWorld& world) {
+    return [&world](double, msg::SensorFrame&, perception::PerceptionResult& r) {
+      const Vec3& p = world.position();
+      if (p.z() >= test::kGirderBottom) return;
+      perception::LineSegment& face = r.horizontal.lines.lines[0];
+      face.line = {-p.y(), 0.0};
+      face.start = {-p.y(), p.x() - 1.0};
+      face.end = {-p.y(), p.x() + 1.0};
+      r.horizontal.lines.count = 1;
+    };
+  };
+  auto descend = [&](const SupervisorConfig& config) {
+    ScriptedWorld world({4.0, -4.5, 15.0});
+    Supervisor supervisor(plan, config, perception::defaultPerceptionConfig());
+    fly(supervisor, world, 200.0, faceAside(world));
+    EXPECT_EQ(hasDecision(supervisor, "search_column"), config.column_search_m > 0.0);
+    return std::make_pair(supervisor.finished(), world.position());
+  };
+  const auto [finished, end] = descend(defaultSupervisorConfig());
+  EXPECT_TRUE(finished);
+  EXPECT_NEAR(end.x(), 0.0, 0.5);
+  EXPECT_LT(end.z(), 3.0);
+  SupervisorConfig no_search = defaultSupervisorConfig();
+  no_search.column_search_m = 0.0;
+  EXPECT_FALSE(descend(no_search).first);  // down to the ground beside it: aborted
 }
 
 TEST(Supervisor, HopWaitsWhileTheStructureIsOutOfView) {

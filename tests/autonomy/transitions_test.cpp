@@ -76,13 +76,18 @@ struct DeckScene {
   double parapet_at_x = -12.0;
   bool moving_plus_x = false;  // TR; else TL
   double deck_from_x = -1e9;
+  // Between deck_from_x and this the fix comes and goes (every third scan invalid): the scans
+  // flick between the deck's end and what lies past it.
+  double flicker_to_x = -1e9;
 };
 
 DeckFlight flyOverTheDeck(Supervisor& supervisor, const DeckScene& deck, double max_s) {
   test::Scene scene;
   test::KinematicPlant plant(scene, {{0, -1.0, 26.5}, 0.5 * geometry::kPi, Vec3::Zero()});
   DeckFlight flight;
+  int step = 0;
   for (double t = 0.0; t < max_s && !supervisor.finished() && !supervisor.aborted(); t += kDt) {
+    const bool flicker_out = ++step % 3 == 0;
     msg::SensorFrame f;
     f.stamp_s = t;
     f.horizontal = test::emptyScan(t);
@@ -102,7 +107,7 @@ DeckFlight flyOverTheDeck(Supervisor& supervisor, const DeckScene& deck, double 
     }
     perception::PerceptionResult r;
     r.fix = plant.fix(perception::SurfaceKind::kTop);
-    if (!over_deck) {
+    if (!over_deck || (x < deck.flicker_to_x && flicker_out)) {
       r.fix = perception::SurfaceFix{};
       r.fix.kind = perception::SurfaceKind::kTop;
       r.fix.status = perception::FixStatus::kNoSurface;
@@ -136,6 +141,25 @@ TEST(Transitions, ADeckSweepStartingPastTheDecksEndFindsTheDeckAlongItsWay) {
   Supervisor stuck(plan, no_search, perception::defaultPerceptionConfig());
   (void)flyOverTheDeck(stuck, deck, 200.0);
   EXPECT_TRUE(stuck.aborted());
+}
+
+// Past the deck's end the fix comes and goes before it holds (the scans flick between the deck
+// and an abutment's seat): the search creeps on through the valid but unsettled fixes. Creeping
+// only while the fix is invalid, it would cover the flickering 3 m at a third of the speed and
+// time out first.
+TEST(Transitions, ADeckSearchGoesOnThroughAFixThatComesAndGoes) {
+  planning::Plan plan;
+  plan.legs.push_back(test::surfaceLeg("T", Routine::TR, {0, -1, 26.5}, {20, -1, 26.5}));
+  Supervisor supervisor(plan, defaultSupervisorConfig(), perception::defaultPerceptionConfig());
+  DeckScene deck;
+  deck.moving_plus_x = true;
+  deck.deck_from_x = 2.5;
+  deck.flicker_to_x = 5.5;
+  deck.parapet_at_x = 15.0;
+  const DeckFlight flight = flyOverTheDeck(supervisor, deck, 200.0);
+  ASSERT_TRUE(supervisor.finished()) << toString(supervisor.state());
+  EXPECT_EQ(supervisor.switches().back().cue, "obstacle_ahead");
+  EXPECT_GT(flight.end.x(), 15.0);
 }
 
 // A long blind hop drifts out of the face's region of interest: the girder sweep creeps towards

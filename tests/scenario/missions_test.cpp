@@ -82,17 +82,11 @@ TEST(MissionScenario, PlannedSpanOnNarrowColumnsInThreeMetrePerSecondWind) {
   flyPlannedSpan("span-narrow-columns.yaml", 2, 3.0);
 }
 
-// The same wind, another seed.
-// DISABLED (bug, autonomy): the landing after CD A (land_at_end) hits the ground. Its vertical
-// scan reads the ground 0.62 m below at t = 115.5 s and 0.30 m at 116.0 s (land_height_m 0.6,
-// confirmed over cue_confirm_steps = 2 scans, still descending at 0.5 m/s meanwhile); at 116.5 s
-// the downward cone has lost the ground (no finite ground_near), so the returns beside count as
-// too close: "t=116.50 back_away: 113 returns nearer than 2.50 m (nearest 0.30 m)"; the sim
-// reports the terrain collision at 116.55 s (truth z -0.30 m). Tried (not committed): keeping
-// the last low ground for 1.5 s (no back-away then) and not descending while confirming: still
-// a collision at 116.9 s, and paper-five-span windy's closest approach fell to 1.57 m.
-// autonomy/supervisor_core.cpp land() and on_ground in decide().
-TEST(MissionScenario, DISABLED_PlannedSpanOnNarrowColumnsInWindAnotherSeedLands) {
+// The same wind, another seed. It used to end 0.11 m through the terrain: the landing came
+// down at full speed (0.6 m/s in this wind, 0.3 m a scan at 2 Hz) until the ground was within
+// land_height_m, so the cue fired a scan late and its confirmation took another; the descent
+// now slows within land_slow_height_m of the ground.
+TEST(MissionScenario, PlannedSpanOnNarrowColumnsInWindAnotherSeedLands) {
   flyPlannedSpan("span-narrow-columns.yaml", 3, 3.0);
 }
 
