@@ -1,7 +1,8 @@
 #pragma once
 // What the drone's LiDARs can keep in view, and what it must not fly through: the test behind
 // pruning. A straight flight keeps its reference when every point on it is within LiDAR range of
-// some inspection surface and it passes through no solid and no surface polygon's interior.
+// some inspection surface and it passes through no solid and no surface polygon's interior; a
+// hop (straight or turning) must also keep its clearance from every solid.
 
 #include <optional>
 #include <span>
