@@ -40,6 +40,32 @@ void readCues(const MapReader& section, perception::CueConfig& c) {
                                             Range::positive(100.0));
 }
 
+// Angles in degrees at this edge (`_deg`), SI inside; the ranges are checkHeadingFilterConfig's.
+void readHeadingFilter(const MapReader& section, perception::HeadingFilterConfig& h) {
+  section.allowKeys({"enabled", "range_sigma_m", "min_measurement_sigma_deg",
+                     "process_noise_deg_per_sqrt_s", "gate_sigmas", "gate_floor_deg",
+                     "max_rejections", "max_gap_s", "standoff_jump_m", "approach_speed_mps",
+                     "max_scan_age_s"});
+  h.enabled = section.boolean("enabled", h.enabled);
+  h.range_sigma_m = section.number("range_sigma_m", h.range_sigma_m, Range::between(1e-4, 0.5));
+  const auto degrees = [&](std::string_view key, double& radians, double max_deg) {
+    if (section.has(key)) {
+      radians = geometry::degToRad(section.number(key, Range::between(0.0, max_deg)));
+    }
+  };
+  degrees("min_measurement_sigma_deg", h.min_measurement_sigma_rad, 1.0);
+  degrees("process_noise_deg_per_sqrt_s", h.process_noise_rad_per_sqrt_s, 1.0);
+  degrees("gate_floor_deg", h.gate_floor_rad, 10.0);
+  h.gate_sigmas = section.number("gate_sigmas", h.gate_sigmas, Range::between(2.0, 10.0));
+  h.max_rejections = static_cast<int>(section.integer("max_rejections", h.max_rejections, 2, 10));
+  h.max_gap_s = section.number("max_gap_s", h.max_gap_s, Range::between(0.05, 10.0));
+  h.standoff_jump_m =
+      section.number("standoff_jump_m", h.standoff_jump_m, Range::between(0.05, 5.0));
+  h.approach_speed_mps =
+      section.number("approach_speed_mps", h.approach_speed_mps, Range::between(0.0, 10.0));
+  h.max_scan_age_s = section.number("max_scan_age_s", h.max_scan_age_s, Range::between(0.0, 10.0));
+}
+
 }  // namespace
 
 perception::PerceptionConfig readPerceptionSection(const MapReader* section,
@@ -47,7 +73,7 @@ perception::PerceptionConfig readPerceptionSection(const MapReader* section,
   PerceptionTolerance tolerance;
   if (section != nullptr) {
     section->allowKeys({"extent_tolerance", "extent_tolerance_min_m", "girder", "column",
-                        "bottom", "top", "cues"});
+                        "bottom", "top", "cues", "heading_filter"});
     tolerance.fraction =
         section->number("extent_tolerance", tolerance.fraction, Range::nonNegative(1.0));
     tolerance.min_m =
@@ -66,6 +92,9 @@ perception::PerceptionConfig readPerceptionSection(const MapReader* section,
     if (const auto sub = section->optionalMap(key)) readExpectation(*sub, config.expectation(kind));
   }
   if (const auto cues = section->optionalMap("cues")) readCues(*cues, config.cues);
+  if (const auto heading = section->optionalMap("heading_filter")) {
+    readHeadingFilter(*heading, config.heading_filter);
+  }
   if (const std::string problem = perception::checkConfig(config); !problem.empty()) {
     section->failHere(problem);
   }

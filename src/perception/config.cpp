@@ -155,7 +155,7 @@ std::string checkConfig(const PerceptionConfig& config) {
       return name + ": tolerances must be finite and positive, min_support >= 2";
     }
   }
-  return {};
+  return checkHeadingFilterConfig(config.heading_filter);
 }
 
 }  // namespace bi::perception

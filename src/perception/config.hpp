@@ -8,6 +8,7 @@
 #include <string>
 
 #include "geometry/types.hpp"
+#include "perception/heading_filter.hpp"
 #include "perception/types.hpp"
 
 namespace bi::perception {
@@ -113,6 +114,8 @@ struct PerceptionConfig {
   MountPose vertical_mount = MountPose::vertical();
   std::array<SurfaceExpectation, kSurfaceKindCount> expectations{};
   CueConfig cues;
+  // The temporal heading filter of Perception::step (heading_filter.hpp).
+  HeadingFilterConfig heading_filter;
 
   SurfaceExpectation& expectation(SurfaceKind kind) {
     return expectations[static_cast<std::size_t>(kind)];

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "perception/line_fit.hpp"
+#include "perception/order_statistics.hpp"
 
 namespace bi::perception {
 namespace {
@@ -29,18 +30,18 @@ void CueTracker::reset() {
   mean_longest_ = -1.0;
 }
 
-ConeStats CueTracker::cone(const ScanPoints& points, double bearing, double half_width) {
-  ConeStats stats;
-  const geometry::Vec2 axis(std::cos(bearing), std::sin(bearing));
-  const double cos_limit = std::cos(half_width);
-  const std::size_t rays = points.state.size();
-  if (points.ray_dir.size() < rays || points.bearing.size() < rays) return stats;
-  // Only the rays around the cone when the bearings are evenly spaced; else every ray. The
-  // cone's centre is `ahead` steps after ray 0 going the scan's way round, or `ahead` minus a
-  // full turn of steps (before ray 0, for a scan short of a full circle).
-  const long n_rays = static_cast<long>(rays);
-  long windows[2][2] = {{0, n_rays - 1}, {1, 0}};  // [first, last]; an empty second window
-  bool wrap = false;
+// Only the rays around the cone when the bearings are evenly spaced; else every ray. The
+// cone's centre is `ahead` steps after ray 0 going the scan's way round, or `ahead` minus a
+// full turn of steps (before ray 0, for a scan short of a full circle).
+void CueTracker::coneWindows(const ScanPoints& points, double bearing, double half_width,
+                             ConeAxis& slot) {
+  const long n_rays = static_cast<long>(points.state.size());
+  auto& windows = slot.windows;
+  windows[0][0] = 0;  // [first, last]; an empty second window
+  windows[0][1] = n_rays - 1;
+  windows[1][0] = 1;
+  windows[1][1] = 0;
+  slot.wrap = false;
   const double step = points.bearing_step;
   if (n_rays > 0 && std::isfinite(step) && std::isfinite(half_width) && std::isfinite(bearing)) {
     const long reach = static_cast<long>(std::ceil(half_width / std::abs(step))) + 1;
@@ -52,7 +53,7 @@ ConeStats CueTracker::cone(const ScanPoints& points, double bearing, double half
     if (points.full_circle && 2 * reach + 1 < n_rays) {
       windows[0][0] = ahead - reach;
       windows[0][1] = ahead + reach;
-      wrap = true;
+      slot.wrap = true;
     } else if (!points.full_circle) {
       const long a0 = std::max(ahead - reach, 0L);
       const long a1 = std::min(ahead + reach, n_rays - 1);
@@ -66,9 +67,45 @@ ConeStats CueTracker::cone(const ScanPoints& points, double bearing, double half
       }
     }
   }
+}
+
+ConeStats CueTracker::cone(const ScanPoints& points, double bearing, double half_width) {
+  ConeStats stats;
+  ConeAxis* cached = nullptr;
+  for (ConeAxis& a : axes_) {
+    if (a.bearing == bearing && a.half_width == half_width) cached = &a;
+  }
+  if (cached == nullptr) {
+    ConeAxis& slot = axes_[next_axis_];
+    next_axis_ = (next_axis_ + 1) % axes_.size();
+    slot.bearing = bearing;
+    slot.half_width = half_width;
+    slot.axis = geometry::Vec2(std::cos(bearing), std::sin(bearing));
+    slot.cos_limit = std::cos(half_width);
+    cached = &slot;
+  }
+  const geometry::Vec2 axis = cached->axis;
+  const double cos_limit = cached->cos_limit;
+  const std::size_t rays = points.state.size();
+  if (points.ray_dir.size() < rays || points.bearing.size() < rays) return stats;
+  const long n_rays = static_cast<long>(rays);
+  const double step = points.bearing_step;
+  // The rays to visit depend on the scan's geometry only: kept with the axis while it holds.
+  ConeAxis& slot = *cached;
+  if (!(slot.n_rays == n_rays && slot.full_circle == points.full_circle && slot.step == step &&
+        rays > 0 && slot.bearing0 == points.bearing[0])) {
+    slot.n_rays = n_rays;
+    slot.full_circle = points.full_circle;
+    slot.step = step;
+    slot.bearing0 = rays > 0 ? points.bearing[0] : kNaN;
+    coneWindows(points, bearing, half_width, slot);
+  }
+  const auto& windows = slot.windows;
+  const bool wrap = slot.wrap;
   // The distances go to scratch_, which has room for every ray (at most one visit per ray:
-  // the windows are disjoint, and a wrapped one is shorter than the scan).
-  scratch_.resize(std::max(scratch_.capacity(), rays));
+  // the windows are disjoint, and a wrapped one is shorter than the scan), and as much again
+  // for the selection's second buffer.
+  scratch_.resize(std::max(scratch_.capacity(), 2 * rays));
   double* distances = scratch_.data();
   std::size_t n = 0;
   for (const auto& window : windows) {
@@ -88,26 +125,20 @@ ConeStats CueTracker::cone(const ScanPoints& points, double bearing, double half
   }
   stats.count = static_cast<int>(n);
   if (n == 0) return stats;
-  // Three order statistics: selections, not a sort; the quartiles are each searched for only
-  // on their side of the median (a third of the work of three whole selections; measured
-  // faster than a branchless quickselect too).
-  double* v = distances;
-  const std::size_t mid = n / 2;
-  const std::size_t q1 = n / 4;
-  const std::size_t q3 = (3 * n) / 4;
-  std::nth_element(v, v + mid, v + n);
-  stats.median_m = v[mid];
-  if (q3 > mid) std::nth_element(v + mid + 1, v + q3, v + n);
-  const double upper = v[q3];
-  if (q1 < mid) std::nth_element(v, v + q1, v + mid);
-  stats.spread_m = upper - v[q1];
+  // Three order statistics in one branch-free selection (order_statistics.hpp): the same
+  // values as three std::nth_element calls, without their mispredicted comparisons.
+  const std::size_t ranks[3] = {n / 4, n / 2, (3 * n) / 4};
+  double order[3];
+  orderStatistics(distances, distances + rays, n, ranks, 3, order);
+  stats.median_m = order[1];
+  stats.spread_m = order[2] - order[0];
   return stats;
 }
 
 void CueTracker::compute(const ScanPoints& horizontal, const LineSet& horizontal_lines,
                          const ScanPoints& vertical, const LineSet& vertical_lines,
                          const SurfaceFix& fix, SurfaceKind kind, Cues& out) {
-  const std::size_t need = std::max(horizontal.state.size(), vertical.state.size());
+  const std::size_t need = 2 * std::max(horizontal.state.size(), vertical.state.size());
   if (scratch_.capacity() < need) scratch_.reserve(need);
 
   out = Cues{};

@@ -3,6 +3,7 @@
 // (the paper: climbing a column, the horizontal scan's points and line length jump when the
 // girder enters its plane). Holds the running means the jumps are measured against.
 
+#include <array>
 #include <vector>
 
 #include "perception/config.hpp"
@@ -38,6 +39,25 @@ class CueTracker {
   double mean_points_ = -1.0;  // running means of the horizontal scan; < 0 before the first
   double mean_longest_ = -1.0;
   std::vector<double> scratch_;
+  // The cones' axes and limits, kept per (bearing, half width): the same two cones every step,
+  // and their sine and cosine cost more than the rest of the axis work.
+  struct ConeAxis {
+    double bearing = kNaN;
+    double half_width = kNaN;
+    geometry::Vec2 axis = geometry::Vec2::UnitX();
+    double cos_limit = 1.0;
+    // The rays the cone visits, for the scan geometry below (coneWindows).
+    long n_rays = -1;
+    bool full_circle = false;
+    double step = kNaN;
+    double bearing0 = kNaN;
+    long windows[2][2] = {{0, -1}, {1, 0}};
+    bool wrap = false;
+  };
+  static void coneWindows(const ScanPoints& points, double bearing, double half_width,
+                          ConeAxis& slot);
+  std::array<ConeAxis, 2> axes_{};
+  std::size_t next_axis_ = 0;
 };
 
 }  // namespace bi::perception

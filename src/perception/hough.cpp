@@ -385,7 +385,9 @@ void describeSegment(const ScanPoints& points, const geometry::Line2& line, cons
 }
 
 LineExtractor::LineExtractor(const LineSearch& search)
-    : search_(search), splitter_(search.inlier_band_m) {
+    : search_(search),
+      expected_normal_(std::cos(search.normal_rad), std::sin(search.normal_rad)),
+      splitter_(search.inlier_band_m) {
   const double window = std::clamp(search_.window_rad, 0.0, geometry::kPi);
   const double step = std::clamp(search_.theta_step_rad, geometry::degToRad(0.05), 0.5);
   const bool full = window >= geometry::kPi - 1e-9;
@@ -446,11 +448,11 @@ void LineExtractor::voteAll(int voters, int delta, bool record) {
 }
 
 LineMoments LineExtractor::moments(const ScanPoints& points, const geometry::Line2& line,
-                                   double band) const {
+                                   const geometry::Vec2& normal, double band) const {
   LineMoments m;
-  m.origin = line.foot();
-  const double nx = std::cos(line.theta);
-  const double ny = std::sin(line.theta);
+  m.origin = line.rho * normal;  // line.foot()
+  const double nx = normal.x();
+  const double ny = normal.y();
   const double ox = m.origin.x();
   const double oy = m.origin.y();
   const int n = static_cast<int>(points.plane.size());
@@ -479,9 +481,8 @@ LineMoments LineExtractor::moments(const ScanPoints& points, const geometry::Lin
   return m;
 }
 
-int LineExtractor::collect(const ScanPoints& points, const geometry::Line2& line, double band,
-                           double near_band) {
-  const geometry::Vec2 normal = line.normal();
+int LineExtractor::collect(const ScanPoints& points, const geometry::Line2& line,
+                           const geometry::Vec2& normal, double band, double near_band) {
   const double nx = normal.x();
   const double ny = normal.y();
   const double rho = line.rho;
@@ -527,7 +528,7 @@ void LineExtractor::finishSegment(const ScanPoints& points, const int* members, 
   const double start_corner = search_.start_corner_distance_m < 0.0
                                   ? search_.corner_distance_m
                                   : search_.start_corner_distance_m;
-  const geometry::Vec2 normal = fit->line.normal();
+  const geometry::Vec2 normal = fit->normal;
   const geometry::Vec2 dir = offsetAxis(normal);
   double lo = std::numeric_limits<double>::infinity();
   double hi = -lo;
@@ -572,10 +573,9 @@ void LineExtractor::finishSegment(const ScanPoints& points, const int* members, 
 }
 
 void LineExtractor::addSegments(const ScanPoints& points, const geometry::Line2& line,
-                                LineSet& out) {
+                                const geometry::Vec2& normal, LineSet& out) {
   const int count = n_inliers_;
   if (count == 0) return;
-  const geometry::Vec2 normal = line.normal();
   const geometry::Vec2 dir = offsetAxis(normal);
   const geometry::Vec2* p = points.plane.data();
   const int* members = inliers_.data();
@@ -711,25 +711,27 @@ void LineExtractor::addSegments(const ScanPoints& points, const geometry::Line2&
   }
 }
 
-bool LineExtractor::tryLine(const ScanPoints& points, geometry::Line2 line, double first_band,
-                            int passes, LineSet& out) {
+bool LineExtractor::tryLine(const ScanPoints& points, geometry::Line2 line,
+                            geometry::Vec2 normal, double first_band, int passes, LineSet& out) {
   // Refits on the returns within a band of the previous line: the seed is only a start.
   double band = first_band;
   for (int r = 0; r < passes; ++r) {
-    const LineMoments m = moments(points, line, band);
+    const LineMoments m = moments(points, line, normal, band);
     const auto fit = m.count >= search_.min_support ? fitLineTls(m, line.theta) : std::nullopt;
     if (!fit) return false;
     line = fit->line;
+    normal = fit->normal;
     band = std::max(r == 0 && passes > 2 ? search_.coarse_band_m : search_.inlier_band_m,
                     search_.inlier_band_m);
   }
   // The inliers, and the returns within twice the band: explained once the line is taken, so
   // that no near-duplicate follows.
-  if (collect(points, line, search_.inlier_band_m, 2.0 * search_.inlier_band_m) < search_.min_support) {
+  if (collect(points, line, normal, search_.inlier_band_m, 2.0 * search_.inlier_band_m) <
+      search_.min_support) {
     return false;
   }
   const int before = out.count;
-  addSegments(points, line, out);
+  addSegments(points, line, normal, out);
   if (out.count == before) return false;
   for (int k = 0; k < n_near_; ++k) used_[static_cast<std::size_t>(near_[static_cast<std::size_t>(k)])] = 1;
   return true;
@@ -768,16 +770,36 @@ void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
   const double max_rms = kSeedRmsFraction * search_.inlier_band_m;
   seeds_.clear();
   outside_.assign(pieces.size(), 0);  // within the reserved capacity
+  // The decisions need the pieces' residuals and which side of the window their normals lie
+  // on, not their lines: those come from square roots, and only the seeds that are tried pay
+  // for an arctangent, a sine and a cosine. A normal within rounding of the window's edge is
+  // decided by the line itself, as before.
+  const bool never_outside = full || reach >= geometry::kPi;
+  const double cos_reach = std::cos(reach);
+  constexpr double kCloseCall = 1e-9;
   for (std::size_t k = 0; k < pieces.size(); ++k) {
     const ScanPiece& piece = pieces[k];
     if (piece.count() < search_.min_support) continue;
-    const auto fit = fitLineTls(piece.moments, search_.normal_rad);
-    if (!fit) continue;
-    if (!full && std::abs(wrapTurn(fit->line.theta - search_.normal_rad)) > reach) {
-      outside_[k] = fit->rms_m <= max_rms ? 1 : 0;
+    const CentredMoments c = centredMoments(piece.moments);
+    if (!fittable(c)) continue;
+    const bool straight = residualRms(c) <= max_rms;
+    if (!straight) continue;  // neither a seed nor a straight piece outside the window
+    bool outside = false;
+    if (!never_outside) {
+      const std::optional<double> cosine =
+          normalCosine(c, piece.moments.origin, expected_normal_);
+      if (cosine && std::abs(*cosine - cos_reach) > kCloseCall) {
+        outside = *cosine < cos_reach;
+      } else {
+        const auto fit = fitLineTls(piece.moments, search_.normal_rad);
+        outside = std::abs(wrapTurn(fit->line.theta - search_.normal_rad)) > reach;
+      }
+    }
+    if (outside) {
+      outside_[k] = 1;
       continue;
     }
-    if (fit->rms_m <= max_rms) seeds_.push_back({piece.count(), static_cast<int>(k), fit->line});
+    seeds_.push_back({piece.count(), static_cast<int>(k)});
   }
   std::sort(seeds_.begin(), seeds_.end(), [](const Seed& a, const Seed& b) {
     return a.support != b.support ? a.support > b.support : a.piece < b.piece;
@@ -797,7 +819,9 @@ void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
     // The piece's TLS line is as good as a Hough seed after its refits (its returns lie within
     // the inlier band of their chord): it collects the inliers directly. A coarser band would
     // only mix in a parallel surface a little behind it.
-    tryLine(points, seed.line, search_.inlier_band_m, std::max(search_.refinements - 3, 0), out);
+    const auto fit = fitLineTls(piece.moments, search_.normal_rad);  // fittable: a seed
+    tryLine(points, fit->line, fit->normal, search_.inlier_band_m,
+            std::max(search_.refinements - 3, 0), out);
   }
 
   // The Hough search for what the pieces could not seed: a surface whose returns clutter or
@@ -956,7 +980,7 @@ void LineExtractor::houghSearch(const ScanPoints& points, LineSet& out) {
     geometry::Line2 line{(j + 1.0) * search_.rho_step_m, theta};
 
     // The grid only seeds the line: refits on the returns within a band of it.
-    if (!tryLine(points, line, search_.coarse_band_m + 0.5 * search_.rho_step_m,
+    if (!tryLine(points, line, line.normal(), search_.coarse_band_m + 0.5 * search_.rho_step_m,
                  std::max(search_.refinements, 1), out)) {
       // Too few returns, or no piece long enough: this peak and its neighbours are clutter;
       // leave their returns to other lines.

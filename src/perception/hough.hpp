@@ -36,8 +36,9 @@ class LineExtractor {
   void voteAll(int voters, int delta, bool record);
   // Refits `line` (`passes` TLS refits, the first on the returns within `first_band`), then
   // adds its segments; true when a segment was added, and then its returns are explained.
-  bool tryLine(const ScanPoints& points, geometry::Line2 line, double first_band, int passes,
-               LineSet& out);
+  // `normal`: line.normal() (computed once by the caller, often from the fit it came from).
+  bool tryLine(const ScanPoints& points, geometry::Line2 line, geometry::Vec2 normal,
+               double first_band, int passes, LineSet& out);
   // The Hough search over the returns listed in voters_ (unexplained, in no seed piece).
   void houghSearch(const ScanPoints& points, LineSet& out);
   // The accumulator cell of a ρ within a row: the row's dump cell (n_rho_) when out of range.
@@ -47,11 +48,14 @@ class LineExtractor {
                                                             : static_cast<std::uint16_t>(n_rho_);
   }
   // Sums of the unexplained returns within `band` of the line.
-  LineMoments moments(const ScanPoints& points, const geometry::Line2& line, double band) const;
+  LineMoments moments(const ScanPoints& points, const geometry::Line2& line,
+                      const geometry::Vec2& normal, double band) const;
   // The unexplained returns within `band` of the line (inliers_) and within `near_band` (near_);
   // returns the inliers' count.
-  int collect(const ScanPoints& points, const geometry::Line2& line, double band, double near_band);
-  void addSegments(const ScanPoints& points, const geometry::Line2& line, LineSet& out);
+  int collect(const ScanPoints& points, const geometry::Line2& line, const geometry::Vec2& normal,
+              double band, double near_band);
+  void addSegments(const ScanPoints& points, const geometry::Line2& line,
+                   const geometry::Vec2& normal, LineSet& out);
   struct Ordered {
     double offset;
     int member;
@@ -65,6 +69,7 @@ class LineExtractor {
                      const geometry::Vec2& seed_dir = geometry::Vec2::UnitX()) const;
 
   LineSearch search_;
+  geometry::Vec2 expected_normal_ = geometry::Vec2::UnitX();  // at search_.normal_rad
   int n_theta_ = 0;
   int n_rho_ = 0;
   int row_ = 1;  // accumulator row length: n_rho_ bins and a dump cell
@@ -80,7 +85,6 @@ class LineExtractor {
   struct Seed {
     int support;
     int piece;
-    geometry::Line2 line;
   };
   std::vector<Seed> seeds_;
   std::vector<std::uint8_t> outside_;  // per piece: a straight one outside the θ window

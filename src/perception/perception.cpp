@@ -60,16 +60,18 @@ LineSearch genericSearch() {
 
 }  // namespace
 
+Perception::Perception(const PerceptionConfig& config)
+    : Perception(config, config.heading_filter) {}
+
 Perception::Perception(const PerceptionConfig& config, const HeadingFilterConfig& heading)
     : config_(config),
       horizontal_converter_(ScanRole::kHorizontal, config.horizontal_mount),
       vertical_converter_(ScanRole::kVertical, config.vertical_mount),
       cues_(config.cues),
       heading_filter_(heading) {
-  const std::string problem = checkConfig(config_);
+  config_.heading_filter = heading;  // config() says what runs
+  const std::string problem = checkConfig(config_);  // the heading filter's settings too
   if (!problem.empty()) throw InputError({"perception config", 0, 0}, problem);
-  const std::string heading_problem = checkHeadingFilterConfig(heading);
-  if (!heading_problem.empty()) throw InputError({"perception config", 0, 0}, heading_problem);
   for (int k = 0; k < kSurfaceKindCount; ++k) {
     const auto kind = static_cast<SurfaceKind>(k);
     for (ScanRole role : {ScanRole::kHorizontal, ScanRole::kVertical}) {

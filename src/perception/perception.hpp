@@ -42,9 +42,10 @@ struct PerceptionResult {
 class Perception {
  public:
   // Throws bi::InputError when the configuration is unusable (see checkConfig,
-  // checkHeadingFilterConfig).
-  explicit Perception(const PerceptionConfig& config = defaultPerceptionConfig(),
-                      const HeadingFilterConfig& heading = {});
+  // checkHeadingFilterConfig). The heading filter runs with config.heading_filter...
+  explicit Perception(const PerceptionConfig& config = defaultPerceptionConfig());
+  // ... or with `heading` instead.
+  Perception(const PerceptionConfig& config, const HeadingFilterConfig& heading);
 
   // One control period. A scan that is not fresh is not processed again: its lines from the
   // previous step (for the same kind) are reused. For the girder and the column the fix's

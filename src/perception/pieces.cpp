@@ -83,8 +83,30 @@ void PieceSplitter::splitRun(const ScanPoints& points, int first, int last) {
         const double d = nx * dx + ny * dy;
         return point ? dx * dx + dy * dy : d * d;
       };
+      // Two running maxima: one alone waits on the last comparison each return (the maximum
+      // is the same in any order). The case is decided once per range, not per return.
       double largest = 0.0;
-      for (int i = r.first + 1; i < r.last; ++i) largest = std::max(largest, distance2(i));
+      double largest_odd = 0.0;
+      int j = r.first + 1;
+      if (point) {
+        for (; j + 1 < r.last; j += 2) {
+          const double dx0 = p[j].x() - a.x();
+          const double dy0 = p[j].y() - a.y();
+          const double dx1 = p[j + 1].x() - a.x();
+          const double dy1 = p[j + 1].y() - a.y();
+          largest = std::max(largest, dx0 * dx0 + dy0 * dy0);
+          largest_odd = std::max(largest_odd, dx1 * dx1 + dy1 * dy1);
+        }
+      } else {
+        for (; j + 1 < r.last; j += 2) {
+          const double d0 = nx * (p[j].x() - a.x()) + ny * (p[j].y() - a.y());
+          const double d1 = nx * (p[j + 1].x() - a.x()) + ny * (p[j + 1].y() - a.y());
+          largest = std::max(largest, d0 * d0);
+          largest_odd = std::max(largest_odd, d1 * d1);
+        }
+      }
+      if (j < r.last) largest = std::max(largest, distance2(j));
+      largest = std::max(largest, largest_odd);
       if (largest > band_m_ * band_m_ * (point ? 1.0 : length2)) {
         for (int i = r.first + 1; i < r.last && worst < 0; ++i) {
           if (distance2(i) >= largest * (1.0 - 1e-12)) worst = i;  // robust to reassociation
@@ -102,7 +124,23 @@ void PieceSplitter::splitRun(const ScanPoints& points, int first, int last) {
     piece.last = r.last;
     piece.bounded = affordable || r.last - r.first < 2;
     piece.moments.origin = p[r.first];
-    for (int i = r.first; i <= r.last; ++i) piece.moments.add(p[i]);
+    // Two interleaved sets of sums: one alone waits on its last addition each return. (The
+    // order of the additions moves the sums by rounding only; a piece's line only seeds the
+    // search, whose refits gather their own sums.)
+    LineMoments odd;
+    odd.origin = piece.moments.origin;
+    int i = r.first;
+    for (; i + 1 <= r.last; i += 2) {
+      piece.moments.add(p[i]);
+      odd.add(p[i + 1]);
+    }
+    if (i <= r.last) piece.moments.add(p[i]);
+    piece.moments.count += odd.count;
+    piece.moments.sx += odd.sx;
+    piece.moments.sy += odd.sy;
+    piece.moments.sxx += odd.sxx;
+    piece.moments.syy += odd.syy;
+    piece.moments.sxy += odd.sxy;
     pieces_.push_back(piece);
   }
 }
