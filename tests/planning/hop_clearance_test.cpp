@@ -97,7 +97,7 @@ class VttiHops : public ::testing::Test {
 };
 bridge::LoadedBridge* VttiHops::bridge_ = nullptr;
 
-TEST_F(VttiHops, TheStraightHopPastThePierIsRefusedNamingIt) {
+TEST_F(VttiHops, TheStraightHopPastThePierIsRefused) {
   const StructureView view(bridge_->surfaces, &*bridge_->solids, {});
   // Beside the pier at x = 235 (x 233..237, y ±4) to BOT-E's entry under the soffit.
   const Vec3 beside(235.0, 8.5, 59.85);
@@ -107,7 +107,7 @@ TEST_F(VttiHops, TheStraightHopPastThePierIsRefusedNamingIt) {
   const auto loss = view.checkFlight(beside, soffit);
   ASSERT_TRUE(loss);
   EXPECT_EQ(loss->reason, LossReason::TooClose);
-  EXPECT_LT(loss->distance_m, 2.0);
+  EXPECT_LT(loss->distance_m, 2.0);  // 1.05 m from the girder's bottom edge beside the pier
   // Down beside the pier to the soffit's level, then under it, is clear.
   const std::vector<Vec3> round{beside, Vec3(241.545, 8.5, 51.138), soffit};
   EXPECT_FALSE(view.checkHop(round));
