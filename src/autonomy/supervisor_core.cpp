@@ -873,10 +873,11 @@ msg::VelocityCommand SupervisorCore::passColumn(const perception::PerceptionResu
 }
 
 // Where a column's face is beside the drone in the horizontal scan: the middle (body y) of the
-// nearest line facing it, no longer than a column's face can be and short of perception's
-// range. A descent whose vertical scan plane misses the column (a hop or the pass ended off
-// its centre line) sees the face off to one side there and gets no fix: perception needs both
-// scans on it.
+// nearest line facing it, no longer than a column's face can be, within perception's column
+// range and no farther aside than a face's width (farther, it is another face, a pier's
+// neighbour or the far side of a set-back). A descent whose vertical scan plane misses the
+// column (a hop or the pass ended off its centre line) sees the face off to one side there and
+// gets no fix: perception needs both scans on it.
 std::optional<geometry::Vec2> SupervisorCore::columnAside(
     const perception::PerceptionResult& perceived) const {
   const perception::SurfaceExpectation& column =
@@ -888,7 +889,9 @@ std::optional<geometry::Vec2> SupervisorCore::columnAside(
     const bool in_range =
         line.line.rho >= column.min_standoff_m && line.line.rho <= column.max_standoff_m;
     const double length = (line.end - line.start).norm();
+    const double aside = 0.5 * (line.start.y() + line.end.y());
     if (facing && in_range && length >= 1.0 && length <= max_length &&
+        std::abs(aside) <= column.max_extent_m &&
         (best == nullptr || line.line.rho < best->line.rho)) {
       best = &line;
     }

@@ -445,20 +445,28 @@ TEST(Supervisor, ADescentBesideTheColumnCreepsTowardsTheFaceItSeesAside) {
       r.horizontal.lines.count = 1;
     };
   };
-  auto descend = [&](const SupervisorConfig& config) {
+  // Faces up to 4.5 m wide are expected: one 4 m aside may still be this column's.
+  perception::PerceptionConfig wide = perception::defaultPerceptionConfig();
+  wide.expectation(perception::SurfaceKind::kColumn).max_extent_m = 4.5;
+  auto descend = [&](const SupervisorConfig& config,
+                     const perception::PerceptionConfig& expected) {
     ScriptedWorld world({4.0, -4.5, 15.0});
-    Supervisor supervisor(plan, config, perception::defaultPerceptionConfig());
+    Supervisor supervisor(plan, config, expected);
     fly(supervisor, world, 200.0, faceAside(world));
-    EXPECT_EQ(hasDecision(supervisor, "search_column"), config.column_search_m > 0.0);
+    EXPECT_EQ(hasDecision(supervisor, "search_column"),
+              config.column_search_m > 0.0 &&
+                  expected.expectation(perception::SurfaceKind::kColumn).max_extent_m >= 4.0);
     return std::make_pair(supervisor.finished(), world.position());
   };
-  const auto [finished, end] = descend(defaultSupervisorConfig());
+  const auto [finished, end] = descend(defaultSupervisorConfig(), wide);
   EXPECT_TRUE(finished);
   EXPECT_NEAR(end.x(), 0.0, 0.5);
   EXPECT_LT(end.z(), 3.0);
   SupervisorConfig no_search = defaultSupervisorConfig();
   no_search.column_search_m = 0.0;
-  EXPECT_FALSE(descend(no_search).first);  // down to the ground beside it: aborted
+  EXPECT_FALSE(descend(no_search, wide).first);  // down to the ground beside it: aborted
+  // With faces at most 2.5 m wide expected, one 4 m aside is some other face: no search.
+  EXPECT_FALSE(descend(defaultSupervisorConfig(), perception::defaultPerceptionConfig()).first);
 }
 
 TEST(Supervisor, HopWaitsWhileTheStructureIsOutOfView) {
