@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "perception/line_fit.hpp"
-#include "perception/order_statistics.hpp"
 
 namespace bi::perception {
 namespace {
@@ -103,9 +102,8 @@ ConeStats CueTracker::cone(const ScanPoints& points, double bearing, double half
   const auto& windows = slot.windows;
   const bool wrap = slot.wrap;
   // The distances go to scratch_, which has room for every ray (at most one visit per ray:
-  // the windows are disjoint, and a wrapped one is shorter than the scan), and as much again
-  // for the selection's second buffer.
-  scratch_.resize(std::max(scratch_.capacity(), 2 * rays));
+  // the windows are disjoint, and a wrapped one is shorter than the scan).
+  scratch_.resize(std::max(scratch_.capacity(), rays));
   double* distances = scratch_.data();
   std::size_t n = 0;
   for (const auto& window : windows) {
@@ -125,20 +123,28 @@ ConeStats CueTracker::cone(const ScanPoints& points, double bearing, double half
   }
   stats.count = static_cast<int>(n);
   if (n == 0) return stats;
-  // Three order statistics in one branch-free selection (order_statistics.hpp): the same
-  // values as three std::nth_element calls, without their mispredicted comparisons.
-  const std::size_t ranks[3] = {n / 4, n / 2, (3 * n) / 4};
-  double order[3];
-  orderStatistics(distances, distances + rays, n, ranks, 3, order);
-  stats.median_m = order[1];
-  stats.spread_m = order[2] - order[0];
+  // Three order statistics: selections, not a sort; the quartiles are each searched for only
+  // on their side of the median (a third of the work of three whole selections). Measured
+  // faster than a branchless quickselect (twice now: the second, a three-way split into a
+  // second buffer with the last 16 values ranked by counting, made the step at 1,000 rays
+  // ≈ 1 µs slower although callgrind's branch model counted 20 % fewer mispredictions).
+  double* v = distances;
+  const std::size_t mid = n / 2;
+  const std::size_t q1 = n / 4;
+  const std::size_t q3 = (3 * n) / 4;
+  std::nth_element(v, v + mid, v + n);
+  stats.median_m = v[mid];
+  if (q3 > mid) std::nth_element(v + mid + 1, v + q3, v + n);
+  const double upper = v[q3];
+  if (q1 < mid) std::nth_element(v, v + q1, v + mid);
+  stats.spread_m = upper - v[q1];
   return stats;
 }
 
 void CueTracker::compute(const ScanPoints& horizontal, const LineSet& horizontal_lines,
                          const ScanPoints& vertical, const LineSet& vertical_lines,
                          const SurfaceFix& fix, SurfaceKind kind, Cues& out) {
-  const std::size_t need = 2 * std::max(horizontal.state.size(), vertical.state.size());
+  const std::size_t need = std::max(horizontal.state.size(), vertical.state.size());
   if (scratch_.capacity() < need) scratch_.reserve(need);
 
   out = Cues{};

@@ -1,7 +1,7 @@
 bi_add_test(perception_tests
   SOURCES scan_points_test.cpp hough_test.cpp perception_test.cpp accuracy_test.cpp
           robustness_test.cpp real_scans_test.cpp flush_column_test.cpp heading_filter_test.cpp
-          hidden_edge_test.cpp pieces_test.cpp deskew_test.cpp order_statistics_test.cpp
+          hidden_edge_test.cpp pieces_test.cpp deskew_test.cpp cones_test.cpp
   LIBS bi::perception)
 
 # Replaces the global operator new: its own binary.
