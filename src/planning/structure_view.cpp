@@ -115,6 +115,13 @@ StructureView::StructureView(const bridge::Surfaces& surfaces, const bridge::Sol
       chunks_.back().bounds.extend(triangles_[i].bounds);
       chunks_.back().end = i + 1;
     }
+    for (std::size_t c = 0; c < chunks_.size(); ++c) {
+      if (runs_.empty() || runs_.back().part != chunks_[c].part) {
+        runs_.push_back({geometry::Aabb{}, chunks_[c].part, c, c});
+      }
+      runs_.back().bounds.extend(chunks_[c].bounds);
+      runs_.back().end = c + 1;
+    }
   }
 }
 
@@ -201,11 +208,15 @@ const std::string& StructureView::partName(std::size_t part) const {
 
 double StructureView::clearance(const Vec3& point) const {
   double best = kInfinity;
-  for (const Chunk& chunk : chunks_) {
-    if (distanceToBox(chunk.bounds, point) >= best) continue;
-    for (std::size_t i = chunk.begin; i < chunk.end; ++i) {
-      const SolidTriangle& t = triangles_[i];
-      best = std::min(best, geometry::distanceToTriangle(point, t.a, t.b, t.c));
+  for (const ChunkRun& run : runs_) {
+    if (distanceToBox(run.bounds, point) >= best) continue;
+    for (std::size_t c = run.begin; c < run.end; ++c) {
+      const Chunk& chunk = chunks_[c];
+      if (distanceToBox(chunk.bounds, point) >= best) continue;
+      for (std::size_t i = chunk.begin; i < chunk.end; ++i) {
+        const SolidTriangle& t = triangles_[i];
+        best = std::min(best, geometry::distanceToTriangle(point, t.a, t.b, t.c));
+      }
     }
   }
   return best;
@@ -214,7 +225,7 @@ double StructureView::clearance(const Vec3& point) const {
 std::optional<ReferenceLoss> StructureView::tooClose(std::span<const Vec3> points) const {
   const bool any = std::any_of(part_clearance_.begin(), part_clearance_.end(),
                                [](double c) { return c > 0.0; });
-  if (!any || chunks_.empty() || points.size() < 2) return std::nullopt;
+  if (!any || runs_.empty() || points.size() < 2) return std::nullopt;
   double total = 0.0;
   for (std::size_t i = 0; i + 1 < points.size(); ++i) total += (points[i + 1] - points[i]).norm();
   // How near the structure the ends are: the hop may come that near there, no nearer.
@@ -239,16 +250,20 @@ std::optional<ReferenceLoss> StructureView::tooClose(std::span<const Vec3> point
       double slack = kClearanceSlackCap_m;
       std::size_t nearest_part = 0;
       double nearest = kInfinity;
-      for (const Chunk& chunk : chunks_) {
-        const double limit = allowed[chunk.part];
-        if (distanceToBox(chunk.bounds, point) - limit >= slack) continue;
-        for (std::size_t k = chunk.begin; k < chunk.end; ++k) {
-          const SolidTriangle& tri = triangles_[k];
-          const double d = geometry::distanceToTriangle(point, tri.a, tri.b, tri.c);
-          if (d - limit < slack) {
-            slack = d - limit;
-            nearest_part = chunk.part;
-            nearest = d;
+      for (const ChunkRun& run : runs_) {
+        const double limit = allowed[run.part];
+        if (distanceToBox(run.bounds, point) - limit >= slack) continue;
+        for (std::size_t c = run.begin; c < run.end; ++c) {
+          const Chunk& chunk = chunks_[c];
+          if (distanceToBox(chunk.bounds, point) - limit >= slack) continue;
+          for (std::size_t k = chunk.begin; k < chunk.end; ++k) {
+            const SolidTriangle& tri = triangles_[k];
+            const double d = geometry::distanceToTriangle(point, tri.a, tri.b, tri.c);
+            if (d - limit < slack) {
+              slack = d - limit;
+              nearest_part = chunk.part;
+              nearest = d;
+            }
           }
         }
       }

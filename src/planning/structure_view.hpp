@@ -123,6 +123,15 @@ class StructureView {
   // Per part, and one more for triangles without a part: hop_clearance_m, or more for supports.
   std::vector<double> part_clearance_;
   std::vector<Chunk> chunks_;
+  // Runs of consecutive chunks of one part under one box: the clearance check skips a whole
+  // girder span or column at once.
+  struct ChunkRun {
+    geometry::Aabb bounds;
+    std::size_t part = 0;
+    std::size_t begin = 0;  // into chunks_
+    std::size_t end = 0;
+  };
+  std::vector<ChunkRun> runs_;
 };
 
 }  // namespace bi::planning
