@@ -77,6 +77,17 @@ std::optional<std::string> validate(const SupervisorConfig& c) {
     return "land_slow_height_m must not be below land_height_m";
   }
   if (!std::isfinite(c.initial_yaw_rad)) return "initial_yaw_rad must be finite";
+  const WebAimConfig& aim = c.web_aim;
+  if (!(aim.vertical_fov_rad > 0.0 && aim.vertical_fov_rad < geometry::kPi)) {
+    return "camera_vertical_fov_deg must be within (0, 180)";
+  }
+  if (!(aim.margin_rad >= 0.0 && 2.0 * aim.margin_rad < aim.vertical_fov_rad)) {
+    return "web_aim_margin_deg must be at least 0 and under half of camera_vertical_fov_deg";
+  }
+  if (!(aim.dwell_s > 0.0 && aim.dwell_s <= 600.0)) return "web_aim_dwell_s must be within (0, 600]";
+  if (!(aim.max_tilt_rad > 0.0 && aim.max_tilt_rad <= 0.5 * geometry::kPi)) {
+    return "web_aim_max_tilt_deg must be within (0, 90]";
+  }
   if (c.max_dt_s < c.scan_timeout_s * 0.5) return "max_dt_s must be at least scan_timeout_s / 2";
   return std::nullopt;
 }

@@ -51,6 +51,18 @@ void readSupervisorConfig(const MapReader& section, SupervisorConfig& c) {
       {"yaw_anchor_gain", &c.yaw_anchor_gain, Range::nonNegative(1.0)},
       {"slab_search_m", &c.slab_search_m, Range::nonNegative(100.0)},
       {"face_search_m", &c.face_search_m, Range::nonNegative(100.0)},
+      {"web_aim_dwell_s", &c.web_aim.dwell_s, Range::positive(600.0)},
+  };
+  // Angles are read in degrees, the unit their keys name.
+  struct DegreeField {
+    std::string_view key;
+    double* radians;
+    Range range;
+  };
+  const std::vector<DegreeField> degrees = {
+      {"camera_vertical_fov_deg", &c.web_aim.vertical_fov_rad, Range::between(1.0, 179.0)},
+      {"web_aim_margin_deg", &c.web_aim.margin_rad, Range::between(0.0, 45.0)},
+      {"web_aim_max_tilt_deg", &c.web_aim.max_tilt_rad, Range::between(1.0, 90.0)},
   };
   const std::vector<CountField> counts = {
       {"min_close_returns", &c.min_close_returns}, {"settle_steps", &c.settle_steps},
@@ -60,10 +72,17 @@ void readSupervisorConfig(const MapReader& section, SupervisorConfig& c) {
   std::vector<std::string_view> keys;
   for (const auto& f : numbers) keys.push_back(f.key);
   for (const auto& f : counts) keys.push_back(f.key);
+  for (const auto& f : degrees) keys.push_back(f.key);
   keys.push_back("dead_reckoning");
   keys.push_back("land_at_end");
   section.allowKeys(keys);
   yaml::readNumbers(section, numbers);
+  for (const auto& f : degrees) {
+    if (!section.has(f.key)) continue;
+    double value = 0.0;
+    yaml::readNumbers(section, {{f.key, &value, f.range}});
+    *f.radians = geometry::degToRad(value);
+  }
   for (const auto& f : counts) {
     if (section.has(f.key)) *f.value = static_cast<int>(section.integer(f.key, 1, 1000));
   }

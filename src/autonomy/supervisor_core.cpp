@@ -1,5 +1,7 @@
 #include "autonomy/supervisor_core.hpp"
 
+#include "autonomy/web_aim.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -1082,9 +1084,10 @@ msg::VelocityCommand SupervisorCore::land() {
 // The camera looks where the leg's surface is: ahead at a web or a column face, straight up at
 // the soffit, straight down at the deck. Up or down, the gimbal turns a quarter so that the
 // image's wide axis spans the slab across the sweep (the drone faces across the bridge and
-// flies sideways along it). On a girder it tilts to the middle of the web when the vertical
-// scan sees both its edges: from 2.5 m below the top of a 4 m web, level, the top of the web
-// falls outside the frame. During a hop it already points for the next surface.
+// flies sideways along it). On a girder it tilts to frame the web when the vertical scan sees
+// both its edges (from 2.5 m below the top of a 4 m web, level, the top of the web falls
+// outside the frame), alternating between its top and its bottom where the web is deeper
+// than the frame (web_aim.hpp). During a hop it already points for the next surface.
 void SupervisorCore::aimGimbal() {
   gimbal_.stamp_s = t_;
   std::optional<RoutineId> routine = routineOf(leg_);
@@ -1118,9 +1121,8 @@ void SupervisorCore::aimGimbal() {
   }
   const double top = control::edgeHeight(fix_, fix_.top, imu_roll_, imu_pitch_);
   const double bottom = control::edgeHeight(fix_, fix_.bottom, imu_roll_, imu_pitch_);
-  if (!std::isfinite(top) || !std::isfinite(bottom)) return;
-  constexpr double kMaxTilt = 0.5;  // rad; beyond it the web is too oblique to image anyway
-  gimbal_.pitch_rad = std::clamp(std::atan2(0.5 * (top + bottom), fix_.standoff_m), -kMaxTilt, kMaxTilt);
+  const double pitch = webAimPitch(top, bottom, fix_.standoff_m, t_, config_.web_aim);
+  if (std::isfinite(pitch)) gimbal_.pitch_rad = pitch;
 }
 
 void SupervisorCore::fillStatus(const msg::VelocityCommand& command) {

@@ -248,9 +248,11 @@ TEST(Gimbal, PointsAtTheWebsMiddleOnAGirderUpUnderTheSoffitDownOverTheDeck) {
   Supervisor supervisor(girder, defaultSupervisorConfig(), perception::defaultPerceptionConfig());
   fly(supervisor, world, 20.0);  // following, a few metres along
   ASSERT_EQ(supervisor.state(), State::kFollow);
-  // The web spans z 16..20 (scripted_world.hpp): its middle is 18 − z above, 4.5 m ahead.
+  // The web spans z 16..20 (scripted_world.hpp), 4.5 m ahead: the frame's middle goes
+  // halfway between the angles to its edges (it fits in the frame: one aim).
   const double z = world.position().z();
-  EXPECT_NEAR(supervisor.gimbal().pitch_rad, std::atan2(18.0 - z, 4.5), 0.01);
+  EXPECT_NEAR(supervisor.gimbal().pitch_rad,
+              0.5 * (std::atan2(20.0 - z, 4.5) + std::atan2(16.0 - z, 4.5)), 0.01);
   EXPECT_GT(supervisor.gimbal().pitch_rad, 0.05);  // at 2.5 m below the top: tilted up
   EXPECT_EQ(supervisor.gimbal().yaw_rad, 0.0);
 

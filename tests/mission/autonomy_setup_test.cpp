@@ -111,6 +111,28 @@ perception:
   EXPECT_DOUBLE_EQ(s.perception.cues.girder_min_length_m, 9.0);
 }
 
+TEST(AutonomySetup, TheCameraAimIsSetInDegrees) {
+  const MissionSettings settings = parseMissionSettings(
+      "supervisor:\n  camera_vertical_fov_deg: 40\n  web_aim_margin_deg: 2\n"
+      "  web_aim_dwell_s: 3\n  web_aim_max_tilt_deg: 35\n",
+      "m.yaml");
+  const AutonomySetup s = autonomySetup(settings, nullptr);
+  EXPECT_NEAR(s.supervisor.web_aim.vertical_fov_rad, geometry::degToRad(40.0), 1e-12);
+  EXPECT_NEAR(s.supervisor.web_aim.margin_rad, geometry::degToRad(2.0), 1e-12);
+  EXPECT_DOUBLE_EQ(s.supervisor.web_aim.dwell_s, 3.0);
+  EXPECT_NEAR(s.supervisor.web_aim.max_tilt_rad, geometry::degToRad(35.0), 1e-12);
+  // Untouched, the defaults stand exactly.
+  const AutonomySetup plain = autonomySetup(parseMissionSettings("supervisor: {}\n", "m.yaml"),
+                                            nullptr);
+  EXPECT_EQ(plain.supervisor.web_aim.vertical_fov_rad, autonomy::WebAimConfig{}.vertical_fov_rad);
+  // A margin that leaves no frame is refused at the section, naming the field.
+  const std::string margin =
+      errorOf("supervisor:\n  camera_vertical_fov_deg: 20\n  web_aim_margin_deg: 10\n");
+  EXPECT_NE(margin.find("web_aim_margin_deg"), std::string::npos) << margin;
+  EXPECT_NE(errorOf("supervisor: {camera_vertical_fov_deg: 200}\n").find("camera_vertical_fov_deg"),
+            std::string::npos);
+}
+
 TEST(AutonomySetup, BadSectionsNameTheLineAndField) {
   const std::string typo = errorOf("supervisor:\n  lost_timout_s: 5\n");
   EXPECT_EQ(typo.rfind("m.yaml:2:3: ", 0), 0u) << typo;
