@@ -3,6 +3,13 @@
 # face and the soffit are inspected.
 #
 # Surfaces: right face A (span 1), B (the column), C (span 2); soffits BOT-A, BOT-C.
+#
+# This bridge is low: near the abutments its soffit sweep, 3 m under the soffit, runs about
+# 1.5 m above the ground. `bridgeinspect plan` therefore refuses the soffits (exit 2, naming
+# BOT-A and BOT-C): no way onto them keeps the planner's 3 m hop clearance
+# (planning.hop_clearance_m, docs/planning.md).
+# It is kept as the surface builder's example of a curved, graded deck; to plan and fly it,
+# inspect the right face only (`faces: [right]`).
 # Deck profile: +3 % from x = 0, a 60 m crest curve from x = 20 m to x = 80 m, then -2 %.
 format: model
 name: two-span-curve

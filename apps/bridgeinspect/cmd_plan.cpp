@@ -137,7 +137,7 @@ bi::cli::CommandRunner setupPlan(CLI::App& parent) {
       "other surfaces without inspecting (transit legs) — see docs/planning.md.\n"
       "Inputs: BRIDGE, a bridge description (YAML, model or photo form; its `launch` is the "
       "default start); --mission, a mission file whose `planning:` section sets nominal_speed_mps, "
-      "lidar_range_m, max_hop_m, long_hop_m, solver, time_limit_s, seed, transits, launch, landing. Options override "
+      "lidar_range_m, max_hop_m, long_hop_m, hop_clearance_m, support_clearance_m, solver, time_limit_s, seed, transits, launch, landing. Options override "
       "the file. Positions in metres, world frame (x along the bridge, y left, z up).\n"
       "Output: a table of legs (routine, surface, from -> to node, length m) with the solver's "
       "tour and its expansion into entry/exit nodes, the cost, status (optimal = proven) and "

@@ -55,6 +55,7 @@ std::optional<std::string> validate(const SupervisorConfig& c) {
                              {"yaw_anchor_gain", c.yaw_anchor_gain, 1.0},
                              {"slab_search_m", c.slab_search_m, 100.0},
                              {"face_search_m", c.face_search_m, 100.0},
+                             {"face_search_floor_m", c.face_search_floor_m, 100.0},
                              {"hop_track_gain", c.hop_track_gain, 5.0},
                              {"column_search_m", c.column_search_m, 20.0}};
   for (const Field& f : fractions) {

@@ -29,6 +29,11 @@ struct SupervisorConfig {
   // nominal speed, at most this far. Not once the leg has followed its face: a face lost then
   // is ambiguous or gone, and nearer is not safer.
   double face_search_m = 8.0;
+  // ...but not while structure is straight below nearer than this (the vertical scan's
+  // deck_below cue): the drone is then over the deck's edge or a seat, not beside a face, and
+  // creeping on would fly it over the structure. VTTI: a hop that ended 3.5 m high beside the
+  // deck crept 9 m in over the deck looking for the web below it.
+  double face_search_floor_m = 6.0;
   double min_clearance_m = 2.5;      // any return closer → back away first
   double clearance_margin_m = 0.5;   // back away until every return is beyond min + margin
   // Without a surface fix (hops, descents, landing) returns nearer than this push the drone

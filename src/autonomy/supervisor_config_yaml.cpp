@@ -51,6 +51,7 @@ void readSupervisorConfig(const MapReader& section, SupervisorConfig& c) {
       {"yaw_anchor_gain", &c.yaw_anchor_gain, Range::nonNegative(1.0)},
       {"slab_search_m", &c.slab_search_m, Range::nonNegative(100.0)},
       {"face_search_m", &c.face_search_m, Range::nonNegative(100.0)},
+      {"face_search_floor_m", &c.face_search_floor_m, Range::nonNegative(100.0)},
       {"web_aim_dwell_s", &c.web_aim.dwell_s, Range::positive(600.0)},
   };
   // Angles are read in degrees, the unit their keys name.

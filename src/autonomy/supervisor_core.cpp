@@ -846,6 +846,9 @@ msg::VelocityCommand SupervisorCore::searchFace(const RoutineSpec& spec, double 
   const bool unseen = fix_.status == perception::FixStatus::kNoPoints ||
                       fix_.status == perception::FixStatus::kNoSurface;
   if (!unseen || followed_leg_) return msg::VelocityCommand{t_, Vec3::Zero(), 0.0};
+  const bool over_structure = cues_.deck_below.detected && std::isfinite(cues_.deck_below.value) &&
+                              cues_.deck_below.value < config_.face_search_floor_m;
+  if (over_structure) return msg::VelocityCommand{t_, Vec3::Zero(), 0.0};
   Vec3 towards = Vec3::Zero();
   towards[control::axisIndex(spec.standoff_axis)] = spec.surface_sign;
   return creep(towards, config_.face_search_m, dt);

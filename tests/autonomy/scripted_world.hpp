@@ -45,6 +45,9 @@ class ScriptedWorld {
   const geometry::Vec3& position() const { return plant_.state().position; }
   // Farther than this from the face, perception has no points of it (its region of interest).
   void setFaceRange(double range_m) { face_range_m_ = range_m; }
+  // A flat surface this far straight below in the vertical scan (the deck_below cue), as over
+  // the deck; NaN: none.
+  void setDeckBelow(double distance_m) { deck_below_m_ = distance_m; }
   double yaw() const { return plant_.state().yaw; }
   void apply(const msg::VelocityCommand& command, double dt) { plant_.apply(command, dt); }
   void teleport(const geometry::Vec3& p) {
@@ -102,6 +105,7 @@ class ScriptedWorld {
     if (p.z() >= kGirderBottom + 0.2) cues.girder_in_horizontal = {true, 1.0, 32.0};
     if (p.z() > kGirderBottom && onColumn(p.x(), 1.0)) cues.column_below = {true, 1.0, standoff};
     cues.ground_near = {p.z() < 2.0, 1.0, p.z()};
+    if (std::isfinite(deck_below_m_)) cues.deck_below = {true, 1.0, deck_below_m_};
     if (kind == perception::SurfaceKind::kGirder && fix.valid) {
       cues.surface_end_left = {p.x() + 1.0 < 1.5, 1.0, p.x() + 1.0};
       cues.surface_end_right = {31.0 - p.x() < 1.5, 1.0, -(31.0 - p.x())};
@@ -139,6 +143,7 @@ class ScriptedWorld {
  private:
   KinematicPlant plant_;
   double face_range_m_ = std::numeric_limits<double>::infinity();
+  double deck_below_m_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 inline planning::Leg surfaceLeg(const char* surface, bridge::Routine routine,

@@ -187,6 +187,29 @@ TEST(Transitions, AGirderSweepStartingBeyondTheFacesRegionCreepsTowardsItAndFoll
   EXPECT_FALSE(flyFrom14m(no_search).first);
 }
 
+// A hop that ended high beside the deck sees the deck straight below, not the web ahead:
+// creeping on towards the web would fly the drone in over the deck. It holds instead.
+TEST(Transitions, NoFaceSearchWhileStructureIsStraightBelow) {
+  planning::Plan plan;
+  plan.legs.push_back(test::surfaceLeg("B", Routine::GL, {10, -4.5, 17.5}, {25, -4.5, 17.5}));
+  auto closestAfter60s = [&](double deck_below_m, double floor_m = 6.0) {
+    ScriptedWorld world({10.0, -14.0, 17.5});
+    world.setFaceRange(12.0);
+    world.setDeckBelow(deck_below_m);
+    SupervisorConfig config = defaultSupervisorConfig();
+    config.face_search_floor_m = floor_m;
+    Supervisor supervisor(plan, config, perception::defaultPerceptionConfig());
+    for (double t = 0.0; t < 60.0 && !supervisor.aborted(); t += kDt) {
+      world.apply(supervisor.stepWith(world.frame(t), world.perceive(supervisor.expectedSurface())),
+                  kDt);
+    }
+    return -world.position().y();
+  };
+  EXPECT_GT(closestAfter60s(2.0), 13.5);  // held where the hop left it
+  EXPECT_LT(closestAfter60s(8.0), 12.5);  // farther below than face_search_floor_m: searched
+  EXPECT_LT(closestAfter60s(2.0, 0.0), 12.5);  // without the floor it would creep on
+}
+
 TEST(Transitions, DeckSweepEndsOnStructureAhead) {
   planning::Plan plan;
   plan.legs.push_back(test::surfaceLeg("T", Routine::TL, {0, -1, 26.5}, {-20, -1, 26.5}));
