@@ -244,12 +244,16 @@ void SupervisorCore::enter(State next, std::string_view decision, const std::str
   valid_count_ = 0;
   cue_count_ = 0;
   pending_cue_ = nullptr;
+  logEvent(decision, reason);
+}
+
+void SupervisorCore::logEvent(std::string_view decision, std::string reason) {
   SupervisorEvent event;
   event.t_s = t_;
-  event.state = next;
+  event.state = state_;
   event.leg = leg_;
   event.decision = std::string(decision);
-  event.reason = reason;
+  event.reason = std::move(reason);
   snapshot(event.cues);
   events_.push_back(std::move(event));
 }
@@ -396,14 +400,7 @@ void SupervisorCore::finishLeg(std::string_view cue, const std::string& reason) 
   sw.to = label(leg_ + 1);
   sw.cue = std::string(cue);
   switches_.push_back(sw);
-  SupervisorEvent done;
-  done.t_s = t_;
-  done.state = state_;
-  done.leg = leg_;
-  done.decision = "leg_done";
-  done.reason = sw.from + " done on " + sw.cue + ": " + reason;
-  snapshot(done.cues);
-  events_.push_back(std::move(done));
+  logEvent("leg_done", sw.from + " done on " + sw.cue + ": " + reason);
 
   hop_start_offset_ = hopStartOffset(cue);
   ++leg_;
@@ -685,15 +682,9 @@ msg::VelocityCommand SupervisorCore::acquire(const perception::PerceptionResult&
   }
   if (!follow_out_.edge_valid && !edge_waived_ && waited > 0.5 * config_.acquire_timeout_s) {
     edge_waived_ = true;
-    SupervisorEvent e;
-    e.t_s = t_;
-    e.state = state_;
-    e.leg = leg_;
-    e.decision = "waive_edge";
-    e.reason = "edge feature of " + label(leg_) + " not seen for " + num(waited) +
-               " s: follow on standoff and heading only";
-    snapshot(e.cues);
-    events_.push_back(std::move(e));
+    logEvent("waive_edge",
+             "edge feature of " + label(leg_) + " not seen for " + num(waited) +
+             " s: follow on standoff and heading only");
   }
   const bool standoff_ok =
       std::abs(follow_out_.standoff_error_m) < config_.acquire_standoff_tolerance_m;
@@ -942,17 +933,11 @@ msg::VelocityCommand SupervisorCore::descend(const perception::PerceptionResult&
       if (!sideways.linear_body.isZero()) {
         if (!searching_column_) {
           searching_column_ = true;
-          SupervisorEvent e;
-          e.t_s = t_;
-          e.state = state_;
-          e.leg = leg_;
-          e.decision = "search_column";
-          e.reason = "a column face " + num(std::abs(aside->y())) + " m to the " +
-                     (aside->y() > 0.0 ? "left" : "right") + ", " + num(aside->x()) +
-                     " m ahead in the horizontal scan and no column fix: creep towards it (at "
-                     "most " + num(config_.column_search_m) + " m)";
-          snapshot(e.cues);
-          events_.push_back(std::move(e));
+          logEvent("search_column",
+                   "a column face " + num(std::abs(aside->y())) + " m to the " +
+                   (aside->y() > 0.0 ? "left" : "right") + ", " + num(aside->x()) +
+                   " m ahead in the horizontal scan and no column fix: creep towards it (at "
+                   "most " + num(config_.column_search_m) + " m)");
         }
         descend_search_s_ += dt;
         command.linear_body = sideways.linear_body;
@@ -1004,15 +989,9 @@ msg::VelocityCommand SupervisorCore::hop(double dt) {
     if (!hop_blind_) {
       hop_blind_ = true;
       hop_blind_since_t_ = t_;
-      SupervisorEvent e;
-      e.t_s = t_;
-      e.state = state_;
-      e.leg = leg_;
-      e.decision = "hold";
-      e.reason = "structure out of LiDAR view during the hop (" + std::to_string(clear.returns) +
-                 " returns): hold";
-      snapshot(e.cues);
-      events_.push_back(std::move(e));
+      logEvent("hold",
+               "structure out of LiDAR view during the hop (" + std::to_string(clear.returns) +
+               " returns): hold");
     } else if (t_ - hop_blind_since_t_ > config_.lost_timeout_s) {
       abort("structure out of view for " + num(t_ - hop_blind_since_t_) + " s during the hop");
     }

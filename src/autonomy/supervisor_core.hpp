@@ -55,6 +55,8 @@ class SupervisorCore {
   double groundHeight() const;
 
   void enter(State next, std::string_view decision, const std::string& reason);
+  // Records a decision in the current state (with the cues of the moment) without changing it.
+  void logEvent(std::string_view decision, std::string reason);
   void finishLeg(std::string_view cue, const std::string& reason);
   // How far short of its planned exit the leg just finished on `cue` left the drone.
   geometry::Vec3 hopStartOffset(std::string_view cue) const;

@@ -7,6 +7,8 @@
 #include <cstring>
 #include <limits>
 
+#include "geometry/distance.hpp"
+
 namespace bi::sim {
 namespace {
 
@@ -38,41 +40,10 @@ double surfaceArea(const Aabb& box) {
   return 2.0 * (e.x() * e.y() + e.y() * e.z() + e.z() * e.x());
 }
 
-// Closest point on triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5).
+// Squared, to compare with the squared search radius. geometry's closest point also handles a
+// degenerate (collinear) triangle.
 double squaredDistanceToTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 ab = b - a;
-  const Vec3 ac = c - a;
-  const Vec3 ap = p - a;
-  const double d1 = ab.dot(ap);
-  const double d2 = ac.dot(ap);
-  if (d1 <= 0.0 && d2 <= 0.0) return ap.squaredNorm();
-  const Vec3 bp = p - b;
-  const double d3 = ab.dot(bp);
-  const double d4 = ac.dot(bp);
-  if (d3 >= 0.0 && d4 <= d3) return bp.squaredNorm();
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) {
-    const double v = d1 / (d1 - d3);
-    return (p - (a + v * ab)).squaredNorm();
-  }
-  const Vec3 cp = p - c;
-  const double d5 = ab.dot(cp);
-  const double d6 = ac.dot(cp);
-  if (d6 >= 0.0 && d5 <= d6) return cp.squaredNorm();
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) {
-    const double w = d2 / (d2 - d6);
-    return (p - (a + w * ac)).squaredNorm();
-  }
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) {
-    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    return (p - (b + w * (c - b))).squaredNorm();
-  }
-  const double denom = 1.0 / (va + vb + vc);
-  const double v = vb * denom;
-  const double w = vc * denom;
-  return (p - (a + ab * v + ac * w)).squaredNorm();
+  return (p - geometry::closestPointOnTriangle(p, a, b, c)).squaredNorm();
 }
 
 }  // namespace

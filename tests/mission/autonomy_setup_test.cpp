@@ -9,6 +9,7 @@
 
 #include "bridge/load.hpp"
 #include "mission/settings.hpp"
+#include "settings_error.hpp"
 #ifdef BI_HAVE_SUPERVISOR
 #include "mission/autonomy_setup.hpp"
 
@@ -21,14 +22,7 @@ bridge::Model example(const std::string& name) {
   return *bridge::loadBridge(std::string(BI_SOURCE_DIR) + "/examples/" + name).model;
 }
 
-std::string errorOf(const std::string& text) {
-  try {
-    parseMissionSettings(text, "m.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string errorOf(const std::string& text) { return test::settingsErrorOf(text); }
 
 TEST(PerceptionSetup, ColumnsAndWebOfThePaperBridgeFitTheirExpectations) {
   const auto config = perceptionConfigFor(example("paper-five-span.yaml"));

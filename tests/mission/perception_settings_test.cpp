@@ -12,6 +12,7 @@
 
 #include "../cli/run_command.hpp"
 #include "mission/settings.hpp"
+#include "settings_error.hpp"
 #ifdef BI_HAVE_SUPERVISOR
 #include "mission/autonomy_setup.hpp"
 #include "perception/perception.hpp"
@@ -21,14 +22,7 @@ namespace bi::mission {
 namespace {
 
 #ifdef BI_HAVE_SUPERVISOR
-std::string errorOf(const std::string& text) {
-  try {
-    parseMissionSettings(text, "m.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string errorOf(const std::string& text) { return test::settingsErrorOf(text); }
 
 const char* const kEveryField = R"(perception:
   heading_filter:

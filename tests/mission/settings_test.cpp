@@ -4,21 +4,14 @@
 #include <string>
 
 #include "mission/settings.hpp"
+#include "settings_error.hpp"
 
 namespace bi::mission {
 namespace {
 
 MissionSettings parse(const std::string& text) { return parseMissionSettings(text, "m.yaml"); }
 
-// The message of the InputError `text` raises, or "" when it parses.
-std::string errorOf(const std::string& text) {
-  try {
-    parse(text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string errorOf(const std::string& text) { return test::settingsErrorOf(text); }
 
 TEST(MissionSettings, DefaultsAreThePapers) {
   const MissionSettings s = parse("mission: {}\n");
