@@ -923,6 +923,13 @@ msg::VelocityCommand SupervisorCore::descend(const perception::PerceptionResult&
           (searched_m_ > 0.0 ? ", after searching " + num(searched_m_) + " m sideways" : ""));
     return command;
   }
+  // Down to the column's foot height and still no column: it is not here. Going on down would
+  // only meet the ground.
+  if (!column_fixed_ && std::isfinite(cues_.ground_near.value) &&
+      cues_.ground_near.value < config_.column_foot_height_m) {
+    abort("ground " + num(cues_.ground_near.value) + " m below and still no column fix");
+    return command;
+  }
   // Below the web, a column's face off to one side and no fix: stop the descent and creep
   // sideways towards the face's middle (within column_search_m), holding its distance; the
   // time spent searching does not count towards the timeout.

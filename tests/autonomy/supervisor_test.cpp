@@ -568,5 +568,26 @@ TEST(Supervisor, EmptyPlanIsFinishedAndNaNStampsAreHeld) {
   EXPECT_TRUE(supervisor.events().empty());
 }
 
+// A descent where there is no column (x = 10 m, between the columns at 0 and 30 m) goes down no
+// farther than the column foot's height above the ground, then aborts holding: going on would
+// only meet the ground.
+TEST(Supervisor, ADescentThatFindsNoColumnStopsAtTheFootHeight) {
+  planning::Plan plan;
+  plan.legs.push_back(test::surfaceLeg("A", Routine::CD, {10, -4.5, 8.0}, {10, -4.5, 3.0}));
+  const SupervisorConfig config = defaultSupervisorConfig();
+  ScriptedWorld world({10.0, -4.5, 8.0});
+  Supervisor supervisor(plan, config, perception::defaultPerceptionConfig());
+  double lowest = world.position().z();
+  for (double t = 0.0; t < 60.0 && !supervisor.aborted(); t += kDt) {
+    world.apply(supervisor.stepWith(world.frame(t), world.perceive(supervisor.expectedSurface())),
+                kDt);
+    lowest = std::min(lowest, world.position().z());
+  }
+  ASSERT_TRUE(supervisor.aborted());
+  EXPECT_NE(supervisor.events().back().reason.find("still no column fix"), std::string::npos)
+      << supervisor.events().back().reason;
+  EXPECT_GT(lowest, config.column_foot_height_m - 0.5);
+}
+
 }  // namespace
 }  // namespace bi::autonomy
