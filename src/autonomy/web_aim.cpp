@@ -16,13 +16,17 @@ double halfFrame(const WebAimConfig& config) {
   return 0.5 * config.vertical_fov_rad - config.margin_rad;
 }
 
+// The angles (rad above the horizon) to the web's edges span more than the frame holds.
+bool tooDeep(double top_rad, double bottom_rad, const WebAimConfig& config) {
+  return top_rad - bottom_rad > 2.0 * halfFrame(config);
+}
+
 }  // namespace
 
 bool webNeedsTwoAims(double top_m, double bottom_m, double standoff_m,
                      const WebAimConfig& config) {
-  if (!usable(top_m, bottom_m, standoff_m, config)) return false;
-  const double span = std::atan2(top_m, standoff_m) - std::atan2(bottom_m, standoff_m);
-  return span > 2.0 * halfFrame(config);
+  return usable(top_m, bottom_m, standoff_m, config) &&
+         tooDeep(std::atan2(top_m, standoff_m), std::atan2(bottom_m, standoff_m), config);
 }
 
 double webAimPitch(double top_m, double bottom_m, double standoff_m, double t_s,
@@ -33,7 +37,7 @@ double webAimPitch(double top_m, double bottom_m, double standoff_m, double t_s,
   const double top = std::atan2(top_m, standoff_m);
   const double bottom = std::atan2(bottom_m, standoff_m);
   double pitch = 0.5 * (top + bottom);
-  if (webNeedsTwoAims(top_m, bottom_m, standoff_m, config)) {
+  if (tooDeep(top, bottom, config)) {
     const bool top_turn =
         config.dwell_s <= 0.0 || static_cast<long long>(std::floor(t_s / config.dwell_s)) % 2 == 0;
     pitch = top_turn ? top - halfFrame(config) : bottom + halfFrame(config);

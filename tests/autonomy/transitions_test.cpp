@@ -123,14 +123,24 @@ DeckFlight flyOverTheDeck(Supervisor& supervisor, const DeckScene& deck, double 
 
 // A hop flown blind may end past the deck's end: the sweep creeps along its way until the deck
 // is below (slab_search_m), instead of hovering until the acquisition times out.
-TEST(Transitions, ADeckSweepStartingPastTheDecksEndFindsTheDeckAlongItsWay) {
+// A TR sweep along +x that starts 2.5 m before the deck begins, a parapet ahead at 15 m.
+planning::Plan deckSweepAlongPlusX() {
   planning::Plan plan;
   plan.legs.push_back(test::surfaceLeg("T", Routine::TR, {0, -1, 26.5}, {20, -1, 26.5}));
-  Supervisor supervisor(plan, defaultSupervisorConfig(), perception::defaultPerceptionConfig());
+  return plan;
+}
+DeckScene deckBeginningAhead() {
   DeckScene deck;
   deck.moving_plus_x = true;
   deck.deck_from_x = 2.5;
   deck.parapet_at_x = 15.0;
+  return deck;
+}
+
+TEST(Transitions, ADeckSweepStartingPastTheDecksEndFindsTheDeckAlongItsWay) {
+  const planning::Plan plan = deckSweepAlongPlusX();
+  Supervisor supervisor(plan, defaultSupervisorConfig(), perception::defaultPerceptionConfig());
+  const DeckScene deck = deckBeginningAhead();
   const DeckFlight flight = flyOverTheDeck(supervisor, deck, 200.0);
   ASSERT_TRUE(supervisor.finished()) << toString(supervisor.state());
   EXPECT_EQ(supervisor.switches().back().cue, "obstacle_ahead");
@@ -148,14 +158,10 @@ TEST(Transitions, ADeckSweepStartingPastTheDecksEndFindsTheDeckAlongItsWay) {
 // only while the fix is invalid, it would cover the flickering 3 m at a third of the speed and
 // time out first.
 TEST(Transitions, ADeckSearchGoesOnThroughAFixThatComesAndGoes) {
-  planning::Plan plan;
-  plan.legs.push_back(test::surfaceLeg("T", Routine::TR, {0, -1, 26.5}, {20, -1, 26.5}));
+  const planning::Plan plan = deckSweepAlongPlusX();
   Supervisor supervisor(plan, defaultSupervisorConfig(), perception::defaultPerceptionConfig());
-  DeckScene deck;
-  deck.moving_plus_x = true;
-  deck.deck_from_x = 2.5;
+  DeckScene deck = deckBeginningAhead();
   deck.flicker_to_x = 5.5;
-  deck.parapet_at_x = 15.0;
   const DeckFlight flight = flyOverTheDeck(supervisor, deck, 200.0);
   ASSERT_TRUE(supervisor.finished()) << toString(supervisor.state());
   EXPECT_EQ(supervisor.switches().back().cue, "obstacle_ahead");
