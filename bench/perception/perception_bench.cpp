@@ -1,18 +1,28 @@
 // Perception speed and accuracy, ours and the peers side by side on the same seeded scans in
 // the same run (docs/benchmarks.md, "Perception"):
-//   BM_PerceptionStep/N       the full step: both scans filtered, lines, classified, cues
-//   BM_PerceptionStepInFlight/N  the same through step() with a flight's timing and IMU:
-//                             also the deskew and the heading filter (still body)
+//   BM_Step/<method>/N        the full step, both scans: filter, that method's lines, the same
+//                             classifier, the same cues. BM_Step/Ours is Perception::process();
+//                             the peers run through Perception::processWith(), which is
+//                             process() with their lines in place of ours
+//   BM_PerceptionStepInFlight/N  process() as a flight calls it, through step() with the
+//                             flight's timing and IMU: also the deskew and the heading filter
+//                             (still body)
 //   BM_PerceptionStepInFlightTurning/N  the same with a turning body: every ray deskewed
-//   BM_Lines/<method>/N       filter → lines → classify, both scans, for each line method
+//   BM_Lines/<method>/N       filter → lines → classify (no cues), both scans, each method
 // Aggregates over the repetitions: mean, median, stddev, cv and min (the fastest one).
 // Counters: the accuracy of the fix over the same frames (standoff, heading, top edge RMS;
-// valid and wrong fixes in percent).
+// valid and wrong fixes in percent); the BM_Step rows' label is a checksum of every line, fix
+// and cue over the frames (an FNV-1a hash of their bits: a change of any output shows).
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "bench_common.hpp"
@@ -42,20 +52,127 @@ void setAccuracy(benchmark::State& state, const bi::bench::Accuracy& a) {
   state.counters["wrong_pct"] = 100.0 * a.wrong / a.frames;
 }
 
-void BM_PerceptionStep(benchmark::State& state) {
+// FNV-1a over the bits of every output of a step: lines, fix, cues.
+class Checksum {
+ public:
+  void add(double v) {
+    std::uint64_t bits = 0;
+    if (!std::isnan(v)) std::memcpy(&bits, &v, sizeof bits);  // one NaN for every NaN
+    for (int b = 0; b < 8; ++b) mix(static_cast<std::uint8_t>(bits >> (8 * b)));
+  }
+  void add(int v) { add(static_cast<double>(v)); }
+  void add(bool v) { mix(v ? 1U : 0U); }
+  void add(const bi::geometry::Vec2& v) {
+    add(v.x());
+    add(v.y());
+  }
+  void add(const bi::perception::LineSegment& s) {
+    add(s.line.rho);
+    add(s.line.theta);
+    add(s.direction);
+    add(s.start);
+    add(s.end);
+    add(s.start_offset_m);
+    add(s.end_offset_m);
+    add(s.support);
+    add(s.rms_m);
+    add(s.start_edge_seen);
+    add(s.end_edge_seen);
+    add(s.start_edge_m);
+    add(s.end_edge_m);
+    add(s.start_ray);
+    add(s.end_ray);
+  }
+  void add(const bi::perception::EdgeFeature& e) {
+    add(e.valid);
+    add(e.offset_m);
+  }
+  void add(const bi::perception::Cue& c) {
+    add(c.detected);
+    add(c.confidence);
+    add(c.value);
+  }
+  void add(const bi::perception::PerceptionResult& r) {
+    for (const auto* set : {&r.horizontal.lines, &r.vertical.lines}) {
+      add(set->count);
+      for (const auto& line : *set) add(line);
+    }
+    const bi::perception::SurfaceFix& f = r.fix;
+    add(f.valid);
+    add(static_cast<int>(f.status));
+    add(f.standoff_m);
+    add(f.heading_valid);
+    add(f.heading_error_rad);
+    add(f.heading_sigma_rad);
+    for (const auto* e : {&f.top, &f.bottom, &f.left, &f.right, &f.centre}) add(*e);
+    add(f.continuation_below.seen);
+    add(f.continuation_below.length_m);
+    add(f.continuation_below.support);
+    add(f.continuation_below.rho_m);
+    add(f.support);
+    add(f.primary_line);
+    add(f.secondary_seen);
+    add(f.secondary_line);
+    const bi::perception::Cues& c = r.cues;
+    add(c.horizontal_points);
+    add(c.vertical_points);
+    add(c.horizontal_longest_m);
+    add(c.vertical_longest_m);
+    for (const auto* cue : {&c.girder_in_horizontal, &c.column_below, &c.surface_end_left,
+                            &c.surface_end_right, &c.surface_end_top, &c.surface_end_bottom,
+                            &c.ground_near, &c.soffit_above, &c.deck_below}) {
+      add(*cue);
+    }
+  }
+  std::string hex() const {
+    char text[24];
+    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash_));
+    return text;
+  }
+
+ private:
+  void mix(std::uint8_t byte) {
+    hash_ ^= byte;
+    hash_ *= 1099511628211ULL;
+  }
+  std::uint64_t hash_ = 14695981039346656037ULL;
+};
+
+// The full step with `method` (null: ours, process() itself), both scans of each frame.
+void BM_Step(benchmark::State& state, bi::bench::MethodFactory factory) {
   const auto& f = frames(static_cast<int>(state.range(0)));
   bi::perception::Perception perception;
-  for (const Frame& frame : f) perception.process(frame.horizontal, frame.vertical, bi::perception::SurfaceKind::kGirder);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const Frame& frame = f[i++ % f.size()];
-    benchmark::DoNotOptimize(
-        perception.process(frame.horizontal, frame.vertical, bi::perception::SurfaceKind::kGirder));
+  const auto& girder = perception.config().expectation(bi::perception::SurfaceKind::kGirder);
+  std::unique_ptr<bi::bench::LineMethod> methods[2];
+  if (factory != nullptr) {
+    // Each scan's method with that scan's search, as the Harness gives them.
+    for (bi::perception::ScanRole role :
+         {bi::perception::ScanRole::kHorizontal, bi::perception::ScanRole::kVertical}) {
+      methods[static_cast<std::size_t>(role)] =
+          factory(role == girder.primary ? girder.primary_search : girder.secondary_search);
+    }
   }
+  auto run = [&](const Frame& frame) -> const bi::perception::PerceptionResult& {
+    if (factory == nullptr) {
+      return perception.process(frame.horizontal, frame.vertical, bi::perception::SurfaceKind::kGirder);
+    }
+    return perception.processWith(
+        frame.horizontal, frame.vertical, bi::perception::SurfaceKind::kGirder,
+        [&](const bi::perception::ScanPoints& points, const bi::perception::LineSearch&,
+            bi::perception::ScanRole role, bi::perception::LineSet& lines) {
+          methods[static_cast<std::size_t>(role)]->extract(points, lines);
+        });
+  };
+  for (const Frame& frame : f) run(frame);
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(run(f[i++ % f.size()]));
+  Checksum checksum;
   setAccuracy(state, bi::bench::score(f, [&](const Frame& frame) -> const bi::perception::SurfaceFix& {
-                return perception.process(frame.horizontal, frame.vertical,
-                                          bi::perception::SurfaceKind::kGirder).fix;
+                const auto& result = run(frame);
+                checksum.add(result);
+                return result.fix;
               }));
+  state.SetLabel("checksum " + checksum.hex());
 }
 
 // The same frames as a flight delivers them through step(): stamped scans with their sample
@@ -148,12 +265,7 @@ void runMethod(benchmark::State& state, bi::bench::MethodFactory factory) {
               }));
 }
 
-void BM_Lines_Ours(benchmark::State& state) { runMethod(state, &makeOurs); }
-void BM_Lines_SplitAndMerge(benchmark::State& state) { runMethod(state, &bi::bench::makeSplitAndMerge); }
-#ifdef BI_HAVE_PEERS
-void BM_Lines_OpenCvHoughPointSet(benchmark::State& state) { runMethod(state, &bi::bench::makeOpenCvHough); }
-void BM_Lines_PclRansac(benchmark::State& state) { runMethod(state, &bi::bench::makePclRansac); }
-#endif
+void BM_Lines(benchmark::State& state, bi::bench::MethodFactory factory) { runMethod(state, factory); }
 
 // Besides the median, the fastest repetition: on a machine others load, the median of one
 // method can swing by a third between runs a minute apart, the minimum much less.
@@ -162,14 +274,19 @@ double fastest(const std::vector<double>& v) { return *std::min_element(v.begin(
 #define BI_SIZES                                                                         \
   Arg(360)->Arg(1000)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true) \
       ->ComputeStatistics("min", fastest)
-BENCHMARK(BM_PerceptionStep)->BI_SIZES;
+BENCHMARK_CAPTURE(BM_Step, Ours, nullptr)->BI_SIZES;
+BENCHMARK_CAPTURE(BM_Step, SplitAndMerge, &bi::bench::makeSplitAndMerge)->BI_SIZES;
+#ifdef BI_HAVE_PEERS
+BENCHMARK_CAPTURE(BM_Step, OpenCvHoughPointSet, &bi::bench::makeOpenCvHough)->BI_SIZES;
+BENCHMARK_CAPTURE(BM_Step, PclRansac, &bi::bench::makePclRansac)->BI_SIZES;
+#endif
 BENCHMARK(BM_PerceptionStepInFlight)->BI_SIZES;
 BENCHMARK(BM_PerceptionStepInFlightTurning)->BI_SIZES;
-BENCHMARK(BM_Lines_Ours)->BI_SIZES;
-BENCHMARK(BM_Lines_SplitAndMerge)->BI_SIZES;
+BENCHMARK_CAPTURE(BM_Lines, Ours, &makeOurs)->BI_SIZES;
+BENCHMARK_CAPTURE(BM_Lines, SplitAndMerge, &bi::bench::makeSplitAndMerge)->BI_SIZES;
 #ifdef BI_HAVE_PEERS
-BENCHMARK(BM_Lines_OpenCvHoughPointSet)->BI_SIZES;
-BENCHMARK(BM_Lines_PclRansac)->BI_SIZES;
+BENCHMARK_CAPTURE(BM_Lines, OpenCvHoughPointSet, &bi::bench::makeOpenCvHough)->BI_SIZES;
+BENCHMARK_CAPTURE(BM_Lines, PclRansac, &bi::bench::makePclRansac)->BI_SIZES;
 #endif
 
 }  // namespace

@@ -90,23 +90,27 @@ LineExtractor& Perception::extractor(SurfaceKind kind, ScanRole role) {
   return *extractors_[slot(kind, role)];
 }
 
-void Perception::runScan(const msg::LaserScan& scan, SurfaceKind kind, ScanRole role,
-                         const msg::AttitudeHistory* attitude) {
+const ScanPoints& Perception::convertScan(const msg::LaserScan& scan, SurfaceKind kind,
+                                          ScanRole role, const msg::AttitudeHistory* attitude) {
   ScanConverter& converter =
       role == ScanRole::kHorizontal ? horizontal_converter_ : vertical_converter_;
   ScanPoints& points = role == ScanRole::kHorizontal ? horizontal_points_ : vertical_points_;
-  ScanResult& out = role == ScanRole::kHorizontal ? result_.horizontal : result_.vertical;
-  LineExtractor& lines = extractor(kind, role);
   ScanDeskew& deskew = role == ScanRole::kHorizontal ? horizontal_deskew_ : vertical_deskew_;
   deskew.restore(points);
-  converter.convert(scan, lines.search().roi, points);
+  converter.convert(scan, search(kind, role).roi, points);
   const bool deskewed = attitude != nullptr && deskew.apply(scan, role, *attitude, points);
   if (role == ScanRole::kHorizontal) {
     horizontal_body_at_s_ =
         deskewed ? attitude->samples[static_cast<std::size_t>(attitude->count - 1)].stamp_s : kNaN;
   }
-  out.counts = points.counts;
-  lines.extract(points, out.lines);
+  scanResult(role).counts = points.counts;
+  return points;
+}
+
+void Perception::runScan(const msg::LaserScan& scan, SurfaceKind kind, ScanRole role,
+                         const msg::AttitudeHistory* attitude) {
+  const ScanPoints& points = convertScan(scan, kind, role, attitude);
+  extractor(kind, role).extract(points, scanResult(role).lines);
 }
 
 void Perception::classify(SurfaceKind kind, bool use_secondary) {
@@ -224,8 +228,12 @@ void Perception::filterHeading(const msg::SensorFrame& frame, SurfaceKind kind, 
 
 const PerceptionResult& Perception::process(const msg::LaserScan& horizontal,
                                             const msg::LaserScan& vertical, SurfaceKind kind) {
-  runScan(horizontal, kind, ScanRole::kHorizontal);
-  runScan(vertical, kind, ScanRole::kVertical);
+  return processWith(horizontal, vertical, kind,
+                     [this, kind](const ScanPoints& points, const LineSearch&, ScanRole role,
+                                  LineSet& lines) { extractor(kind, role).extract(points, lines); });
+}
+
+const PerceptionResult& Perception::finishProcess(SurfaceKind kind) {
   classify(kind, true);
   resetHeading();
   result_.heading_update = HeadingUpdate::kNone;

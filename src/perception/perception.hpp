@@ -56,6 +56,15 @@ class Perception {
   // Both scans are processed, unfiltered (the heading filter restarts at the next step()).
   const PerceptionResult& process(const msg::LaserScan& horizontal,
                                   const msg::LaserScan& vertical, SurfaceKind kind);
+  // process() with another line method in place of ours (the benchmarks run their peers
+  // through it, so that every method's full step does the same conversion, classification and
+  // cues; process() itself is this with our LineExtractor). `find_lines(points, search, role,
+  // lines)` fills `lines` (a LineSet) from the converted `points` of the scan of `role`, with
+  // the kind's LineSearch for that scan. Allocates only if find_lines does.
+  template <typename FindLines>
+  const PerceptionResult& processWith(const msg::LaserScan& horizontal,
+                                      const msg::LaserScan& vertical, SurfaceKind kind,
+                                      FindLines&& find_lines);
   // One scan alone (the `lines` command): with a kind, the scan is that kind's primary scan
   // and the fix comes from it alone; without, it is read as a horizontal scan, lines are
   // searched in every direction and the fix is the best-supported line, unclassified.
@@ -82,6 +91,14 @@ class Perception {
   // With an attitude stream the scan is deskewed (deskew.hpp) before its lines are sought.
   void runScan(const msg::LaserScan& scan, SurfaceKind kind, ScanRole role,
                const msg::AttitudeHistory* attitude = nullptr);
+  // runScan's conversion (and deskew): the scan's points, its counts in the result.
+  const ScanPoints& convertScan(const msg::LaserScan& scan, SurfaceKind kind, ScanRole role,
+                                const msg::AttitudeHistory* attitude = nullptr);
+  ScanResult& scanResult(ScanRole role) {
+    return role == ScanRole::kHorizontal ? result_.horizontal : result_.vertical;
+  }
+  // process()'s end once both scans have their lines: classification, cues.
+  const PerceptionResult& finishProcess(SurfaceKind kind);
   void classify(SurfaceKind kind, bool use_secondary);
   void resetHeading();
   void filterHeading(const msg::SensorFrame& frame, SurfaceKind kind, bool fresh);
@@ -105,5 +122,17 @@ class Perception {
   PerceptionResult result_;
   std::optional<SurfaceKind> last_kind_;
 };
+
+template <typename FindLines>
+const PerceptionResult& Perception::processWith(const msg::LaserScan& horizontal,
+                                                const msg::LaserScan& vertical, SurfaceKind kind,
+                                                FindLines&& find_lines) {
+  for (ScanRole role : {ScanRole::kHorizontal, ScanRole::kVertical}) {
+    const ScanPoints& points =
+        convertScan(role == ScanRole::kHorizontal ? horizontal : vertical, kind, role);
+    find_lines(points, search(kind, role), role, scanResult(role).lines);
+  }
+  return finishProcess(kind);
+}
 
 }  // namespace bi::perception
