@@ -593,8 +593,6 @@ void LineExtractor::addSegments(const ScanPoints& points, const geometry::Line2&
   };
   Pass even;
   Pass odd;
-  bool ascending = true;
-  bool descending = true;
   const geometry::Vec2 origin = p[members[0]];
   double previous = dir.dot(origin);
   auto visit = [&](int k, Pass& pass) {
@@ -602,8 +600,6 @@ void LineExtractor::addSegments(const ScanPoints& points, const geometry::Line2&
     const geometry::Vec2& q = p[member];
     const double t = dir.dot(q);
     order[k] = {t, member};
-    ascending = ascending && !(t < previous);
-    descending = descending && !(previous < t);
     pass.widest_up = std::max(pass.widest_up, t - previous);
     pass.widest_down = std::max(pass.widest_down, previous - t);
     previous = t;
@@ -623,6 +619,9 @@ void LineExtractor::addSegments(const ScanPoints& points, const geometry::Line2&
   if (k < count) visit(k, even);
   const double widest_up = std::max(even.widest_up, odd.widest_up);
   const double widest_down = std::max(even.widest_down, odd.widest_down);
+  // No step down (the differences of finite values are 0 only between equal ones): ascending.
+  const bool ascending = !(widest_down > 0.0);
+  const bool descending = !(widest_up > 0.0);
   LineMoments moments;
   moments.origin = origin;
   moments.count = count;
@@ -733,7 +732,11 @@ bool LineExtractor::tryLine(const ScanPoints& points, geometry::Line2 line,
   const int before = out.count;
   addSegments(points, line, normal, out);
   if (out.count == before) return false;
-  for (int k = 0; k < n_near_; ++k) used_[static_cast<std::size_t>(near_[static_cast<std::size_t>(k)])] = 1;
+  for (int k = 0; k < n_near_; ++k) {
+    const auto i = static_cast<std::size_t>(near_[static_cast<std::size_t>(k)]);
+    used_[i] = 1;  // near_ holds unexplained returns only: each is counted once
+    ++piece_used_[static_cast<std::size_t>(piece_of_[i])];
+  }
   return true;
 }
 
@@ -755,6 +758,8 @@ void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
     order_.resize(static_cast<std::size_t>(n));
     piece_.resize(static_cast<std::size_t>(n));
     spans_.resize(static_cast<std::size_t>(n));
+    piece_of_.resize(static_cast<std::size_t>(n));
+    piece_used_.reserve(static_cast<std::size_t>(n));
   }
   std::fill(used_.begin(), used_.begin() + n, std::uint8_t{0});
 
@@ -764,6 +769,13 @@ void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
   // within the band scatter across it); one that is not joins the Hough search instead.
   splitter_.split(points);
   const auto& pieces = splitter_.pieces();
+  // Which piece each return is in, and how many of each piece's returns lines explain: a
+  // seed's and the Hough search's unexplained counts then need no pass over the returns.
+  piece_used_.assign(pieces.size(), 0);  // within the reserved capacity
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    std::fill(piece_of_.begin() + pieces[k].first, piece_of_.begin() + pieces[k].last + 1,
+              static_cast<int>(k));
+  }
   const bool full = search_.window_rad >= geometry::kPi - 1e-9;
   const double reach = search_.window_rad + 0.5 * search_.theta_step_rad;
   constexpr double kSeedRmsFraction = 0.25;
@@ -810,10 +822,8 @@ void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
     if (attempt >= attempts || out.count >= search_.max_lines) break;
     // A piece a line found before already explains is no new seed.
     const ScanPiece& piece = pieces[static_cast<std::size_t>(seed.piece)];
-    if (out.count > 0) {  // before the first line nothing is explained
-      int unused = 0;
-      for (int i = piece.first; i <= piece.last; ++i) unused += used_[static_cast<std::size_t>(i)] == 0U ? 1 : 0;
-      if (unused < search_.min_support) continue;
+    if (piece.count() - piece_used_[static_cast<std::size_t>(seed.piece)] < search_.min_support) {
+      continue;
     }
     ++attempt;
     // The piece's TLS line is as good as a Hough seed after its refits (its returns lie within
@@ -828,6 +838,11 @@ void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
   // dropouts broke into pieces too small to count. Its voters are the unexplained returns of
   // every piece but the straight ones outside the window (each is a line of its own there).
   if (out.count >= search_.max_lines) return;
+  int unexplained = 0;
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    unexplained += outside_[k] != 0U ? 0 : pieces[k].count() - piece_used_[k];
+  }
+  if (unexplained < search_.min_support) return;  // usually: the pieces' lines explain nearly all
   voters_.resize(static_cast<std::size_t>(n));  // within the reserved capacity
   int* voter = voters_.data();
   const std::uint8_t* used = used_.data();

@@ -91,6 +91,8 @@ class LineExtractor {
   std::vector<int> voters_;          // return indices that vote in the Hough search
   std::vector<std::uint8_t> voted_;  // per return: it voted (so it un-votes when explained)
   std::vector<std::uint8_t> used_;   // per return: already explained by a line
+  std::vector<int> piece_of_;        // per return: its piece
+  std::vector<int> piece_used_;      // per piece: its returns explained by a line
   // Return indices, with room for every return: the first n_inliers_ / n_near_ are in use.
   std::vector<int> inliers_;  // within the inlier band of the line being tried
   std::vector<int> near_;     // within twice the band (explained once the line is taken)

@@ -1,6 +1,7 @@
 #include "perception/scan_points.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace bi::perception {
 namespace {
@@ -84,8 +85,6 @@ void ScanConverter::convert(const msg::LaserScan& scan, const RegionOfInterest& 
   out.counts = ScanCounts{};
   out.nan_is_failure = false;
   out.counts.rays = static_cast<int>(rays);
-  out.index.clear();
-  out.plane.clear();
   out.state.resize(rays);
   out.range.resize(rays);
   const geometry::Vec3& t = mount_.sensor_to_body.translation();
@@ -97,6 +96,8 @@ void ScanConverter::convert(const msg::LaserScan& scan, const RegionOfInterest& 
   const bool limits_ok = std::isfinite(scan.range_min) && std::isfinite(scan.range_max) &&
                          scan.range_min >= 0.0 && scan.range_max > scan.range_min;
   if (!geometry_ok || !limits_ok) {
+    out.index.clear();
+    out.plane.clear();
     for (std::size_t i = 0; i < rays; ++i) {
       out.state[i] = RayState::kNoReturn;
       out.range[i] = std::numeric_limits<float>::infinity();
@@ -115,50 +116,87 @@ void ScanConverter::convert(const msg::LaserScan& scan, const RegionOfInterest& 
   out.max_range = scan.range_max;
   out.full_circle =
       static_cast<double>(rays) * out.angle_increment >= 2.0 * geometry::kPi - 1.5 * out.angle_increment;
-  // Written by position, trimmed at the end (no per-return capacity checks).
+  // Written by position, trimmed at the end (no per-return capacity checks). Not cleared
+  // first: only the entries beyond the last scan's returns need filling.
   out.index.resize(rays);
   out.plane.resize(rays);
   std::size_t returns = 0;
 
   const double near = std::max(roi.min_range_m, scan.range_min);
+  const double range_max = scan.range_max;
+  const double region_max = roi.max_range_m;
   const Window window(roi);
+  // Locals: the stores through `state` (bytes) would otherwise make the compiler reload every
+  // vector's data pointer and every count on each ray.
+  const float* ranges = scan.ranges.data();
+  const double* bearing = out.bearing.data();
+  const geometry::Vec2* ray_dir = out.ray_dir.data();
+  const geometry::Vec2 origin = out.origin;
+  RayState* states = out.state.data();
+  float* range_out = out.range.data();
+  int* index = out.index.data();
+  geometry::Vec2* plane = out.plane.data();
+  int n_no_return = 0;
+  int n_too_near = 0;
+  int n_beyond = 0;
+  int n_outside = 0;
+  bool nan_is_failure = false;
+  const double zero = static_cast<double>(kZeroRange);
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  // A usable return passes every limit below at once: the common case, decided first.
+  const double fast_lo = std::max(near, zero);
+  const double fast_hi = std::min(range_max, region_max);
   for (std::size_t i = 0; i < rays; ++i) {
-    const float r = scan.ranges[i];
-    RayState state = RayState::kReturn;
-    if (r == -std::numeric_limits<float>::infinity()) {
-      state = RayState::kTooNear;  // REP 117: −inf means an object too close to measure
-    } else if (!std::isfinite(r) || r <= kZeroRange) {
-      state = RayState::kNoReturn;
-    } else if (static_cast<double>(r) > scan.range_max) {
-      state = RayState::kNoReturn;
-    } else if (static_cast<double>(r) < near) {
-      state = RayState::kTooNear;
-    } else if (static_cast<double>(r) > roi.max_range_m) {
-      state = RayState::kBeyondRegion;
-    } else if (!window.contains(out.bearing[i])) {
-      state = RayState::kOutsideWindow;
+    const float r = ranges[i];
+    const double rd = static_cast<double>(r);
+    if (rd > fast_lo && rd <= fast_hi && window.contains(bearing[i])) {  // false for NaN
+      states[i] = RayState::kReturn;
+      range_out[i] = r;
+      index[returns] = static_cast<int>(i);
+      plane[returns] = origin + rd * ray_dir[i];
+      ++returns;
+      continue;
     }
-    out.state[i] = state;
-    const bool measured = state == RayState::kReturn || state == RayState::kBeyondRegion ||
-                          state == RayState::kOutsideWindow ||
-                          (state == RayState::kTooNear && std::isfinite(r) && r > kZeroRange);
-    out.range[i] = measured || std::isnan(r) ? r : std::numeric_limits<float>::infinity();
-    switch (state) {
-      case RayState::kReturn:
-        ++out.counts.returns;
-        out.index[returns] = static_cast<int>(i);
-        out.plane[returns] = out.origin + static_cast<double>(r) * out.ray_dir[i];
-        ++returns;
-        break;
-      case RayState::kNoReturn:
-        ++out.counts.no_return;
-        out.nan_is_failure = out.nan_is_failure || !std::isnan(r);
-        break;
-      case RayState::kTooNear: ++out.counts.too_near; break;
-      case RayState::kBeyondRegion: ++out.counts.beyond_region; break;
-      case RayState::kOutsideWindow: ++out.counts.outside_window; break;
+    // The rest, by the first rule each meets: −inf (REP 117: too close to measure), no return
+    // (NaN, +inf, 0 or a denormal, beyond range_max), nearer than the region, farther, outside
+    // the bearing window; a return exactly at the near limit is still a return.
+    if (!(rd <= range_max) || rd <= zero) {
+      if (r == -kInf) {
+        states[i] = RayState::kTooNear;
+        range_out[i] = kInf;
+        ++n_too_near;
+      } else {
+        states[i] = RayState::kNoReturn;
+        const bool nan = std::isnan(r);
+        range_out[i] = nan ? r : kInf;
+        nan_is_failure = nan_is_failure || !nan;
+        ++n_no_return;
+      }
+      continue;
+    }
+    range_out[i] = r;  // measured
+    if (rd < near) {
+      states[i] = RayState::kTooNear;
+      ++n_too_near;
+    } else if (rd > region_max) {
+      states[i] = RayState::kBeyondRegion;
+      ++n_beyond;
+    } else if (!window.contains(bearing[i])) {
+      states[i] = RayState::kOutsideWindow;
+      ++n_outside;
+    } else {
+      states[i] = RayState::kReturn;
+      index[returns] = static_cast<int>(i);
+      plane[returns] = origin + rd * ray_dir[i];
+      ++returns;
     }
   }
+  out.counts.returns = static_cast<int>(returns);
+  out.counts.no_return = n_no_return;
+  out.counts.too_near = n_too_near;
+  out.counts.beyond_region = n_beyond;
+  out.counts.outside_window = n_outside;
+  out.nan_is_failure = nan_is_failure;
   out.index.resize(returns);
   out.plane.resize(returns);
 }
