@@ -498,11 +498,16 @@ int LineExtractor::collect(const ScanPoints& points, const geometry::Line2& line
   // A piece's returns lie within the splitter's band of its chord, so a piece whose ends are
   // both farther than that beyond the band on one side has none near the line.
   const double slack = wide + splitter_.band();
-  for (const ScanPiece& piece : splitter_.pieces()) {
+  visits_.clear();  // within the reserved capacity: one per piece at most
+  const auto& pieces = splitter_.pieces();
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    const ScanPiece& piece = pieces[k];
     const double da = nx * p[piece.first].x() + ny * p[piece.first].y() - rho;
     const double db = nx * p[piece.last].x() + ny * p[piece.last].y() - rho;
     if (piece.bounded && (std::min(da, db) > slack || std::max(da, db) < -slack)) continue;
-    for (int i = piece.first; i <= piece.last; ++i) {
+    const int last = piece.last;  // a local: the stores below could alias the piece
+    const int near_before = n_near;
+    for (int i = piece.first; i <= last; ++i) {
       const double d = std::abs(nx * p[i].x() + ny * p[i].y() - rho);
       const bool free = used[i] == 0U;
       near[n_near] = i;
@@ -510,6 +515,7 @@ int LineExtractor::collect(const ScanPoints& points, const geometry::Line2& line
       in[n_in] = i;
       n_in += free && d <= band ? 1 : 0;
     }
+    if (n_near > near_before) visits_.push_back({static_cast<int>(k), n_near - near_before});
   }
   n_near_ = n_near;
   n_inliers_ = n_in;
@@ -732,11 +738,9 @@ bool LineExtractor::tryLine(const ScanPoints& points, geometry::Line2 line,
   const int before = out.count;
   addSegments(points, line, normal, out);
   if (out.count == before) return false;
-  for (int k = 0; k < n_near_; ++k) {
-    const auto i = static_cast<std::size_t>(near_[static_cast<std::size_t>(k)]);
-    used_[i] = 1;  // near_ holds unexplained returns only: each is counted once
-    ++piece_used_[static_cast<std::size_t>(piece_of_[i])];
-  }
+  for (int k = 0; k < n_near_; ++k) used_[static_cast<std::size_t>(near_[static_cast<std::size_t>(k)])] = 1;
+  // near_ holds unexplained returns only: each is counted once.
+  for (const Visit& v : visits_) piece_used_[static_cast<std::size_t>(v.piece)] += v.near;
   return true;
 }
 
@@ -758,8 +762,8 @@ void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
     order_.resize(static_cast<std::size_t>(n));
     piece_.resize(static_cast<std::size_t>(n));
     spans_.resize(static_cast<std::size_t>(n));
-    piece_of_.resize(static_cast<std::size_t>(n));
     piece_used_.reserve(static_cast<std::size_t>(n));
+    visits_.reserve(static_cast<std::size_t>(n));
   }
   std::fill(used_.begin(), used_.begin() + n, std::uint8_t{0});
 
@@ -769,13 +773,9 @@ void LineExtractor::extract(const ScanPoints& points, LineSet& out) {
   // within the band scatter across it); one that is not joins the Hough search instead.
   splitter_.split(points);
   const auto& pieces = splitter_.pieces();
-  // Which piece each return is in, and how many of each piece's returns lines explain: a
-  // seed's and the Hough search's unexplained counts then need no pass over the returns.
+  // How many of each piece's returns lines explain: a seed's and the Hough search's
+  // unexplained counts then need no pass over the returns.
   piece_used_.assign(pieces.size(), 0);  // within the reserved capacity
-  for (std::size_t k = 0; k < pieces.size(); ++k) {
-    std::fill(piece_of_.begin() + pieces[k].first, piece_of_.begin() + pieces[k].last + 1,
-              static_cast<int>(k));
-  }
   const bool full = search_.window_rad >= geometry::kPi - 1e-9;
   const double reach = search_.window_rad + 0.5 * search_.theta_step_rad;
   constexpr double kSeedRmsFraction = 0.25;

@@ -91,8 +91,12 @@ class LineExtractor {
   std::vector<int> voters_;          // return indices that vote in the Hough search
   std::vector<std::uint8_t> voted_;  // per return: it voted (so it un-votes when explained)
   std::vector<std::uint8_t> used_;   // per return: already explained by a line
-  std::vector<int> piece_of_;        // per return: its piece
   std::vector<int> piece_used_;      // per piece: its returns explained by a line
+  struct Visit {
+    int piece;
+    int near;  // its returns in near_
+  };
+  std::vector<Visit> visits_;  // the pieces the last collect() found returns near the line in
   // Return indices, with room for every return: the first n_inliers_ / n_near_ are in use.
   std::vector<int> inliers_;  // within the inlier band of the line being tried
   std::vector<int> near_;     // within twice the band (explained once the line is taken)
@@ -109,7 +113,10 @@ class LineExtractor {
     std::int16_t score;
     std::uint32_t index;
   };
-  std::vector<Candidate> candidates_;  // sized to the accumulator: never grows
+  // Sized to the accumulator (never grows) and written before it is read: left uninitialised,
+  // since zeroing it was most of a Perception's construction (the generic search's accumulator
+  // has 180k cells).
+  std::vector<Candidate, UninitialisedAllocator<Candidate>> candidates_;
   std::vector<std::int16_t> pair_sums_;  // framed by a zero row above and below
   std::vector<std::uint8_t> peak_mask_;  // one row's local maxima
   std::vector<std::uint32_t> touched_;   // the cells the voters of a sparse search voted in

@@ -42,18 +42,24 @@ void PieceSplitter::split(const ScanPoints& points) {
   const int* index = points.index.data();
   const float* range = points.range.data();
   const double band = band_m_;
-  int first = 0;
-  for (int k = 1; k < n; ++k) {
-    const int ray = index[k - 1];
-    const int rays = index[k] - ray;
-    const double f = rays >= 1 && rays <= kCachedRays ? factor[rays] : stepFactor(rays);
-    const double limit = static_cast<double>(range[ray]) * f + band;
-    if (f < 0.0 || (plane[k] - plane[k - 1]).squaredNorm() > limit * limit) {
-      splitRun(points, first, k - 1);
-      first = k;
+  // The next break at or after k (n when none): a loop with no call in it keeps its values in
+  // registers.
+  auto nextBreak = [&](int k) {
+    for (; k < n; ++k) {
+      const int ray = index[k - 1];
+      const int rays = index[k] - ray;
+      const double f = rays >= 1 && rays <= kCachedRays ? factor[rays] : stepFactor(rays);
+      const double limit = static_cast<double>(range[ray]) * f + band;
+      if (f < 0.0 || (plane[k] - plane[k - 1]).squaredNorm() > limit * limit) break;
     }
+    return k;
+  };
+  int first = 0;
+  while (first < n) {
+    const int end = nextBreak(first + 1);
+    splitRun(points, first, end - 1);
+    first = end;
   }
-  splitRun(points, first, n - 1);
 }
 
 void PieceSplitter::splitRun(const ScanPoints& points, int first, int last) {

@@ -5,6 +5,9 @@
 // converting never allocates once warmed up.
 
 #include <cstdint>
+#include <memory>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "core/messages.hpp"
@@ -30,6 +33,28 @@ struct ScanCounts {
   int outside_window = 0;
 };
 
+// An allocator whose resize() leaves new elements default-initialised (uninitialised for ints
+// and Eigen vectors): the converter writes every entry it keeps, and zero-filling the rest of
+// each scan's arrays cost more than a tenth of the conversion.
+template <typename T>
+struct UninitialisedAllocator : std::allocator<T> {
+  template <typename U>
+  struct rebind {
+    using other = UninitialisedAllocator<U>;
+  };
+  UninitialisedAllocator() = default;
+  template <typename U>
+  UninitialisedAllocator(const UninitialisedAllocator<U>&) noexcept {}
+  template <typename U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <typename U, typename... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
 // The returns of one scan. Arrays of `returns` entries, in scan order.
 struct ScanPoints {
   std::vector<RayState> state;          // per ray (size = rays)
@@ -43,8 +68,9 @@ struct ScanPoints {
   bool nan_is_failure = false;
   std::vector<geometry::Vec2> ray_dir;  // per ray: unit direction in the plane frame
   geometry::Vec2 origin = geometry::Vec2::Zero();  // the sensor in the plane frame
-  std::vector<int> index;               // per return: ray index
-  std::vector<geometry::Vec2> plane;    // per return: plane-frame point (body x–y or x–z)
+  std::vector<int, UninitialisedAllocator<int>> index;  // per return: ray index
+  // Per return: plane-frame point (body x–y or x–z).
+  std::vector<geometry::Vec2, UninitialisedAllocator<geometry::Vec2>> plane;
   std::vector<double> bearing;          // per ray: bearing in the plane frame, (−π, π]
   // Signed step when bearing[i] = bearing[0] + i·step (wrapped) for every ray, else NaN: lets a
   // bearing window be visited without scanning every ray.

@@ -63,9 +63,10 @@ double headingBoundVariance(const bi::test::RenderedCase& scans) {
   const double variance = scans.spec.sigma_m * scans.spec.sigma_m +
                           scans.spec.quantum_m * scans.spec.quantum_m / 12.0;
   double jrr = 0.0, jrt = 0.0, jtt = 0.0;
+  const std::vector<bi::test::Wall> target{scans.target};  // once, not per ray
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
     const double angle = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
-    if (!std::isfinite(bi::test::castRay({scans.target}, {std::cos(angle), std::sin(angle)}))) continue;
+    if (!std::isfinite(bi::test::castRay(target, {std::cos(angle), std::sin(angle)}))) continue;
     const double c = std::cos(angle - theta);
     const double dr = 1.0 / c;                                  // ∂r/∂ρ
     const double dt = rho * std::sin(angle - theta) / (c * c);  // ∂r/∂θ

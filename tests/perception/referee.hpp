@@ -44,12 +44,13 @@ inline Visibility visibility(const msg::LaserScan& scan, const Wall& target) {
     return std::abs(n.dot(p - target.a)) < 0.04 && along >= -0.05 &&
            along <= (target.b - target.a).norm() + 0.05;
   };
+  const std::vector<Wall> walls{target};  // once, not per ray
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
     const double angle = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
     const Vec2 dir(std::cos(angle), std::sin(angle));
     // Expected: every ray towards the target, occluded or not; an occluded surface is not
     // plainly visible.
-    if (!std::isfinite(castRay({target}, dir))) continue;
+    if (!std::isfinite(castRay(walls, dir))) continue;
     ++v.expected;
     const float r = scan.ranges[i];
     // A dropout at an end is not hiding it (the scanner simply lost that return).

@@ -32,20 +32,62 @@ struct ScanSpec {
   double dropout = 0.0;  // probability that a return is lost (NaN)
 };
 
+// Where the ray from the origin with direction `dir` meets the wall from `a` along `e` (its
+// direction, b − a; `num_t` = a × e), when nearer than `best`; else `best`. Most walls
+// (vegetation) lie off the ray: s = num_s / denom is then clearly outside [0, 1], told without
+// dividing (with slack for the division's rounding and for a quotient that underflows to −0);
+// the rest are solved as ever, so the hits are the same to the last bit.
+inline double nearerHit(const Vec2& a, const Vec2& e, double num_t, const Vec2& dir,
+                        double best) {
+  const double denom = dir.x() * e.y() - dir.y() * e.x();
+  if (std::abs(denom) < 1e-12) return best;
+  // Solve t·dir = a + s·e.
+  const double num_s = a.x() * dir.y() - a.y() * dir.x();
+  const double limit = std::abs(denom);
+  const bool opposite = (num_s < 0.0) != (denom < 0.0) && num_s != 0.0;
+  if ((opposite && std::abs(num_s) > 1e-290 * limit) || std::abs(num_s) > limit * (1.0 + 1e-12)) {
+    return best;
+  }
+  const double t = num_t / denom;
+  const double s = num_s / denom;
+  return t > 1e-9 && s >= 0.0 && s <= 1.0 && t < best ? t : best;
+}
+
 // The nearest hit of the ray from the origin with direction `dir`, or +inf.
 inline double castRay(const std::vector<Wall>& walls, const Vec2& dir) {
   double best = std::numeric_limits<double>::infinity();
   for (const Wall& w : walls) {
     const Vec2 e = w.b - w.a;
-    const double denom = dir.x() * e.y() - dir.y() * e.x();
-    if (std::abs(denom) < 1e-12) continue;
-    // Solve t·dir = a + s·e.
-    const double t = (w.a.x() * e.y() - w.a.y() * e.x()) / denom;
-    const double s = (w.a.x() * dir.y() - w.a.y() * dir.x()) / denom;
-    if (t > 1e-9 && s >= 0.0 && s <= 1.0 && t < best) best = t;
+    best = nearerHit(w.a, e, w.a.x() * e.y() - w.a.y() * e.x(), dir, best);
   }
   return best;
 }
+
+// castRay for many rays: each wall's direction and a × e computed once, not once per ray.
+class RayCaster {
+ public:
+  explicit RayCaster(const std::vector<Wall>& walls) {
+    walls_.reserve(walls.size());
+    for (const Wall& w : walls) {
+      const Vec2 e = w.b - w.a;
+      walls_.push_back({w.a, e, w.a.x() * e.y() - w.a.y() * e.x()});
+    }
+  }
+
+  double cast(const Vec2& dir) const {
+    double best = std::numeric_limits<double>::infinity();
+    for (const Prepared& w : walls_) best = nearerHit(w.a, w.e, w.num_t, dir, best);
+    return best;
+  }
+
+ private:
+  struct Prepared {
+    Vec2 a;
+    Vec2 e;
+    double num_t;
+  };
+  std::vector<Prepared> walls_;
+};
 
 inline msg::LaserScan renderScan(const std::vector<Wall>& walls, const ScanSpec& spec,
                                  std::mt19937_64& rng) {
@@ -57,9 +99,10 @@ inline msg::LaserScan renderScan(const std::vector<Wall>& walls, const ScanSpec&
   scan.ranges.resize(static_cast<std::size_t>(spec.rays));
   std::normal_distribution<double> noise(0.0, spec.sigma_m);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const RayCaster caster(walls);
   for (int i = 0; i < spec.rays; ++i) {
     const double angle = spec.angle_min + i * scan.angle_increment;
-    double r = castRay(walls, Vec2(std::cos(angle), std::sin(angle)));
+    double r = caster.cast(Vec2(std::cos(angle), std::sin(angle)));
     float out = std::numeric_limits<float>::quiet_NaN();
     const bool dropped = spec.dropout > 0.0 && unit(rng) < spec.dropout;
     if (std::isfinite(r) && r <= spec.range_max && !dropped) {
