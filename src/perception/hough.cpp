@@ -507,14 +507,23 @@ int LineExtractor::collect(const ScanPoints& points, const geometry::Line2& line
     if (piece.bounded && (std::min(da, db) > slack || std::max(da, db) < -slack)) continue;
     const int last = piece.last;  // a local: the stores below could alias the piece
     const int near_before = n_near;
-    for (int i = piece.first; i <= last; ++i) {
-      const double d = std::abs(nx * p[i].x() + ny * p[i].y() - rho);
+    auto take = [&](int i, double d) {
       const bool free = used[i] == 0U;
       near[n_near] = i;
       n_near += free && d <= wide ? 1 : 0;
       in[n_in] = i;
       n_in += free && d <= band ? 1 : 0;
+    };
+    int i = piece.first;
+    // The distances two returns at a time, in the two lanes of a packet (the same operations).
+    for (; i + 1 <= last; i += 2) {
+      const Eigen::Array2d xs(p[i].x(), p[i + 1].x());
+      const Eigen::Array2d ys(p[i].y(), p[i + 1].y());
+      const Eigen::Array2d d = (nx * xs + ny * ys - rho).abs();
+      take(i, d[0]);
+      take(i + 1, d[1]);
     }
+    if (i <= last) take(i, std::abs(nx * p[i].x() + ny * p[i].y() - rho));
     if (n_near > near_before) visits_.push_back({static_cast<int>(k), n_near - near_before});
   }
   n_near_ = n_near;
@@ -592,50 +601,69 @@ void LineExtractor::addSegments(const ScanPoints& points, const geometry::Line2&
   // for the refit are gathered in the same pass: an unsplit line, the usual case, needs no
   // other. Two interleaved sets of sums and widest steps, so that the additions and
   // comparisons do not each wait on the last.
-  struct Pass {
-    double sx = 0.0, sy = 0.0, sxx = 0.0, syy = 0.0, sxy = 0.0;
-    double widest_up = 0.0;    // the largest step to a larger offset
-    double widest_down = 0.0;  // ... and to a smaller one
-  };
-  Pass even;
-  Pass odd;
+  //
+  // The two sets are the two lanes of packets (the same operations, lane by lane): lane 0
+  // takes members 0, 2, 4, ..., lane 1 members 1, 3, 5, ...
   const geometry::Vec2 origin = p[members[0]];
+  const Eigen::Array2d o = origin.array();
   double previous = dir.dot(origin);
-  auto visit = [&](int k, Pass& pass) {
-    const int member = members[k];
-    const geometry::Vec2& q = p[member];
-    const double t = dir.dot(q);
-    order[k] = {t, member};
-    pass.widest_up = std::max(pass.widest_up, t - previous);
-    pass.widest_down = std::max(pass.widest_down, previous - t);
-    previous = t;
-    const double x = q.x() - origin.x();
-    const double y = q.y() - origin.y();
-    pass.sx += x;
-    pass.sy += y;
-    pass.sxx += x * x;
-    pass.syy += y * y;
-    pass.sxy += x * y;
-  };
+  Eigen::Array2d up = Eigen::Array2d::Zero();    // the largest step to a larger offset
+  Eigen::Array2d down = Eigen::Array2d::Zero();  // ... and to a smaller one
+  Eigen::Array2d s_even = Eigen::Array2d::Zero();
+  Eigen::Array2d s_odd = Eigen::Array2d::Zero();
+  Eigen::Array2d sq_even = Eigen::Array2d::Zero();
+  Eigen::Array2d sq_odd = Eigen::Array2d::Zero();
+  double sxy_even = 0.0;
+  double sxy_odd = 0.0;
   int k = 0;
   for (; k + 1 < count; k += 2) {
-    visit(k, even);
-    visit(k + 1, odd);
+    const int m0 = members[k];
+    const int m1 = members[k + 1];
+    const geometry::Vec2& q0 = p[m0];
+    const geometry::Vec2& q1 = p[m1];
+    const double t0 = dir.dot(q0);
+    const double t1 = dir.dot(q1);
+    order[k] = {t0, m0};
+    order[k + 1] = {t1, m1};
+    const Eigen::Array2d before(previous, t0);
+    const Eigen::Array2d after(t0, t1);
+    up = up.max(after - before);
+    down = down.max(before - after);
+    previous = t1;
+    const Eigen::Array2d d0 = q0.array() - o;
+    const Eigen::Array2d d1 = q1.array() - o;
+    s_even += d0;
+    s_odd += d1;
+    sq_even += d0 * d0;
+    sq_odd += d1 * d1;
+    sxy_even += d0[0] * d0[1];
+    sxy_odd += d1[0] * d1[1];
   }
-  if (k < count) visit(k, even);
-  const double widest_up = std::max(even.widest_up, odd.widest_up);
-  const double widest_down = std::max(even.widest_down, odd.widest_down);
+  if (k < count) {
+    const int m0 = members[k];
+    const geometry::Vec2& q0 = p[m0];
+    const double t0 = dir.dot(q0);
+    order[k] = {t0, m0};
+    up[0] = std::max(up[0], t0 - previous);
+    down[0] = std::max(down[0], previous - t0);
+    const Eigen::Array2d d0 = q0.array() - o;
+    s_even += d0;
+    sq_even += d0 * d0;
+    sxy_even += d0[0] * d0[1];
+  }
+  const double widest_up = std::max(up[0], up[1]);
+  const double widest_down = std::max(down[0], down[1]);
   // No step down (the differences of finite values are 0 only between equal ones): ascending.
   const bool ascending = !(widest_down > 0.0);
   const bool descending = !(widest_up > 0.0);
   LineMoments moments;
   moments.origin = origin;
   moments.count = count;
-  moments.sx = even.sx + odd.sx;
-  moments.sy = even.sy + odd.sy;
-  moments.sxx = even.sxx + odd.sxx;
-  moments.syy = even.syy + odd.syy;
-  moments.sxy = even.sxy + odd.sxy;
+  moments.sx = s_even[0] + s_odd[0];
+  moments.sy = s_even[1] + s_odd[1];
+  moments.sxx = sq_even[0] + sq_odd[0];
+  moments.syy = sq_even[1] + sq_odd[1];
+  moments.sxy = sxy_even + sxy_odd;
   if ((ascending && widest_up <= search_.min_gap_m) ||
       (descending && widest_down <= search_.min_gap_m)) {
     finishSegment(points, members, count, line.theta, out, &moments, order, dir);

@@ -44,13 +44,21 @@ void PieceSplitter::split(const ScanPoints& points) {
   const double band = band_m_;
   // The next break at or after k (n when none): a loop with no call in it keeps its values in
   // registers.
+  // Returns within the band of each other a few rays apart are never a break (the limit is
+  // at least the band where the factor is not negative): most of a dense scan's, decided
+  // without the range and the factor.
+  int safe_rays = 0;  // factors 1..safe_rays are all ≥ 0
+  while (safe_rays < kCachedRays && factor[safe_rays + 1] >= 0.0) ++safe_rays;
+  const double band2 = band * band;
   auto nextBreak = [&](int k) {
     for (; k < n; ++k) {
       const int ray = index[k - 1];
       const int rays = index[k] - ray;
+      const double step2 = (plane[k] - plane[k - 1]).squaredNorm();
+      if (step2 <= band2 && rays <= safe_rays) continue;
       const double f = rays >= 1 && rays <= kCachedRays ? factor[rays] : stepFactor(rays);
       const double limit = static_cast<double>(range[ray]) * f + band;
-      if (f < 0.0 || (plane[k] - plane[k - 1]).squaredNorm() > limit * limit) break;
+      if (f < 0.0 || step2 > limit * limit) break;
     }
     return k;
   };
@@ -104,12 +112,18 @@ void PieceSplitter::splitRun(const ScanPoints& points, int first, int last) {
           largest_odd = std::max(largest_odd, dx1 * dx1 + dy1 * dy1);
         }
       } else {
+        // Two returns at once in the two lanes of a packet (the same operations, lane by lane).
+        const Eigen::Array2d ax(a.x(), a.x());
+        const Eigen::Array2d ay(a.y(), a.y());
+        Eigen::Array2d widest = Eigen::Array2d::Zero();
         for (; j + 1 < r.last; j += 2) {
-          const double d0 = nx * (p[j].x() - a.x()) + ny * (p[j].y() - a.y());
-          const double d1 = nx * (p[j + 1].x() - a.x()) + ny * (p[j + 1].y() - a.y());
-          largest = std::max(largest, d0 * d0);
-          largest_odd = std::max(largest_odd, d1 * d1);
+          const Eigen::Array2d xs(p[j].x(), p[j + 1].x());
+          const Eigen::Array2d ys(p[j].y(), p[j + 1].y());
+          const Eigen::Array2d d = nx * (xs - ax) + ny * (ys - ay);
+          widest = widest.max(d * d);
         }
+        largest = widest[0];
+        largest_odd = widest[1];
       }
       if (j < r.last) largest = std::max(largest, distance2(j));
       largest = std::max(largest, largest_odd);
@@ -133,20 +147,38 @@ void PieceSplitter::splitRun(const ScanPoints& points, int first, int last) {
     // Two interleaved sets of sums: one alone waits on its last addition each return. (The
     // order of the additions moves the sums by rounding only; a piece's line only seeds the
     // search, whose refits gather their own sums.)
-    LineMoments odd;
-    odd.origin = piece.moments.origin;
+    // Each set's (x, y) sums and squares in the lanes of a packet: LineMoments::add's
+    // operations, lane by lane.
+    const Eigen::Array2d o = piece.moments.origin.array();
+    Eigen::Array2d s_even = Eigen::Array2d::Zero();
+    Eigen::Array2d s_odd = Eigen::Array2d::Zero();
+    Eigen::Array2d sq_even = Eigen::Array2d::Zero();
+    Eigen::Array2d sq_odd = Eigen::Array2d::Zero();
+    double sxy_even = 0.0;
+    double sxy_odd = 0.0;
     int i = r.first;
     for (; i + 1 <= r.last; i += 2) {
-      piece.moments.add(p[i]);
-      odd.add(p[i + 1]);
+      const Eigen::Array2d d0 = p[i].array() - o;
+      const Eigen::Array2d d1 = p[i + 1].array() - o;
+      s_even += d0;
+      s_odd += d1;
+      sq_even += d0 * d0;
+      sq_odd += d1 * d1;
+      sxy_even += d0[0] * d0[1];
+      sxy_odd += d1[0] * d1[1];
     }
-    if (i <= r.last) piece.moments.add(p[i]);
-    piece.moments.count += odd.count;
-    piece.moments.sx += odd.sx;
-    piece.moments.sy += odd.sy;
-    piece.moments.sxx += odd.sxx;
-    piece.moments.syy += odd.syy;
-    piece.moments.sxy += odd.sxy;
+    if (i <= r.last) {
+      const Eigen::Array2d d0 = p[i].array() - o;
+      s_even += d0;
+      sq_even += d0 * d0;
+      sxy_even += d0[0] * d0[1];
+    }
+    piece.moments.count = r.last - r.first + 1;
+    piece.moments.sx = s_even[0] + s_odd[0];
+    piece.moments.sy = s_even[1] + s_odd[1];
+    piece.moments.sxx = sq_even[0] + sq_odd[0];
+    piece.moments.syy = sq_even[1] + sq_odd[1];
+    piece.moments.sxy = sxy_even + sxy_odd;
     pieces_.push_back(piece);
   }
 }
