@@ -5,6 +5,7 @@
 #include <cstring>
 #include <limits>
 
+#include "perception/lanes.hpp"
 #include "perception/line_fit.hpp"
 
 namespace bi::perception {
@@ -515,11 +516,11 @@ int LineExtractor::collect(const ScanPoints& points, const geometry::Line2& line
       n_in += free && d <= band ? 1 : 0;
     };
     int i = piece.first;
-    // The distances two returns at a time, in the two lanes of a packet (the same operations).
+    // The distances two returns at a time, in the two lanes (the same operations).
     for (; i + 1 <= last; i += 2) {
-      const Eigen::Array2d xs(p[i].x(), p[i + 1].x());
-      const Eigen::Array2d ys(p[i].y(), p[i + 1].y());
-      const Eigen::Array2d d = (nx * xs + ny * ys - rho).abs();
+      const Lanes xs = {p[i].x(), p[i + 1].x()};
+      const Lanes ys = {p[i].y(), p[i + 1].y()};
+      const Lanes d = lanesAbs(nx * xs + ny * ys - rho);
       take(i, d[0]);
       take(i + 1, d[1]);
     }
@@ -602,17 +603,17 @@ void LineExtractor::addSegments(const ScanPoints& points, const geometry::Line2&
   // other. Two interleaved sets of sums and widest steps, so that the additions and
   // comparisons do not each wait on the last.
   //
-  // The two sets are the two lanes of packets (the same operations, lane by lane): lane 0
+  // The two sets are the two lanes of registers (the same operations, lane by lane): lane 0
   // takes members 0, 2, 4, ..., lane 1 members 1, 3, 5, ...
   const geometry::Vec2 origin = p[members[0]];
-  const Eigen::Array2d o = origin.array();
+  const Lanes o = {origin.x(), origin.y()};
   double previous = dir.dot(origin);
-  Eigen::Array2d up = Eigen::Array2d::Zero();    // the largest step to a larger offset
-  Eigen::Array2d down = Eigen::Array2d::Zero();  // ... and to a smaller one
-  Eigen::Array2d s_even = Eigen::Array2d::Zero();
-  Eigen::Array2d s_odd = Eigen::Array2d::Zero();
-  Eigen::Array2d sq_even = Eigen::Array2d::Zero();
-  Eigen::Array2d sq_odd = Eigen::Array2d::Zero();
+  Lanes up = {0.0, 0.0};    // the largest step to a larger offset
+  Lanes down = {0.0, 0.0};  // ... and to a smaller one
+  Lanes s_even = {0.0, 0.0};
+  Lanes s_odd = {0.0, 0.0};
+  Lanes sq_even = {0.0, 0.0};
+  Lanes sq_odd = {0.0, 0.0};
   double sxy_even = 0.0;
   double sxy_odd = 0.0;
   int k = 0;
@@ -625,13 +626,13 @@ void LineExtractor::addSegments(const ScanPoints& points, const geometry::Line2&
     const double t1 = dir.dot(q1);
     order[k] = {t0, m0};
     order[k + 1] = {t1, m1};
-    const Eigen::Array2d before(previous, t0);
-    const Eigen::Array2d after(t0, t1);
-    up = up.max(after - before);
-    down = down.max(before - after);
+    const Lanes before = {previous, t0};
+    const Lanes after = {t0, t1};
+    up = lanesMax(up, after - before);
+    down = lanesMax(down, before - after);
     previous = t1;
-    const Eigen::Array2d d0 = q0.array() - o;
-    const Eigen::Array2d d1 = q1.array() - o;
+    const Lanes d0 = Lanes{q0.x(), q0.y()} - o;
+    const Lanes d1 = Lanes{q1.x(), q1.y()} - o;
     s_even += d0;
     s_odd += d1;
     sq_even += d0 * d0;
@@ -646,7 +647,7 @@ void LineExtractor::addSegments(const ScanPoints& points, const geometry::Line2&
     order[k] = {t0, m0};
     up[0] = std::max(up[0], t0 - previous);
     down[0] = std::max(down[0], previous - t0);
-    const Eigen::Array2d d0 = q0.array() - o;
+    const Lanes d0 = Lanes{q0.x(), q0.y()} - o;
     s_even += d0;
     sq_even += d0 * d0;
     sxy_even += d0[0] * d0[1];

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "perception/lanes.hpp"
+
 namespace bi::perception {
 namespace {
 
@@ -112,15 +114,13 @@ void PieceSplitter::splitRun(const ScanPoints& points, int first, int last) {
           largest_odd = std::max(largest_odd, dx1 * dx1 + dy1 * dy1);
         }
       } else {
-        // Two returns at once in the two lanes of a packet (the same operations, lane by lane).
-        const Eigen::Array2d ax(a.x(), a.x());
-        const Eigen::Array2d ay(a.y(), a.y());
-        Eigen::Array2d widest = Eigen::Array2d::Zero();
+        // Two returns at once in the two lanes of a register (the same operations, lane by lane).
+        Lanes widest = {0.0, 0.0};
         for (; j + 1 < r.last; j += 2) {
-          const Eigen::Array2d xs(p[j].x(), p[j + 1].x());
-          const Eigen::Array2d ys(p[j].y(), p[j + 1].y());
-          const Eigen::Array2d d = nx * (xs - ax) + ny * (ys - ay);
-          widest = widest.max(d * d);
+          const Lanes xs = {p[j].x(), p[j + 1].x()};
+          const Lanes ys = {p[j].y(), p[j + 1].y()};
+          const Lanes d = nx * (xs - a.x()) + ny * (ys - a.y());
+          widest = lanesMax(widest, d * d);
         }
         largest = widest[0];
         largest_odd = widest[1];
@@ -147,19 +147,19 @@ void PieceSplitter::splitRun(const ScanPoints& points, int first, int last) {
     // Two interleaved sets of sums: one alone waits on its last addition each return. (The
     // order of the additions moves the sums by rounding only; a piece's line only seeds the
     // search, whose refits gather their own sums.)
-    // Each set's (x, y) sums and squares in the lanes of a packet: LineMoments::add's
+    // Each set's (x, y) sums and squares in the two lanes: LineMoments::add's
     // operations, lane by lane.
-    const Eigen::Array2d o = piece.moments.origin.array();
-    Eigen::Array2d s_even = Eigen::Array2d::Zero();
-    Eigen::Array2d s_odd = Eigen::Array2d::Zero();
-    Eigen::Array2d sq_even = Eigen::Array2d::Zero();
-    Eigen::Array2d sq_odd = Eigen::Array2d::Zero();
+    const Lanes o = {piece.moments.origin.x(), piece.moments.origin.y()};
+    Lanes s_even = {0.0, 0.0};
+    Lanes s_odd = {0.0, 0.0};
+    Lanes sq_even = {0.0, 0.0};
+    Lanes sq_odd = {0.0, 0.0};
     double sxy_even = 0.0;
     double sxy_odd = 0.0;
     int i = r.first;
     for (; i + 1 <= r.last; i += 2) {
-      const Eigen::Array2d d0 = p[i].array() - o;
-      const Eigen::Array2d d1 = p[i + 1].array() - o;
+      const Lanes d0 = Lanes{p[i].x(), p[i].y()} - o;
+      const Lanes d1 = Lanes{p[i + 1].x(), p[i + 1].y()} - o;
       s_even += d0;
       s_odd += d1;
       sq_even += d0 * d0;
@@ -168,7 +168,7 @@ void PieceSplitter::splitRun(const ScanPoints& points, int first, int last) {
       sxy_odd += d1[0] * d1[1];
     }
     if (i <= r.last) {
-      const Eigen::Array2d d0 = p[i].array() - o;
+      const Lanes d0 = Lanes{p[i].x(), p[i].y()} - o;
       s_even += d0;
       sq_even += d0 * d0;
       sxy_even += d0[0] * d0[1];
