@@ -90,7 +90,7 @@ std::optional<std::string> validate(const SupervisorConfig& c) {
     return "web_aim_max_tilt_deg must be within (0, 90]";
   }
   if (c.max_dt_s < c.scan_timeout_s * 0.5) return "max_dt_s must be at least scan_timeout_s / 2";
-  return std::nullopt;
+  return validate(c.odometry);
 }
 
 }  // namespace bi::autonomy

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "autonomy/line_odometry.hpp"
 #include "autonomy/web_aim.hpp"
 #include "control/control_config.hpp"
 #include "geometry/types.hpp"
@@ -103,6 +104,10 @@ struct SupervisorConfig {
   // each scan). A girder sweep's end also sets it outright.
   double yaw_anchor_gain = 0.2;
   double max_dt_s = 1.0;              // a longer gap between frames is a stale stream
+
+  // A hop's position from the structure in view (line_odometry.hpp) where the scans see any;
+  // off: the velocity estimate alone.
+  LineOdometryConfig odometry;
 
   // Where the inspection camera looks on a girder's web (its field of view, and the two
   // alternating aims of a web deeper than the frame).

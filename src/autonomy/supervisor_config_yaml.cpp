@@ -53,6 +53,13 @@ void readSupervisorConfig(const MapReader& section, SupervisorConfig& c) {
       {"face_search_m", &c.face_search_m, Range::nonNegative(100.0)},
       {"face_search_floor_m", &c.face_search_floor_m, Range::nonNegative(100.0)},
       {"web_aim_dwell_s", &c.web_aim.dwell_s, Range::positive(600.0)},
+      {"odometry_min_length_m", &c.odometry.min_length_m, Range::nonNegative(100.0)},
+      {"odometry_gate_m", &c.odometry.gate_m, Range::positive(5.0)},
+      {"odometry_line_sigma_m", &c.odometry.line_sigma_m, Range::positive(1.0)},
+      {"odometry_edge_sigma_m", &c.odometry.edge_sigma_m, Range::positive(1.0)},
+      {"odometry_edge_max_range_m", &c.odometry.edge_max_range_m, Range::positive(100.0)},
+      {"odometry_drift_m2_per_s", &c.odometry.drift_variance_m2_per_s, Range::nonNegative(10.0)},
+      {"odometry_forget_s", &c.odometry.forget_s, Range::positive(600.0)},
   };
   // Angles are read in degrees, the unit their keys name.
   struct DegreeField {
@@ -64,11 +71,14 @@ void readSupervisorConfig(const MapReader& section, SupervisorConfig& c) {
       {"camera_vertical_fov_deg", &c.web_aim.vertical_fov_rad, Range::between(1.0, 179.0)},
       {"web_aim_margin_deg", &c.web_aim.margin_rad, Range::between(0.0, 45.0)},
       {"web_aim_max_tilt_deg", &c.web_aim.max_tilt_rad, Range::between(1.0, 90.0)},
+      {"odometry_gate_angle_deg", &c.odometry.gate_angle_rad, Range::between(0.1, 28.0)},
+      {"odometry_max_yaw_rate_deg_s", &c.odometry.max_yaw_rate_rad_s, Range::between(0.1, 360.0)},
   };
   const std::vector<CountField> counts = {
       {"min_close_returns", &c.min_close_returns}, {"settle_steps", &c.settle_steps},
       {"reacquire_steps", &c.reacquire_steps},     {"cue_confirm_steps", &c.cue_confirm_steps},
       {"hop_min_returns", &c.hop_min_returns},
+      {"odometry_min_support", &c.odometry.min_support},
   };
   std::vector<std::string_view> keys;
   for (const auto& f : numbers) keys.push_back(f.key);
@@ -76,6 +86,7 @@ void readSupervisorConfig(const MapReader& section, SupervisorConfig& c) {
   for (const auto& f : degrees) keys.push_back(f.key);
   keys.push_back("dead_reckoning");
   keys.push_back("land_at_end");
+  keys.push_back("hop_odometry");
   section.allowKeys(keys);
   yaml::readNumbers(section, numbers);
   for (const auto& f : degrees) {
@@ -94,6 +105,7 @@ void readSupervisorConfig(const MapReader& section, SupervisorConfig& c) {
             : DeadReckoning::kVelocityEstimate;
   }
   c.land_at_end = section.boolean("land_at_end", c.land_at_end);
+  c.odometry.enabled = section.boolean("hop_odometry", c.odometry.enabled);
   if (const auto problem = validate(c)) section.failHere(*problem);
 }
 

@@ -96,6 +96,8 @@ SupervisorCore::SupervisorCore(const planning::Plan& plan, const SupervisorConfi
       perception_(perception_config),
       follower_(config.control),
       clearance_(perception_config, clearanceConfig(config)),
+      odometry_(config.odometry, perception_config.horizontal_mount,
+                perception_config.vertical_mount),
       yaw_estimate_(config.initial_yaw_rad) {
   events_.reserve(64 + 16 * plan_.legs.size());
   switches_.reserve(8 + 2 * plan_.legs.size());
@@ -309,6 +311,7 @@ void SupervisorCore::startHop() {
   hop_segment_ = 0;
   hop_travelled_m_ = 0.0;
   hop_position_ = hop_points_.front();
+  hop_corrected_ = Vec3::Zero();
   hop_blind_ = false;
   // Face the next surface on arrival: the first horizontal sweep before the next hop says how.
   // A way through another surface's node is several hops in a row: look past them, or the last
@@ -560,6 +563,25 @@ msg::VelocityCommand SupervisorCore::decide(const msg::SensorFrame& frame,
   imu_pitch_ = frame.imu.pitch;
   follower_.setAttitude(imu_roll_, imu_pitch_);
   follow_out_ = control::FollowerOutput{};
+  // The hop's position estimate runs in every state (a back-away in a hop moves the drone too,
+  // and landmarks seen before the hop are still in view at its start). The velocity at this
+  // decision and at the last one, averaged over the time between: at the LiDAR's 2 Hz the one
+  // at this end alone overstates the motion while speeding up.
+  const Vec3 world_velocity = yawRotate(deadReckonedVelocity(), yaw_estimate_);
+  step_motion_ = odometry_.predict(0.5 * (world_velocity + last_world_velocity_), dt);
+  last_world_velocity_ = world_velocity;
+  step_correction_ = Vec3::Zero();
+  // A scan taken while turning is smeared along its sweep; the next one is not.
+  const bool turning = std::isfinite(frame.imu.yaw_rate) &&
+                       std::abs(frame.imu.yaw_rate) > config_.odometry.max_yaw_rate_rad_s;
+  if (frame.horizontal_fresh && !turning) {
+    step_correction_ += odometry_.correct(perception::ScanRole::kHorizontal, frame.horizontal,
+                                          yaw_estimate_, t_);
+  }
+  if (frame.vertical_fresh && !turning) {
+    step_correction_ += odometry_.correct(perception::ScanRole::kVertical, frame.vertical,
+                                          yaw_estimate_, t_);
+  }
 
   if (state_ == State::kStale) {
     const State back = resume_;
@@ -610,7 +632,7 @@ msg::VelocityCommand SupervisorCore::decide(const msg::SensorFrame& frame,
   }
   if (state_ == State::kBackAway) {
     // Backing away during a hop moves the drone too: the hop's position estimate goes with it.
-    if (resume_ == State::kHop) trackHop(dt);
+    if (resume_ == State::kHop) trackHop();
     if (clear.coherence >= config_.back_away_coherence) {
       // Closing in fast (a gust), the vehicle must first cancel that speed, then back away.
       hold.linear_body = clear.away_body * std::min(4.0 * config_.back_away_speed_mps,
@@ -650,7 +672,7 @@ msg::VelocityCommand SupervisorCore::decideState(const perception::PerceptionRes
     case State::kLost: return lost(perceived, dt);
     case State::kPassColumn: return passColumn(perceived, dt);
     case State::kDescend: return descend(perceived, dt);
-    case State::kHop: return hop(dt);
+    case State::kHop: return hop();
     case State::kLand: return land();
     default: return hold;
   }
@@ -969,12 +991,15 @@ double SupervisorCore::standoffCorrection(double distance_m) const {
   return std::clamp(g.kp * (distance_m - target), -g.output_limit, g.output_limit);
 }
 
-// The hop's dead-reckoned position, in the world through the yaw estimate, and its progress
-// along the current segment. Progress only grows: a push back off the way (the repulsion from
-// ground near the hop's end) must not hold the drone there, hovering, for ever.
-void SupervisorCore::trackHop(double dt) {
-  const Vec3 world_velocity = yawRotate(deadReckonedVelocity(), yaw_estimate_);
-  hop_position_ += world_velocity * dt;
+// The hop's position, dead reckoned in the world through the yaw estimate and corrected by
+// the odometry, and its progress along the current segment. The dead-reckoned part of the
+// progress only grows: a push back off the way (the repulsion from ground near the hop's end)
+// must not hold the drone there, hovering, for ever. The odometry's correction counts either
+// way: it says where the drone really is, and a climb the velocity estimate overstates must
+// go on.
+void SupervisorCore::trackHop() {
+  hop_position_ += step_motion_ + step_correction_;
+  hop_corrected_ += step_correction_;
   while (hop_segment_ + 1 < hop_points_.size()) {
     const Vec3 d = hop_points_[hop_segment_ + 1] - hop_points_[hop_segment_];
     const double length = d.norm();
@@ -983,14 +1008,16 @@ void SupervisorCore::trackHop(double dt) {
       ++hop_segment_;
       continue;
     }
-    hop_travelled_m_ += std::max(0.0, world_velocity.dot(d / length)) * dt;
+    const Vec3 u = d / length;
+    hop_travelled_m_ = std::max(
+        0.0, hop_travelled_m_ + std::max(0.0, step_motion_.dot(u)) + step_correction_.dot(u));
     return;
   }
 }
 
-msg::VelocityCommand SupervisorCore::hop(double dt) {
+msg::VelocityCommand SupervisorCore::hop() {
   msg::VelocityCommand command{t_, Vec3::Zero(), 0.0};
-  trackHop(dt);
+  trackHop();
   const Clearance& clear = clearance_.last();
   if (clear.returns < config_.hop_min_returns) {
     if (!hop_blind_) {
@@ -1028,8 +1055,14 @@ msg::VelocityCommand SupervisorCore::hop(double dt) {
     }
     return command;
   }
-  finishLeg("dead_reckoning", "hop flown: " + std::to_string(hop_points_.size() - 1) +
-                                  " segments by dead reckoning");
+  finishLeg("dead_reckoning",
+            "hop flown: " + std::to_string(hop_points_.size() - 1) +
+                " segments by dead reckoning" +
+                (hop_corrected_.isZero()
+                     ? std::string()
+                     : ", corrected by " + num(hop_corrected_.x()) + ", " +
+                           num(hop_corrected_.y()) + ", " + num(hop_corrected_.z()) +
+                           " m from the structure in view"));
   return command;
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "autonomy/clearance.hpp"
+#include "autonomy/line_odometry.hpp"
 #include "autonomy/supervisor_config.hpp"
 #include "autonomy/supervisor_types.hpp"
 #include "control/surface_follower.hpp"
@@ -48,8 +49,9 @@ class SupervisorCore {
   msg::VelocityCommand descend(const perception::PerceptionResult& perceived, double dt);
   std::optional<geometry::Vec2> columnAside(const perception::PerceptionResult& perceived) const;
   double standoffCorrection(double distance_m) const;
-  msg::VelocityCommand hop(double dt);
-  void trackHop(double dt);
+  msg::VelocityCommand hop();
+  // Moves the hop's position and progress on by this decision's motion (odometry_).
+  void trackHop();
   msg::VelocityCommand land();
   // The ground's height below (vertical scan), bridging the last metre where its cue fails.
   double groundHeight() const;
@@ -96,6 +98,11 @@ class SupervisorCore {
   perception::Perception perception_;
   control::SurfaceFollower follower_;
   ClearanceMonitor clearance_;
+  LineOdometry odometry_;
+  // This decision's dead-reckoned motion and the odometry's correction to it (world, m).
+  geometry::Vec3 step_motion_ = geometry::Vec3::Zero();
+  geometry::Vec3 step_correction_ = geometry::Vec3::Zero();
+  geometry::Vec3 last_world_velocity_ = geometry::Vec3::Zero();  // at the last decision
 
   State state_ = State::kAcquire;
   State resume_ = State::kAcquire;
@@ -135,6 +142,7 @@ class SupervisorCore {
   std::size_t hop_segment_ = 0;
   double hop_travelled_m_ = 0.0;  // along the current segment
   geometry::Vec3 hop_position_ = geometry::Vec3::Zero();  // dead reckoned, world
+  geometry::Vec3 hop_corrected_ = geometry::Vec3::Zero();  // by the odometry, this hop
   std::optional<double> hop_yaw_;
   bool hop_blind_ = false;
   // Where the finished leg left the drone, from its planned exit (hopStartOffset): the next

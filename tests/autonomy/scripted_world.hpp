@@ -114,7 +114,9 @@ class ScriptedWorld {
   }
 
   // Raw scans: the face ahead at the standoff (horizontal ±70°, vertical ±45°) and the ground
-  // below in the vertical scan.
+  // below in the vertical scan. They are drawn around the drone, not from a fixed structure:
+  // the face's ends move with it. The hop's odometry (line_odometry.hpp), which takes them
+  // for the structure's, is off in the tests that hop along the face.
   msg::SensorFrame frame(double t, bool fresh = true) const {
     msg::SensorFrame f;
     f.stamp_s = t;

@@ -325,6 +325,7 @@ TEST(Supervisor, HopFliesTheNetDisplacementByDeadReckoning) {
   plan.legs.push_back(test::hopLeg("C", {0, -4.5, 3.0}, {30, -4.5, 3.0}));
   plan.legs.push_back(test::surfaceLeg("C", Routine::CU, {30, -4.5, 3.0}, {30, -4.5, 16.0}));
   SupervisorConfig config = defaultSupervisorConfig();
+  config.odometry.enabled = false;  // ScriptedWorld::frame: no fixed structure
   config.dead_reckoning = DeadReckoning::kOwnCommands;
   Supervisor supervisor(plan, config, perception::defaultPerceptionConfig());
   fly(supervisor, world, 90.0, [&](double, msg::SensorFrame&, perception::PerceptionResult&) {});
@@ -355,6 +356,7 @@ TEST(Supervisor, HopFliesBackOntoItsLineAfterBeingPushedOff) {
   auto arrival = [&](double gain) {
     ScriptedWorld world({0.0, -4.5, 6.0});  // the ground out of the soft band
     SupervisorConfig config = defaultSupervisorConfig();
+    config.odometry.enabled = false;  // ScriptedWorld::frame: no fixed structure
     config.hop_track_gain = gain;
     Supervisor supervisor(plan, config, perception::defaultPerceptionConfig());
     double pushed_to = 0.0;
@@ -385,6 +387,7 @@ TEST(Supervisor, HopsInARowFaceTheSurfaceAfterTheLastOne) {
   plan.legs.push_back(test::hopLeg("C", {29.5, -4.5, 3.0}, {30, -4.5, 3.0}));
   plan.legs.push_back(test::surfaceLeg("C", Routine::CU, {30, -4.5, 3.0}, {30, -4.5, 16.0}));
   SupervisorConfig config = defaultSupervisorConfig();
+  config.odometry.enabled = false;  // ScriptedWorld::frame: no fixed structure
   config.initial_yaw_rad = -0.5 * geometry::kPi;  // it knows how it stands at launch
   Supervisor supervisor(plan, config, perception::defaultPerceptionConfig());
   double yaw_on_arrival = std::nan("");

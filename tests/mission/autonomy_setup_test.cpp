@@ -127,6 +127,26 @@ TEST(AutonomySetup, TheCameraAimIsSetInDegrees) {
             std::string::npos);
 }
 
+TEST(AutonomySetup, TheHopOdometryIsSetFromTheFile) {
+  const MissionSettings settings = parseMissionSettings(
+      "supervisor:\n  hop_odometry: false\n  odometry_gate_m: 0.5\n"
+      "  odometry_gate_angle_deg: 5\n  odometry_min_support: 20\n  odometry_forget_s: 4\n",
+      "m.yaml");
+  const AutonomySetup s = autonomySetup(settings, nullptr);
+  EXPECT_FALSE(s.supervisor.odometry.enabled);
+  EXPECT_DOUBLE_EQ(s.supervisor.odometry.gate_m, 0.5);
+  EXPECT_NEAR(s.supervisor.odometry.gate_angle_rad, geometry::degToRad(5.0), 1e-12);
+  EXPECT_EQ(s.supervisor.odometry.min_support, 20);
+  EXPECT_DOUBLE_EQ(s.supervisor.odometry.forget_s, 4.0);
+  // On unless the file says otherwise.
+  EXPECT_TRUE(autonomySetup(parseMissionSettings("supervisor: {}\n", "m.yaml"), nullptr)
+                  .supervisor.odometry.enabled);
+  EXPECT_NE(errorOf("supervisor: {odometry_gate_m: 0}\n").find("odometry_gate_m"),
+            std::string::npos);
+  EXPECT_NE(errorOf("supervisor: {odometry_min_support: 1}\n").find("odometry_min_support"),
+            std::string::npos);
+}
+
 TEST(AutonomySetup, BadSectionsNameTheLineAndField) {
   const std::string typo = errorOf("supervisor:\n  lost_timout_s: 5\n");
   EXPECT_EQ(typo.rfind("m.yaml:2:3: ", 0), 0u) << typo;

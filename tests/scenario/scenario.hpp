@@ -92,6 +92,8 @@ inline planning::Plan oneLegPlan(const bridge::Surfaces& surfaces, const std::st
 struct FlightSetup {
   sim::SimulatorConfig simulator;
   mission::LoopConfig loop;
+  // Changes to the supervisor's configuration after autonomySetup (none by default).
+  std::function<void(autonomy::SupervisorConfig&)> tune_supervisor;
   FlightSetup() {
     simulator.sim.seed = 1;
     loop.time_limit_margin_s = 60.0;
@@ -124,6 +126,7 @@ inline Flight fly(const Scene& s, const planning::Plan& plan, const FlightSetup&
       mission::autonomySetup(kNoMissionFile, s.bridge.model ? &*s.bridge.model : nullptr);
   // The operator knows which way the drone faces at launch (as flyBridge does).
   autonomy.supervisor.initial_yaw_rad = mission::startState(plan, s.bridge.surfaces).yaw;
+  if (setup.tune_supervisor) setup.tune_supervisor(autonomy.supervisor);
   mission::SupervisorAutopilot real(plan, autonomy.supervisor, autonomy.perception);
   mission::Autopilot& pilot = wrap ? wrap(real) : real;
   Flight flight;
