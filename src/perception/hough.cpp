@@ -456,22 +456,31 @@ LineMoments LineExtractor::moments(const ScanPoints& points, const geometry::Lin
   const double ny = normal.y();
   const double ox = m.origin.x();
   const double oy = m.origin.y();
-  const int n = static_cast<int>(points.plane.size());
   const geometry::Vec2* p = points.plane.data();
   const std::uint8_t* used = used_.data();
-  // Branchless (the compiler vectorises it): a return outside the band weighs 0.
+  // Branchless (the compiler vectorises it): a return outside the band weighs 0. As in
+  // collect(), a piece whose ends both lie farther beyond the band than the splitter's band has
+  // no return in it: skipped (it would only add zeros; the members are summed in the same order).
+  const double rho = line.rho;
+  const double slack = band + splitter_.band();
   double count = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, syy = 0.0, sxy = 0.0;
-  for (int i = 0; i < n; ++i) {
-    const double x = p[i].x() - ox;
-    const double y = p[i].y() - oy;
-    const double d = nx * x + ny * y;  // the foot lies on the line
-    const double w = (used[i] == 0U && std::abs(d) <= band) ? 1.0 : 0.0;
-    count += w;
-    sx += w * x;
-    sy += w * y;
-    sxx += w * x * x;
-    syy += w * y * y;
-    sxy += w * x * y;
+  for (const ScanPiece& piece : splitter_.pieces()) {
+    const double da = nx * p[piece.first].x() + ny * p[piece.first].y() - rho;
+    const double db = nx * p[piece.last].x() + ny * p[piece.last].y() - rho;
+    if (piece.bounded && (std::min(da, db) > slack || std::max(da, db) < -slack)) continue;
+    const int last = piece.last;
+    for (int i = piece.first; i <= last; ++i) {
+      const double x = p[i].x() - ox;
+      const double y = p[i].y() - oy;
+      const double d = nx * x + ny * y;  // the foot lies on the line
+      const double w = (used[i] == 0U && std::abs(d) <= band) ? 1.0 : 0.0;
+      count += w;
+      sx += w * x;
+      sy += w * y;
+      sxx += w * x * x;
+      syy += w * y * y;
+      sxy += w * x * y;
+    }
   }
   m.count = static_cast<int>(count);
   m.sx = sx;
