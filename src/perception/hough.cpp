@@ -424,9 +424,10 @@ LineExtractor::LineExtractor(const LineSearch& search)
   cell_mark_.assign(acc_.size(), std::uint16_t{0});
   pair_sums_.assign(acc_.size() + 2 * static_cast<std::size_t>(row_), 0);
   peak_mask_.assign(static_cast<std::size_t>(row_) + 8, 0);
+  row_span_.assign(static_cast<std::size_t>(n_theta_), RowSpan{1, 0});
 }
 
-void LineExtractor::voteAll(int voters, int delta, bool record) {
+void LineExtractor::voteAll(int voters, int delta, bool record, bool spans) {
   // Row by row: the bins of a row are computed for all voters at once (vectorised), then
   // counted.
   std::int16_t* row = acc_.data();
@@ -440,6 +441,17 @@ void LineExtractor::voteAll(int voters, int delta, bool record) {
     const float s = sin_[static_cast<std::size_t>(k)];
     for (int v = 0; v < voters; ++v) bins[v] = rhoBin(vx[v] * c + vy[v] * s);
     for (int v = 0; v < voters; ++v) row[bins[v]] = static_cast<std::int16_t>(row[bins[v]] + d);
+    if (spans) {
+      // The row's voted bins (the dump cell aside): the dense pass reads only these.
+      std::uint16_t lo = static_cast<std::uint16_t>(n_rho_);
+      std::uint16_t hi = 0;
+      for (int v = 0; v < voters; ++v) {
+        const std::uint16_t b = bins[v];
+        lo = b < lo ? b : lo;
+        hi = b < n_rho_ && b > hi ? b : hi;
+      }
+      row_span_[static_cast<std::size_t>(k)] = {lo, hi};
+    }
     if (record) {
       const auto base = static_cast<std::uint32_t>(k * row_);
       for (int v = 0; v < voters; ++v) touched[v] = base + bins[v];
@@ -918,7 +930,7 @@ void LineExtractor::houghSearch(const ScanPoints& points, LineSet& out) {
   const std::size_t row = static_cast<std::size_t>(row_);
   const std::size_t bins = static_cast<std::size_t>(n_rho_);
   const bool sparse = 4 * static_cast<std::size_t>(voters) * rows < acc_.size();
-  voteAll(voters, 1, sparse);
+  voteAll(voters, 1, sparse, !sparse);
   const std::size_t n_touched = sparse ? static_cast<std::size_t>(voters) * rows : 0;
   const int min_votes = std::max(3, search_.min_support / stride);
   std::int16_t* a = acc_.data();
@@ -963,31 +975,49 @@ void LineExtractor::houghSearch(const ScanPoints& points, LineSet& out) {
   } else {
     // Sums of neighbouring pairs, row by row, framed by a zero row above and below and a zero
     // in each row's dump position; then the local maxima over the threshold as a mask
-    // (branchless, vectorised); only the few set cells are visited.
+    // (branchless, vectorised); only the few set cells are visited. A pair sum can be nonzero
+    // only from the cell before a row's first voted bin to its last (row_span_): only that
+    // span is summed and searched, the sums elsewhere are kept zero (cleared after the
+    // search), and the candidates come out in the same order as from whole rows.
     std::int16_t* sums = pair_sums_.data() + row;  // row k of the sums starts at sums + k * row
+    auto span = [&](std::size_t k, std::size_t& j0, std::size_t& j1) {
+      const RowSpan& r = row_span_[k];
+      if (r.lo > r.hi) return false;  // no vote in the row's bins
+      j0 = r.lo == 0 ? 0 : static_cast<std::size_t>(r.lo) - 1;
+      j1 = r.hi;  // inclusive
+      return true;
+    };
     for (std::size_t k = 0; k < rows; ++k) {
+      std::size_t j0 = 0, j1 = 0;
+      if (!span(k, j0, j1)) continue;
       const std::int16_t* r = a + k * row;
       std::int16_t* sr = sums + k * row;
-      for (std::size_t j = 0; j < bins; ++j) sr[j] = static_cast<std::int16_t>(r[j] + r[j + 1]);
-      sr[bins] = 0;
+      for (std::size_t j = j0; j <= j1; ++j) sr[j] = static_cast<std::int16_t>(r[j] + r[j + 1]);
     }
     std::uint8_t* mask = peak_mask_.data();
     for (std::size_t k = 0; k < rows; ++k) {
+      std::size_t j0 = 0, j1 = 0;
+      if (!span(k, j0, j1)) continue;
       const std::int16_t* sr = sums + k * row;
       const std::int16_t* up = sr - row;
       const std::int16_t* down = sr + row;
-      mask[0] = static_cast<std::uint8_t>(sr[0] >= threshold && sr[0] >= sr[1] && sr[0] >= up[0] &&
-                                          sr[0] >= down[0]);
-      for (std::size_t j = 1; j < bins; ++j) {
+      std::size_t j = j0;
+      if (j == 0) {
+        mask[0] = static_cast<std::uint8_t>(sr[0] >= threshold && sr[0] >= sr[1] &&
+                                            sr[0] >= up[0] && sr[0] >= down[0]);
+        j = 1;
+      }
+      for (; j <= j1; ++j) {
         const std::int16_t v = sr[j];
         mask[j] = static_cast<std::uint8_t>((v >= threshold) & (v >= sr[j - 1]) & (v >= sr[j + 1]) &
                                             (v >= up[j]) & (v >= down[j]));
       }
-      for (std::size_t j = 0; j < bins; j += 8) {
+      for (j = j0; j <= j1; j += 8) {
+        const std::size_t end = std::min(j1 + 1, j + 8);
         std::uint64_t word = 0;
-        std::memcpy(&word, mask + j, sizeof word);  // the mask has 8 spare bytes
+        std::memcpy(&word, mask + j, end - j);
         if (word == 0) continue;
-        for (std::size_t b = j; b < std::min(bins, j + 8); ++b) {
+        for (std::size_t b = j; b < end; ++b) {
           if (mask[b] != 0U) {
             candidates[n_candidates++] = {sr[b], static_cast<std::uint32_t>(k * row + b)};
           }
@@ -1049,15 +1079,24 @@ void LineExtractor::houghSearch(const ScanPoints& points, LineSet& out) {
       voter_y_[static_cast<std::size_t>(unvoters)] = static_cast<float>(points.plane[static_cast<std::size_t>(member)].y());
       ++unvoters;
     }
-    voteAll(unvoters, -1, false);
+    voteAll(unvoters, -1, false, false);
     for (std::size_t kk = 0; kk < rows; ++kk) a[kk * row + bins] = 0;
     if (pair(peak) >= current) suppress(peak);  // progress whatever the band
   }
-  // All zeros again for the next search: only the cells the voters touched can be nonzero.
+  // All zeros again for the next search: only the cells the voters touched can be nonzero
+  // (and, dense, the sums of the rows' spans).
   if (sparse) {
     for (std::size_t t = 0; t < n_touched; ++t) a[touched_[t]] = 0;
   } else {
-    std::fill(acc_.begin(), acc_.end(), std::int16_t{0});
+    std::int16_t* sums = pair_sums_.data() + row;
+    for (std::size_t k = 0; k < rows; ++k) {
+      a[k * row + bins] = 0;  // the dump cell
+      const RowSpan& r = row_span_[k];
+      if (r.lo > r.hi) continue;
+      const std::size_t j0 = r.lo == 0 ? 0 : static_cast<std::size_t>(r.lo) - 1;
+      std::fill(a + k * row + r.lo, a + k * row + r.hi + 1, std::int16_t{0});
+      std::fill(sums + k * row + j0, sums + k * row + r.hi + 1, std::int16_t{0});
+    }
   }
 }
 

@@ -32,8 +32,9 @@ class LineExtractor {
 
  private:
   // Adds `delta` to the cells of the first `voters` points of voter_x_/voter_y_; with
-  // `record`, lists the cells in touched_ (row by row).
-  void voteAll(int voters, int delta, bool record);
+  // `record`, lists the cells in touched_ (row by row); with `spans`, notes each row's first
+  // and last voted bin in row_span_.
+  void voteAll(int voters, int delta, bool record, bool spans);
   // Refits `line` (`passes` TLS refits, the first on the returns within `first_band`), then
   // adds its segments; true when a segment was added, and then its returns are explained.
   // `normal`: line.normal() (computed once by the caller, often from the fit it came from).
@@ -119,6 +120,11 @@ class LineExtractor {
   std::vector<Candidate, UninitialisedAllocator<Candidate>> candidates_;
   std::vector<std::int16_t> pair_sums_;  // framed by a zero row above and below
   std::vector<std::uint8_t> peak_mask_;  // one row's local maxima
+  struct RowSpan {
+    std::uint16_t lo;  // lo > hi: no vote in the row's bins
+    std::uint16_t hi;
+  };
+  std::vector<RowSpan> row_span_;  // per θ row, the dense search's voted bins
   std::vector<std::uint32_t> touched_;   // the cells the voters of a sparse search voted in
   std::vector<std::uint16_t> cell_mark_;  // per cell: the sparse search that last looked at it
   std::uint16_t mark_generation_ = 0;
