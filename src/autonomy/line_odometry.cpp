@@ -93,10 +93,10 @@ Vec3 LineOdometry::correct(perception::ScanRole role, const msg::LaserScan& scan
                            double t_s) {
   matched_ = 0;
   if (!config_.enabled) return Vec3::Zero();
-  perception::ScanConverter& converter =
-      role == perception::ScanRole::kHorizontal ? horizontal_ : vertical_;
-  converter.convert(scan, extractor_.search().roi, points_);
-  extractor_.extract(points_, lines_);
+  const bool horizontal = role == perception::ScanRole::kHorizontal;
+  perception::ScanPoints& points = horizontal ? horizontal_points_ : vertical_points_;
+  (horizontal ? horizontal_ : vertical_).convert(scan, extractor_.search().roi, points);
+  extractor_.extract(points, lines_);
   const ScanTiming timing{scan.stamp_s, scan.time_increment,
                           static_cast<int>(scan.ranges.size())};
   return update(role, lines_, yaw, t_s, &timing);

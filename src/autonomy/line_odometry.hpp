@@ -125,7 +125,9 @@ class LineOdometry {
   LineOdometryConfig config_;
   perception::ScanConverter horizontal_;
   perception::ScanConverter vertical_;
-  perception::ScanPoints points_;
+  // One per converter: each keeps its scanner's ray directions in them.
+  perception::ScanPoints horizontal_points_;
+  perception::ScanPoints vertical_points_;
   perception::LineExtractor extractor_;
   perception::LineSet lines_;
   geometry::Vec3 position_ = geometry::Vec3::Zero();  // world, m

@@ -211,6 +211,34 @@ TEST(LineOdometry, FindsItsOwnLinesInARawScan) {
   EXPECT_NEAR(odometry.position().x(), 0.0, 0.05);  // 1 m by the estimate
 }
 
+// The ground below a vertical scanner mounted upside down (its +y towards body −z), beside a
+// horizontal one with the same scan geometry, climbing at 0.5 m/s while the estimate says 0.6:
+// each converter keeps its own ray directions, or the ground would be seen above, coming closer.
+msg::LaserScan groundBelowFlipped(double height_m) {
+  msg::LaserScan scan = wallScan(6.0);
+  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+    const double a = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+    const double s = std::sin(a);  // sensor +y is body −z: the ground lies along it
+    scan.ranges[i] =
+        s > 0.3 ? static_cast<float>(height_m / s) : std::numeric_limits<float>::infinity();
+  }
+  return scan;
+}
+
+TEST(LineOdometry, EachScannerKeepsItsOwnMount) {
+  perception::MountPose flipped;
+  flipped.sensor_to_body.linear() =
+      Eigen::AngleAxisd(-0.5 * geometry::kPi, Vec3::UnitX()).toRotationMatrix();
+  LineOdometry odometry({}, perception::MountPose::horizontal(), flipped);
+  const msg::LaserScan wall = wallScan(6.0);
+  for (int k = 0; k <= 20; ++k) {
+    if (k > 0) odometry.predict(Vec3(0.0, 0.0, 0.6), 0.5);
+    odometry.correct(ScanRole::kHorizontal, wall, 0.0, 0.5 * k);
+    odometry.correct(ScanRole::kVertical, groundBelowFlipped(3.0 + 0.25 * k), 0.0, 0.5 * k);
+  }
+  EXPECT_NEAR(odometry.position().z(), 5.0, 0.1);  // 6 m by the estimate
+}
+
 TEST(LineOdometry, ValidateNamesTheField) {
   LineOdometryConfig config;
   EXPECT_FALSE(validate(config).has_value());
