@@ -116,7 +116,7 @@ class LineExtractor {
   };
   // Sized to the accumulator (never grows) and written before it is read: left uninitialised,
   // since zeroing it was most of a Perception's construction (the generic search's accumulator
-  // has 180k cells).
+  // has 185k cells).
   std::vector<Candidate, UninitialisedAllocator<Candidate>> candidates_;
   std::vector<std::int16_t> pair_sums_;  // framed by a zero row above and below
   std::vector<std::uint8_t> peak_mask_;  // one row's local maxima
