@@ -111,6 +111,9 @@ int runPlan(const PlanCommandOptions& options) {
     return bi::kExitFailure;
   }
   const auto& plan = *result.plan;
+  for (const auto& warning : bi::planning::sweepClearanceWarnings(plan)) {
+    fmt::print(stderr, "warning: {}\n", warning);
+  }
   if (!options.svg.empty()) {
     std::ofstream out(options.svg);
     out << bi::planning::planSvg(bridge.surfaces, plan);
@@ -142,9 +145,13 @@ bi::cli::CommandRunner setupPlan(CLI::App& parent) {
       "Output: a table of legs (routine, surface, from -> to node, length m) with the solver's "
       "tour and its expansion into entry/exit nodes, the cost, status (optimal = proven) and "
       "solve time; with --json the plan as JSON {\"legs\":[{\"kind\",\"inspect\",\"surface\","
-      "\"routine\",\"entry\":{\"id\",\"position\"},\"exit\",\"length_m\",\"duration_s\"}],"
+      "\"routine\",\"entry\":{\"id\",\"position\"},\"exit\",\"length_m\",\"duration_s\","
+      "\"sweep_clearance_m\",...}],"
       "\"tour\",\"nodes\",\"cost\",\"status\",\"solver\",\"solve_time_s\",...} (node id 0 = launch, "
-      "-1 = landing); --svg FILE draws the side view (and a top view for several faces).\n"
+      "-1 = landing); --svg FILE draws the side view (and a top view for several faces). "
+      "A sweep whose line passes nearer than 2.5 m (where the drone backs away) to the "
+      "structure is warned about on stderr, naming the leg, the distance and where; the plan "
+      "is still made.\n"
       "Exit codes: 0 planned; 1 no tour found (every order needs a pruned flight, or time ran "
       "out); 2 bad input (unreadable file, empty bridge, unreachable surface, start inside "
       "structure, exact solver on too many surfaces).");

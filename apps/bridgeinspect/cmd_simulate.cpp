@@ -46,6 +46,9 @@ int runSimulate(const SimulateOptions& options) {
     fly.on_plan = [](const bi::planning::Plan& plan, double limit) {
       fmt::print(stderr, "simulate: {} legs, planned {:.0f} s; watchdog at {:.0f} s sim time\n",
                  plan.legs.size(), plan.duration_s, limit);
+      for (const auto& warning : bi::planning::sweepClearanceWarnings(plan)) {
+        fmt::print(stderr, "warning: {}\n", warning);
+      }
     };
     fly.progress = [](const bi::mission::Progress& p) {
       fmt::print(stderr, "{}\n", bi::mission::formatProgress(p));

@@ -335,6 +335,31 @@ void CoverageProblem::appendTransition(int from, int to, std::vector<Leg>& legs)
   }
 }
 
+// The least distance from a sweep's straight line to the solids. The distance is 1-Lipschitz
+// along the line, so the next sample can be as far on as this one is above the least so far
+// (less a quarter metre), and no point nearer than that is skipped.
+void CoverageProblem::measureSweepClearance(Leg& leg) const {
+  const geometry::Vec3 a = leg.entry.position;
+  const geometry::Vec3 d = leg.exit.position - a;
+  const double length = d.norm();
+  double least = view_.clearance(a);
+  if (!std::isfinite(least)) return;  // no solids (a photo description)
+  geometry::Vec3 where = a;
+  constexpr double kMinStep_m = 0.25;
+  double here = least;  // the clearance at the last sample
+  for (double s = 0.0; s < length;) {
+    s = std::min(length, s + std::max(kMinStep_m, here - least));
+    const geometry::Vec3 p = a + d * (s / length);
+    here = view_.clearance(p);
+    if (here < least) {
+      least = here;
+      where = p;
+    }
+  }
+  leg.sweep_clearance_m = least;
+  leg.sweep_closest = where;
+}
+
 Plan CoverageProblem::toPlan(const gtsp::SolveResult& result) const {
   Plan plan;
   plan.from_model = surfaces_.from_model;
@@ -384,6 +409,9 @@ Plan CoverageProblem::toPlan(const gtsp::SolveResult& result) const {
   }
   // The objective without the tie-break term: every sweep and every flight, in metres.
   plan.cost = plan.length_m;
+  for (Leg& leg : plan.legs) {
+    if (leg.kind != LegKind::Hop) measureSweepClearance(leg);
+  }
   return plan;
 }
 

@@ -40,6 +40,7 @@ class CoverageProblem {
  private:
   ReferenceGraph checkedGraph() const;
   void checkReachable() const;
+  void measureSweepClearance(Leg& leg) const;
   void buildInstance();
   double transition(int from, int to) const;
   void appendTransition(int from, int to, std::vector<Leg>& legs) const;

@@ -1,7 +1,10 @@
 #include "planning/plan.hpp"
 
 #include <array>
+#include <cstdio>
 #include <utility>
+
+#include "bridge/surfaces.hpp"
 
 namespace bi::planning {
 namespace {
@@ -48,6 +51,24 @@ std::vector<std::string> Plan::inspectionOrder() const {
     if (leg.inspect()) order.push_back(leg.surface);
   }
   return order;
+}
+
+std::vector<std::string> sweepClearanceWarnings(const Plan& plan, double clearance_m) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < plan.legs.size(); ++i) {
+    const Leg& leg = plan.legs[i];
+    if (!leg.sweep_clearance_m || !(*leg.sweep_clearance_m < clearance_m)) continue;
+    const geometry::Vec3 at = leg.sweep_closest.value_or(leg.entry.position);
+    char line[320];
+    std::snprintf(line, sizeof line,
+                  "leg %zu (%s %s) sweeps %.2f m from the structure at (%.1f, %.1f, %.1f) m, "
+                  "nearer than %.2f m: the drone backs away there, and may bump along it",
+                  i + 1, leg.routine ? std::string(bridge::toString(*leg.routine)).c_str() : "-",
+                  leg.surface.c_str(), *leg.sweep_clearance_m, at.x(), at.y(), at.z(),
+                  clearance_m);
+    out.emplace_back(line);
+  }
+  return out;
 }
 
 }  // namespace bi::planning

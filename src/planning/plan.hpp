@@ -55,6 +55,14 @@ struct Leg {
   // face's end (a column's top node sits at the girder's sweep height, metres above the pier's
   // head, where CU's end cue fires). None for slabs and hops.
   std::optional<double> surface_beyond_exit_m;
+  // Inspect/Transit, with the bridge's solids known: the least distance from the straight line
+  // between the nodes to any solid (girder, deck, column, abutment, terrain), and where on the
+  // line. The routine follows the surface itself, so on a haunched soffit the drone flies
+  // nearer to it than this line; on a girder face or a column the line is where it flies. A
+  // sweep nearer than the supervisor's back-away distance (2.5 m) is flown, but bumps it away
+  // from a corner it passes (sweepClearanceWarnings).
+  std::optional<double> sweep_clearance_m;
+  std::optional<geometry::Vec3> sweep_closest;
   // Corners a hop turns at, in order (empty: a straight line from entry to exit).
   std::vector<geometry::Vec3> waypoints;
   double length_m = 0.0;
@@ -93,5 +101,13 @@ struct Plan {
   // The inspect legs' surfaces in order: the order the bridge gets covered.
   std::vector<std::string> inspectionOrder() const;
 };
+
+// One line per inspect or transit leg whose sweep passes nearer than `clearance_m` to the
+// structure (Leg::sweep_clearance_m), saying which and where: a user reads them before flying.
+// `bridgeinspect plan` and `simulate` print them for the supervisor's default back-away
+// distance, kSweepWarningClearance_m.
+inline constexpr double kSweepWarningClearance_m = 2.5;
+std::vector<std::string> sweepClearanceWarnings(const Plan& plan,
+                                                double clearance_m = kSweepWarningClearance_m);
 
 }  // namespace bi::planning

@@ -154,6 +154,15 @@ Leg legFromJson(const Reader& in, const json& value, const std::string& field) {
       found != value.end() && !found->is_null()) {
     leg.surface_beyond_exit_m = in.number(*found, field + ".surface_beyond_exit_m");
   }
+  // Optional: written by the planner where the bridge's solids are known.
+  if (const auto found = value.find("sweep_clearance_m");
+      found != value.end() && !found->is_null()) {
+    leg.sweep_clearance_m = in.number(*found, field + ".sweep_clearance_m");
+    if (*leg.sweep_clearance_m < 0.0) in.fail(field + ".sweep_clearance_m", "negative");
+  }
+  if (const auto found = value.find("sweep_closest"); found != value.end() && !found->is_null()) {
+    leg.sweep_closest = in.vec(*found, field + ".sweep_closest");
+  }
   leg.length_m = in.number(in.member(value, "length_m", field), field + ".length_m");
   leg.duration_s = in.number(in.member(value, "duration_s", field), field + ".duration_s");
   if (leg.length_m < 0.0) in.fail(field + ".length_m", "negative");
@@ -181,6 +190,8 @@ json planToJson(const Plan& plan) {
                                         : json(nullptr)},
         {"surface_beyond_exit_m",
          leg.surface_beyond_exit_m ? json(*leg.surface_beyond_exit_m) : json(nullptr)},
+        {"sweep_clearance_m", leg.sweep_clearance_m ? json(*leg.sweep_clearance_m) : json(nullptr)},
+        {"sweep_closest", leg.sweep_closest ? vecToJson(*leg.sweep_closest) : json(nullptr)},
         {"waypoints", waypoints},
         {"length_m", leg.length_m},
         {"duration_s", leg.duration_s},
