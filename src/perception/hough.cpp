@@ -956,19 +956,23 @@ void LineExtractor::houghSearch(const ScanPoints& points, LineSet& out) {
     auto sumAt = [&](std::size_t k, std::size_t j) {
       return k < rows && j < bins ? pair(k * row + j) : 0;
     };
-    for (std::size_t t = 0; t < n_touched; ++t) {
-      const std::size_t cell = touched_[t];
-      const std::size_t k = cell / row;
-      const std::size_t j0 = cell % row;
-      if (j0 >= bins) continue;  // the dump cell
-      for (std::size_t j = j0 == 0 ? 0 : j0 - 1; j <= j0; ++j) {
-        const std::size_t c = k * row + j;
-        if (cell_mark_[c] == mark_generation_) continue;
-        cell_mark_[c] = mark_generation_;
-        const int v = pair(c);
-        if (v >= threshold && v >= sumAt(k, j + 1) && (j == 0 || v >= sumAt(k, j - 1)) &&
-            v >= sumAt(k - 1, j) && v >= sumAt(k + 1, j)) {
-          candidates[n_candidates++] = {static_cast<std::int16_t>(v), static_cast<std::uint32_t>(c)};
+    // touched_ lists each row's cells in turn, `voters` a row (n_touched in all): the row and
+    // the bin follow without dividing.
+    const auto per_row = static_cast<std::size_t>(voters);
+    for (std::size_t k = 0, t = 0; k < rows; ++k) {
+      const std::size_t base = k * row;
+      for (std::size_t e = 0; e < per_row; ++e, ++t) {
+        const std::size_t j0 = touched_[t] - base;
+        if (j0 >= bins) continue;  // the dump cell
+        for (std::size_t j = j0 == 0 ? 0 : j0 - 1; j <= j0; ++j) {
+          const std::size_t c = base + j;
+          if (cell_mark_[c] == mark_generation_) continue;
+          cell_mark_[c] = mark_generation_;
+          const int v = pair(c);
+          if (v >= threshold && v >= sumAt(k, j + 1) && (j == 0 || v >= sumAt(k, j - 1)) &&
+              v >= sumAt(k - 1, j) && v >= sumAt(k + 1, j)) {
+            candidates[n_candidates++] = {static_cast<std::int16_t>(v), static_cast<std::uint32_t>(c)};
+          }
         }
       }
     }
