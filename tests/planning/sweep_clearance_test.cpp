@@ -100,16 +100,29 @@ TEST(SweepClearance, SurvivesTheJsonRoundTrip) {
   }
 }
 
-// VTTI's girder sweeps, 2.5 m under the deck's top and 4.5 m off the leaning webs, pass 2.41 m
+// VTTI's girder sweeps at the paper's 4.5 m standoff, 2.5 m under the deck's top, pass 2.41 m
 // from the 14 m deck's edge at mid-span: `plan` says so on stderr, and still plans (exit 0).
+// The example sweeps at 5.0 m for that reason, and the paper's bridge has no such sweep.
 TEST(SweepClearance, PlanWarnsOfSweepsNearerThanTheBackAwayDistance) {
-  const auto vtti = bi::test::runCli("plan " + example("vtti-smart-road.yaml"));
-  ASSERT_EQ(vtti.exit_code, 0) << vtti.err;
-  EXPECT_NE(vtti.err.find("warning: leg "), std::string::npos) << vtti.err;
-  EXPECT_NE(vtti.err.find("sweeps 2.41 m from the structure"), std::string::npos) << vtti.err;
-  const auto paper = bi::test::runCli("plan " + example("paper-five-span.yaml"));
-  ASSERT_EQ(paper.exit_code, 0) << paper.err;
-  EXPECT_EQ(paper.err.find("warning:"), std::string::npos) << paper.err;
+  std::ifstream in(example("vtti-smart-road.yaml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::string girder = "    girder: 5.0";
+  const auto at = yaml.find(girder);
+  ASSERT_NE(at, std::string::npos) << "the example's girder standoff moved";
+  yaml.replace(at, girder.size(), "    girder: 4.5");
+  const std::string paper_standoff = ::testing::TempDir() + "vtti-girder-4.5.yaml";
+  std::ofstream(paper_standoff) << yaml;
+  const auto near = bi::test::runCli("plan " + paper_standoff);
+  ASSERT_EQ(near.exit_code, 0) << near.err;
+  EXPECT_NE(near.err.find("warning: leg "), std::string::npos) << near.err;
+  EXPECT_NE(near.err.find("sweeps 2.41 m from the structure"), std::string::npos) << near.err;
+  for (const char* clear : {"vtti-smart-road.yaml", "paper-five-span.yaml"}) {
+    const auto plan = bi::test::runCli(std::string("plan ") + example(clear));
+    ASSERT_EQ(plan.exit_code, 0) << plan.err;
+    EXPECT_EQ(plan.err.find("warning:"), std::string::npos) << clear << ": " << plan.err;
+  }
 }
 
 }  // namespace
