@@ -25,17 +25,6 @@ Vec3 planeToWorld(perception::ScanRole role, const Vec2& v, double yaw) {
 // glancing angle.
 constexpr double kMaxEdgeSlant = 1.732;
 
-// Every line the scan holds, not only the routine's surface: walls, pier faces, the ground.
-perception::LineSearch allLines() {
-  perception::LineSearch search;
-  search.roi.max_range_m = 40.0;  // the Sweep's range
-  search.window_rad = geometry::kPi;
-  search.theta_step_rad = geometry::degToRad(1.0);
-  search.rho_step_m = 0.08;
-  search.max_lines = 12;
-  search.min_support = 6;
-  return search;
-}
 
 // How long before `t_s` the rays from `first` to `last` were taken, at their middle (a line
 // across the scan's seam runs from its end round to its start).
@@ -87,7 +76,7 @@ LineOdometry::LineOdometry(const LineOdometryConfig& config,
     : config_(config),
       horizontal_(perception::ScanRole::kHorizontal, horizontal),
       vertical_(perception::ScanRole::kVertical, vertical),
-      extractor_(allLines()) {}
+      extractor_(perception::allLinesSearch(12)) {}
 
 Vec3 LineOdometry::correct(perception::ScanRole role, const msg::LaserScan& scan, double yaw,
                            double t_s) {

@@ -55,6 +55,17 @@ std::string checkSearch(const LineSearch& s, const std::string& where) {
 
 }  // namespace
 
+LineSearch allLinesSearch(int max_lines) {
+  LineSearch search;
+  search.roi.max_range_m = 40.0;
+  search.window_rad = geometry::kPi;
+  search.theta_step_rad = geometry::degToRad(1.0);
+  search.rho_step_m = 0.08;
+  search.max_lines = max_lines;
+  search.min_support = 6;
+  return search;
+}
+
 std::string_view toString(SurfaceKind kind) {
   switch (kind) {
     case SurfaceKind::kGirder: return "girder";

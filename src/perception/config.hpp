@@ -128,6 +128,10 @@ struct PerceptionConfig {
 // The paper's bridge: girder web ≈ 4 m tall, 2 m columns, standoff about 4.5 m.
 PerceptionConfig defaultPerceptionConfig();
 
+// Every line a scan holds, in every direction out to the Sweep's 40 m, not only one surface's:
+// for a scan without an expected surface (`lines`) and the hops' odometry.
+LineSearch allLinesSearch(int max_lines = 10);
+
 // Returns an empty string when the configuration is usable, else what is wrong with it.
 std::string checkConfig(const PerceptionConfig& config);
 

@@ -47,17 +47,6 @@ void noteScanHeading(SurfaceFix& fix, const HeadingFilterConfig& config) {
   }
 }
 
-LineSearch genericSearch() {
-  LineSearch search;
-  search.roi.max_range_m = 40.0;
-  search.window_rad = geometry::kPi;
-  search.theta_step_rad = geometry::degToRad(1.0);
-  search.rho_step_m = 0.08;
-  search.max_lines = 10;
-  search.min_support = 6;
-  return search;
-}
-
 }  // namespace
 
 Perception::Perception(const PerceptionConfig& config)
@@ -78,7 +67,7 @@ Perception::Perception(const PerceptionConfig& config, const HeadingFilterConfig
       extractors_[slot(kind, role)] = std::make_unique<LineExtractor>(search(kind, role));
     }
   }
-  generic_ = std::make_unique<LineExtractor>(genericSearch());
+  generic_ = std::make_unique<LineExtractor>(allLinesSearch());
 }
 
 const LineSearch& Perception::search(SurfaceKind kind, ScanRole role) const {
