@@ -74,6 +74,7 @@ LineOdometry::LineOdometry(const LineOdometryConfig& config,
                            const perception::MountPose& horizontal,
                            const perception::MountPose& vertical)
     : config_(config),
+      cos_gate_(std::cos(config.gate_angle_rad)),
       horizontal_(perception::ScanRole::kHorizontal, horizontal),
       vertical_(perception::ScanRole::kVertical, vertical),
       extractor_(perception::allLinesSearch(12)) {}
@@ -117,7 +118,6 @@ double LineOdometry::valueAt(const Observation& o, double age_s) const {
 int LineOdometry::observe(perception::ScanRole role, const perception::LineSet& lines,
                           double yaw, double t_s, const ScanTiming* timing,
                           std::array<Observation, kMaxObservations>& out) const {
-  const double cos_gate = std::cos(config_.gate_angle_rad);
   int n = 0;
   for (const perception::LineSegment& s : lines) {
     if (s.support < config_.min_support || !(s.length() >= config_.min_length_m) ||
@@ -136,7 +136,7 @@ int LineOdometry::observe(perception::ScanRole role, const perception::LineSet& 
     bool merged = false;
     for (int j = 0; j < n && !merged; ++j) {
       Observation& other = out[static_cast<std::size_t>(j)];
-      if (other.feature != Feature::kSurface || other.normal.dot(surface.normal) < cos_gate ||
+      if (other.feature != Feature::kSurface || other.normal.dot(surface.normal) < cos_gate_ ||
           std::abs(valueAt(surface, other.age_s) - other.value) > 0.5 * config_.gate_m) {
         continue;
       }
@@ -179,7 +179,7 @@ void LineOdometry::forget(double t_s) {
 bool LineOdometry::alike(const Landmark& l, perception::ScanRole role, const Observation& o,
                          double gate_m) const {
   return l.role == role && l.feature == o.feature &&
-         l.normal.dot(o.normal) >= std::cos(config_.gate_angle_rad) &&
+         l.normal.dot(o.normal) >= cos_gate_ &&
          std::abs(innovation(l, o)) <= gate_m;
 }
 

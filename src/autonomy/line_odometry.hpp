@@ -23,8 +23,6 @@
 #include <optional>
 #include <string>
 
-#include <Eigen/Core>
-
 #include "core/messages.hpp"
 #include "geometry/types.hpp"
 #include "perception/config.hpp"
@@ -74,8 +72,6 @@ class LineOdometry {
                          double t_s);
 
   const geometry::Vec3& position() const { return position_; }
-  // The position's variance along the world's x, y and z (m²).
-  const geometry::Vec3& variance() const { return variance_; }
   int landmarks() const { return count_; }
   // Landmarks seen again in the last correct() call.
   int matched() const { return matched_; }
@@ -123,6 +119,7 @@ class LineOdometry {
           const std::array<bool, kMaxLandmarks>& matched);
 
   LineOdometryConfig config_;
+  double cos_gate_ = 1.0;  // of config_.gate_angle_rad
   perception::ScanConverter horizontal_;
   perception::ScanConverter vertical_;
   // One per converter: each keeps its scanner's ray directions in them.
