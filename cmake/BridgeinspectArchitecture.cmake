@@ -12,6 +12,7 @@ set(BI_ALLOWED_DEPS_autonomy "core;geometry;planning;perception;control")
 set(BI_ALLOWED_DEPS_sim "core;geometry;bridge")
 set(BI_ALLOWED_DEPS_mission "core;geometry;bridge;planning;perception;control;autonomy;sim")
 set(BI_ALLOWED_DEPS_report "core;geometry;bridge;planning;mission;sim")
+set(BI_ALLOWED_DEPS_campaign "core;geometry;bridge;planning;mission;report")
 
 function(bi_check_architecture)
   get_property(targets GLOBAL PROPERTY BI_MODULE_TARGETS)
