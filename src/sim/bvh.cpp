@@ -507,8 +507,11 @@ void Bvh::intersectChunk(const geometry::Ray* rays, std::size_t count, double ma
     return side_last.dot(centre) + abs_last.dot(half) >= last_min;
   };
   const auto overlaps = [&](const Node& node) {
-    return box_overlaps(Vec3(node.min[0], node.min[1], node.min[2]),
-                        Vec3(node.max[0], node.max[1], node.max[2]));
+    // The node's float bounds widened explicitly (clang's -Wdouble-promotion).
+    return box_overlaps(Vec3(static_cast<double>(node.min[0]), static_cast<double>(node.min[1]),
+                             static_cast<double>(node.min[2])),
+                        Vec3(static_cast<double>(node.max[0]), static_cast<double>(node.max[1]),
+                             static_cast<double>(node.max[2])));
   };
 
   std::array<std::uint32_t, kBatchCandidates> candidates;
