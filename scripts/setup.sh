@@ -10,6 +10,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev   # libFuzzer and the sanitizer runtimes
+  chromium                   # headless, opens the campaign page in tests/campaign
 )
 if [[ "${1:-}" == "--peers" ]]; then
   packages+=(libopencv-dev libpcl-dev)
