@@ -8,7 +8,12 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 bash scripts/setup.sh
-bash scripts/build.sh build -DCMAKE_BUILD_TYPE=Release -DBI_BUILD_TESTS=OFF -DBI_BUILD_BENCH=OFF
+# build/ is shared with scripts/test.sh. Both configure it with the same options, all set
+# explicitly (a value cached by an earlier run, e.g. BI_BUILD_TESTS=OFF, would otherwise
+# stay), so neither undoes the other's configuration and nothing is rebuilt for nothing;
+# the mission builds only the CLI, so it stays quick on a fresh tree.
+BI_TARGETS=bridgeinspect bash scripts/build.sh build -DCMAKE_BUILD_TYPE=Release \
+  -DBI_BUILD_TESTS=ON -DBI_BUILD_BENCH=ON -DBI_SANITIZE=OFF -DBI_FUZZ=OFF
 
 bridge="${1:-examples/paper-five-span.yaml}"
 shift || true

@@ -1,0 +1,2 @@
+mission:
+  control_rate: 5

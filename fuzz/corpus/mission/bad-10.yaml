@@ -1,0 +1,1 @@
+mission: {control_rate_hz: fast}

@@ -1,0 +1,1 @@
+control: {standoff_m: 30}

@@ -1,0 +1,2 @@
+wind:
+  mean_speed_mps: 400

@@ -1,0 +1,1 @@
+sim: {physics_rate_hz: .nan}

@@ -1,0 +1,1 @@
+lidars: {horizontal: {mount_position_m: [0, 0]}}
