@@ -3,6 +3,7 @@
 // the results of shards run elsewhere (docs/campaign.md).
 
 #include <fmt/core.h>
+#include <sched.h>
 
 #include <algorithm>
 #include <csignal>
@@ -50,6 +51,17 @@ struct CampaignOptions {
 
 volatile std::sig_atomic_t g_interrupted = 0;
 extern "C" void onInterrupt(int) { g_interrupted = 1; }
+
+// The CPUs this process may run on: what a Slurm allocation or `taskset` grants, not the
+// machine's whole count that std::thread::hardware_concurrency() reports.
+std::size_t usableCpus() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (::sched_getaffinity(0, sizeof(set), &set) == 0 && CPU_COUNT(&set) > 0) {
+    return static_cast<std::size_t>(CPU_COUNT(&set));
+  }
+  return std::max(1u, std::thread::hardware_concurrency());
+}
 
 [[noreturn]] void usage(const std::string& option, const std::string& message) {
   throw bi::InputError({option, 0, 0}, option, message);
@@ -164,8 +176,7 @@ int runCampaign(const CampaignOptions& options) {
   if (!options.mission.empty()) runner.simulate.mission_path = fs::absolute(options.mission);
   runner.simulate.wind_mps = options.wind_mps;
   runner.directory = options.out;
-  runner.jobs = options.jobs > 0 ? static_cast<std::size_t>(options.jobs)
-                                 : std::max(1u, std::thread::hardware_concurrency());
+  runner.jobs = options.jobs > 0 ? static_cast<std::size_t>(options.jobs) : usableCpus();
   runner.run_timeout_s = options.run_timeout_s;
   ProgressReporter progress(ProgressReporter::modeFor(stderr, options.quiet), stderr);
   runner.progress = &progress;
@@ -243,7 +254,7 @@ bi::cli::CommandRunner setupCampaign(CLI::App& parent) {
                       "campaign.html, runs/, bridges/")
       ->required();
   command->add_option("--jobs", options->jobs,
-                      "runs at once, each its own process (default: one per hardware thread)")
+                      "runs at once, each its own process (default: one per CPU this process may use)")
       ->check(CLI::Range(1LL, 1024LL));
   command->add_option("--shard", options->shard,
                       "fly only shard K of N: the runs i with i % N == K-1 (e.g. 2/8)");
