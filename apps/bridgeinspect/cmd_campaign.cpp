@@ -33,6 +33,8 @@ namespace {
 namespace fs = std::filesystem;
 using namespace bi::campaign;
 
+constexpr double kDefaultRunTimeoutS = 3600.0;
+
 struct CampaignOptions {
   std::vector<std::string> bridges;
   long long generate = 0;
@@ -43,7 +45,7 @@ struct CampaignOptions {
   std::string out;
   long long jobs = 0;  // 0: one per hardware thread
   std::string shard;
-  double run_timeout_s = 3600.0;
+  double run_timeout_s = kDefaultRunTimeoutS;
   std::vector<std::string> merge;
   bool json = false;
   bool quiet = false;
@@ -101,9 +103,11 @@ int finish(const Campaign& campaign, const std::string& directory, bool json) {
 
 int runMerge(const CampaignOptions& options) {
   if (!options.bridges.empty() || options.generate > 0 || options.seeds != "1" ||
-      options.wind_mps || !options.mission.empty() || !options.shard.empty()) {
+      options.wind_mps || !options.mission.empty() || !options.shard.empty() ||
+      options.jobs > 0 || options.run_timeout_s != kDefaultRunTimeoutS) {
     usage("--merge", "--merge joins finished shards: give only their directories, --out and "
-                     "--json (no bridges, --generate, --seeds, --wind, --mission or --shard)");
+                     "--json (no bridges, --generate, --seeds, --wind, --mission, --shard, "
+                     "--jobs or --run-timeout)");
   }
   makeDirectory(options.out);
   const Campaign merged = mergeCampaigns(options.merge, options.out);

@@ -62,7 +62,8 @@ h1{font-size:1.4em}table{border-collapse:collapse;margin:0.8em 0}
 th,td{border:1px solid #ccc;padding:0.25em 0.6em;text-align:left;vertical-align:top}
 th{background:#f2f2f2}td.num{text-align:right;font-variant-numeric:tabular-nums}
 tr.refused td.status{background:#f6d6d6}tr.failed td.status{background:#fbe3c4}
-tr.completed td.status{background:#d9efd9}td.why{max-width:40em}
+tr.completed td.status{background:#d9efd9}td.why{min-width:24em;max-width:48em}
+td.name{white-space:nowrap}#shown{margin-left:1em;color:#555}
 .summary td:first-child{font-weight:600}.note{color:#555}
 )";
 
@@ -128,7 +129,7 @@ std::string runRow(const RunResult& run) {
                                : "<a href=\"" + escapeXml(href(run.report)) + "\">report</a>";
   return fmt::format(
       "<tr id=\"run-{}\" class=\"{}\" data-status=\"{}\"><td class=\"num\">{}</td>"
-      "<td class=\"status\">{}</td><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
+      "<td class=\"status\">{}</td><td class=\"name\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
       "<td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
       "<td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"why\">{}</td><td>{}</td></tr>\n",
       run.index, statusClass(run), statusClass(run), run.index, escapeXml(statusOf(run)),
