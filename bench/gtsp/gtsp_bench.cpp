@@ -40,6 +40,38 @@ bi::gtsp::Instance paperLikeInstance(int surfaces) {
   });
 }
 
+// The planner's form of the same bridge: a launch cluster (one node) the path starts from and an
+// end cluster (one node) it finishes in, as CoverageProblem builds it; solved as the planner
+// does (solver auto).
+bi::gtsp::Instance paperPlanInstance(int surfaces) {
+  const bi::gtsp::Instance bridge = paperLikeInstance(surfaces);
+  const int n = bridge.nodeCount();
+  const int launch = n, end = n + 1;
+  std::vector<std::vector<int>> clusters = bridge.clusters();
+  clusters.push_back({launch});
+  clusters.push_back({end});
+  return bi::gtsp::Instance::fromClusters(clusters, [&](int from, int to) {
+    if (from == launch) return to < n ? 5.0 + std::abs(10.0 * (to / 2) - 10.0 * (surfaces - 1)) : bi::gtsp::kForbidden;
+    if (from == end || to == launch) return bi::gtsp::kForbidden;
+    if (to == end) return bridge.cost(from, from ^ 1);  // the last sweep, then land
+    return bridge.cost(from, to);
+  });
+}
+
+void BM_AutoPaperPlan(benchmark::State& state) {
+  const auto instance = paperPlanInstance(static_cast<int>(state.range(0)));
+  bi::gtsp::SolveOptions options;
+  options.shape = bi::gtsp::TourShape::kPath;
+  options.start_cluster = instance.clusterCount() - 2;
+  options.end_cluster = instance.clusterCount() - 1;
+  for (auto _ : state) {
+    const auto result = bi::gtsp::solve(instance, options);
+    if (result.status != bi::gtsp::SolveStatus::kOptimal) state.SkipWithError("not optimal");
+    benchmark::DoNotOptimize(result.cost);
+  }
+}
+BENCHMARK(BM_AutoPaperPlan)->Arg(11)->Arg(16)->Unit(benchmark::kMicrosecond);
+
 void BM_ExactPaperBridgeOpenPath(benchmark::State& state) {
   const auto instance = paperLikeInstance(static_cast<int>(state.range(0)));
   bi::gtsp::SolveOptions options;

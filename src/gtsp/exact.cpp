@@ -26,14 +26,23 @@ int outsideCluster(const Instance& instance, const SolveOptions& options) {
   return best;
 }
 
-// The subset DP over the clusters except `outside`. Costs are re-indexed so that the nodes of
-// each DP cluster are contiguous and the matrix is transposed (row = destination), which makes
-// the inner minimum a contiguous scan.
+// A path's fixed end cluster is left out of the DP too and joined in one last step: the DP
+// then enumerates half the subsets (the paper's plan, launch and landing both fixed: 2^11
+// instead of 2^12). -1 when there is none or it is all that the DP would have left.
+int finalCluster(const Instance& instance, const SolveOptions& options) {
+  if (options.shape != TourShape::kPath || !options.end_cluster) return -1;
+  const int inside = instance.clusterCount() - (options.start_cluster ? 1 : 0) - 1;
+  return inside >= 1 ? *options.end_cluster : -1;
+}
+
+// The subset DP over the clusters except `outside` and `final`. Costs are re-indexed so that
+// the nodes of each DP cluster are contiguous and the matrix is transposed (row = destination),
+// which makes the inner minimum a contiguous scan.
 class SubsetDp {
  public:
-  SubsetDp(const Instance& instance, int outside) {
+  SubsetDp(const Instance& instance, int outside, int final) {
     for (int c = 0; c < instance.clusterCount(); ++c) {
-      if (c == outside) continue;
+      if (c == outside || c == final) continue;
       cluster_begin_.push_back(static_cast<int>(nodes_.size()));
       for (int v : instance.cluster(c)) {
         nodes_.push_back(v);
@@ -59,9 +68,15 @@ class SubsetDp {
            std::int64_t& relaxations) {
     const std::size_t subsets = std::size_t{1} << k_;
     table_.assign(subsets * np_, kForbidden);
+    // Per subset: some path through it avoids the forbidden edges. Pruned instances (the
+    // planner's) leave many subsets unreachable; their successors are skipped.
+    reachable_.assign(subsets, 0);
     for (int c = 0; c < k_; ++c) {
       double* row = table_.data() + (std::size_t{1} << c) * np_;
-      for (int v = cluster_begin_[c]; v < cluster_begin_[c + 1]; ++v) row[v] = init[static_cast<std::size_t>(v)];
+      for (int v = cluster_begin_[c]; v < cluster_begin_[c + 1]; ++v) {
+        row[v] = init[static_cast<std::size_t>(v)];
+        if (row[v] < kForbidden) reachable_[std::size_t{1} << c] = 1;
+      }
     }
     std::vector<int> members;
     members.reserve(static_cast<std::size_t>(k_));
@@ -72,8 +87,10 @@ class SubsetDp {
       for (int c = 0; c < k_; ++c)
         if (s & (std::size_t{1} << c)) members.push_back(c);
       double* row = table_.data() + s * np_;
+      bool any = false;
       for (int c : members) {
         const std::size_t prev = s & ~(std::size_t{1} << c);
+        if (!reachable_[prev]) continue;
         const double* prev_row = table_.data() + prev * np_;
         for (int v = cluster_begin_[c]; v < cluster_begin_[c + 1]; ++v) {
           const double* into_v = into_.data() + static_cast<std::size_t>(v) * np_;
@@ -85,8 +102,10 @@ class SubsetDp {
             relaxations += cluster_begin_[p + 1] - cluster_begin_[p];
           }
           row[v] = best;
+          any = any || best < kForbidden;
         }
       }
+      reachable_[s] = any ? 1 : 0;
     }
     return true;
   }
@@ -123,6 +142,7 @@ class SubsetDp {
   std::size_t np_ = 0;
   std::vector<double> into_;
   std::vector<double> table_;
+  std::vector<char> reachable_;
 };
 
 }  // namespace
@@ -130,9 +150,11 @@ class SubsetDp {
 ExactEstimate estimateExact(const Instance& instance, const SolveOptions& options) {
   ExactEstimate out;
   const int outside = outsideCluster(instance, options);
-  const double n_in = static_cast<double>(instance.nodeCount()) -
-                      (outside >= 0 ? static_cast<double>(instance.cluster(outside).size()) : 0.0);
-  out.dp_clusters = instance.clusterCount() - (outside >= 0 ? 1 : 0);
+  const int final = finalCluster(instance, options);
+  double n_in = static_cast<double>(instance.nodeCount());
+  for (int c : {outside, final})
+    if (c >= 0) n_in -= static_cast<double>(instance.cluster(c).size());
+  out.dp_clusters = instance.clusterCount() - (outside >= 0 ? 1 : 0) - (final >= 0 ? 1 : 0);
   const double subsets = std::ldexp(1.0, out.dp_clusters);
   const double runs = options.shape == TourShape::kCycle && outside >= 0
                           ? static_cast<double>(instance.cluster(outside).size())
@@ -188,12 +210,24 @@ SolveResult solveExact(const Instance& instance, const SolveOptions& options) {
     return finish(SolveStatus::kOptimal, "proven optimal");
   }
 
-  SubsetDp dp(instance, outside);
+  const int final = finalCluster(instance, options);
+  SubsetDp dp(instance, outside, final);
   const std::size_t np = dp.nodes();
   std::vector<double> init(np), final_cost(np, 0.0);
+  std::vector<int> final_node(np, -1);  // with a final cluster: the node it is entered at
   std::vector<char> may_end(np, 1);
-  if (options.end_cluster)
+  if (final >= 0) {
+    for (std::size_t v = 0; v < np; ++v) {
+      final_cost[v] = kForbidden;
+      for (int e : instance.cluster(final))
+        if (instance.cost(dp.node(v), e) < final_cost[v]) {
+          final_cost[v] = instance.cost(dp.node(v), e);
+          final_node[v] = e;
+        }
+    }
+  } else if (options.end_cluster) {
     for (std::size_t v = 0; v < np; ++v) may_end[v] = instance.clusterOf(dp.node(v)) == *options.end_cluster;
+  }
 
   const std::vector<int> starts =
       outside < 0 ? std::vector<int>{-1}
@@ -236,6 +270,7 @@ SolveResult solveExact(const Instance& instance, const SolveOptions& options) {
       if (s >= 0) result.tour.push_back(s);
       if (s == -2) result.tour.push_back(first_of[local_path.front()]);
       for (std::size_t v : local_path) result.tour.push_back(dp.node(v));
+      if (final >= 0) result.tour.push_back(final_node[best_last]);
       result.time_to_best_s = secondsSince(t0);
     }
   }

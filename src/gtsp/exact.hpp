@@ -1,8 +1,9 @@
 #pragma once
 // Exact GTSP by dynamic programming over cluster subsets (Held–Karp generalised to clusters):
 // state (set of visited clusters, last node). Time O(2^k * n^2 / 4) and memory 8 * 2^k * n' bytes,
-// where k is the number of clusters the DP enumerates (m - 1 for a cycle or a path with a fixed
-// start cluster, m otherwise) and n' the nodes in them. Beyond ExactLimits the solver refuses
+// where k is the number of clusters the DP enumerates (m, less one for a cycle's fixed first
+// cluster or a path's start cluster, less one more for a path's end cluster) and n' the nodes
+// in them. Beyond ExactLimits the solver refuses
 // (status kInvalidInput, stop_reason "too large for exact: ...") instead of running for hours.
 
 #include "gtsp/instance.hpp"
