@@ -146,6 +146,14 @@ bi::msg::LaserScan readScan(const std::string& file) {
     const auto cut = what.find("parse error");
     throw InputError(locate(file, text, at),
                      "not valid JSON (" + (cut == std::string::npos ? what : what.substr(cut)) + ")");
+  } catch (const nlohmann::json::out_of_range& error) {
+    // A number beyond a double's range ("1e400"): the parser names the number, not its place.
+    const std::string what = error.what();
+    const auto open = what.find('\''), close = what.rfind('\'');
+    const std::size_t at =
+        open < close ? text.find(what.substr(open + 1, close - open - 1)) : std::string::npos;
+    throw InputError(at == std::string::npos ? SourceLocation{file, 0, 0} : locate(file, text, at),
+                     "a number beyond the range of a double");
   }
   if (!doc.is_object()) throw InputError({file, 1, 1}, "the scan must be a JSON object");
 

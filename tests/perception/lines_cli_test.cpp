@@ -113,6 +113,15 @@ TEST(LinesCli, GivenBadInputWhenRunThenOneLineAndExitTwo) {
                                                " \"range_min\": 0, \"range_max\": 10,\n"
                                                " \"ranges\": [1, 2, true]}") + " --json");
   EXPECT_NE(located.err.find(":4:19: ranges[2]"), std::string::npos) << located.err;
+  // A number no double holds (found by fuzz/lines_scan_fuzzer): located, not the JSON
+  // library's own exception.
+  const auto huge = runCli("lines " + write("bi_lines_huge.json",
+                                            "{\"angle_min\": 0, \"angle_increment\": 0.1,\n"
+                                            " \"range_min\": 0, \"range_max\": 6.9e317432,\n"
+                                            " \"ranges\": [1]}") + " --json");
+  EXPECT_EQ(huge.exit_code, 2);
+  EXPECT_NE(huge.err.find("bi_lines_huge.json:2:31: a number beyond the range of a double"),
+            std::string::npos) << huge.err;
   EXPECT_EQ(runCli("lines /nonexistent.json").exit_code, 2);
   EXPECT_EQ(runCli("lines " + write("bi_lines_ok.json", webScan()) + " --expect sideways").exit_code, 2);
 }
