@@ -57,6 +57,7 @@ TEST(CampaignCommand, BadInputExitsTwoWithOneLineNamingWhat) {
        "turbulence_scale"},
       {"campaign --merge " + dir + "/empty" + out, "no campaign.json"},
       {"campaign --merge " + dir + "/empty --seeds 1-2" + out, "--merge joins finished shards"},
+      {"campaign --merge " + dir + "/empty --jobs 2" + out, "--merge joins finished shards"},
   };
   for (const auto& [arguments, expected] : cases) {
     const auto result = runCli(arguments);
