@@ -198,8 +198,11 @@ void CoverageProblem::checkReachable() const {
         view_.checkFlight(graph_.node(best_from).position, graph_.node(best_to).position);
     return fmt::format(": the nearest flight, {} → {} ({:.1f} m), fails because {}",
                        nodeLabel(best_from), nodeLabel(best_to), best,
-                       loss ? describeLoss(*loss, options_.reference.lidar_range_m)
-                            : std::string("no hop turning at one corner avoids the structure"));
+                       (loss ? describeLoss(*loss, options_.reference.lidar_range_m)
+                             : std::string("no hop turning at one corner avoids the structure")) +
+                           (graph_.whyNoPath(best_from, best_to)
+                                ? ", and " + *graph_.whyNoPath(best_from, best_to)
+                                : std::string()));
   };
 
   std::string message;
@@ -411,6 +414,10 @@ Plan CoverageProblem::toPlan(const gtsp::SolveResult& result) const {
   plan.cost = plan.length_m;
   for (Leg& leg : plan.legs) {
     if (leg.kind != LegKind::Hop) measureSweepClearance(leg);
+    leg.path.assign({leg.entry.position});
+    leg.path.insert(leg.path.end(), leg.waypoints.begin(), leg.waypoints.end());
+    leg.path.push_back(leg.exit.position);
+    if (const auto closest = view_.closestApproach(leg.path)) leg.clearance_m = closest->distance_m;
   }
   return plan;
 }

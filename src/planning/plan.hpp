@@ -65,6 +65,11 @@ struct Leg {
   std::optional<geometry::Vec3> sweep_closest;
   // Corners a hop turns at, in order (empty: a straight line from entry to exit).
   std::vector<geometry::Vec3> waypoints;
+  // Where the leg flies, world frame: entry, the hop's corners, exit (an inspect or transit
+  // leg: its two nodes; the routine follows the surface between them).
+  std::vector<geometry::Vec3> path;
+  // With the bridge's solids known: the least distance from `path` to any solid, m.
+  std::optional<double> clearance_m;
   double length_m = 0.0;
   double duration_s = 0.0;  // at the plan's nominal speed
 

@@ -163,6 +163,18 @@ Leg legFromJson(const Reader& in, const json& value, const std::string& field) {
   if (const auto found = value.find("sweep_closest"); found != value.end() && !found->is_null()) {
     leg.sweep_closest = in.vec(*found, field + ".sweep_closest");
   }
+  // Optional: plans written before legs carried their path have none.
+  if (const auto found = value.find("path"); found != value.end() && !found->is_null()) {
+    if (!found->is_array()) in.fail(field + ".path", "expected an array of [x, y, z]");
+    for (std::size_t i = 0; i < found->size(); ++i) {
+      leg.path.push_back(in.vec((*found)[i], field + ".path[" + std::to_string(i) + "]"));
+    }
+    if (leg.path.size() == 1) in.fail(field + ".path", "a path needs its entry and its exit");
+  }
+  if (const auto found = value.find("clearance_m"); found != value.end() && !found->is_null()) {
+    leg.clearance_m = in.number(*found, field + ".clearance_m");
+    if (*leg.clearance_m < 0.0) in.fail(field + ".clearance_m", "negative");
+  }
   leg.length_m = in.number(in.member(value, "length_m", field), field + ".length_m");
   leg.duration_s = in.number(in.member(value, "duration_s", field), field + ".duration_s");
   if (leg.length_m < 0.0) in.fail(field + ".length_m", "negative");
@@ -177,6 +189,8 @@ json planToJson(const Plan& plan) {
   for (const auto& leg : plan.legs) {
     json waypoints = json::array();
     for (const auto& p : leg.waypoints) waypoints.push_back(vecToJson(p));
+    json path = json::array();
+    for (const auto& p : leg.path) path.push_back(vecToJson(p));
     legs.push_back(json{
         {"kind", std::string(toString(leg.kind))},
         {"inspect", leg.inspect()},
@@ -193,6 +207,8 @@ json planToJson(const Plan& plan) {
         {"sweep_clearance_m", leg.sweep_clearance_m ? json(*leg.sweep_clearance_m) : json(nullptr)},
         {"sweep_closest", leg.sweep_closest ? vecToJson(*leg.sweep_closest) : json(nullptr)},
         {"waypoints", waypoints},
+        {"path", path},
+        {"clearance_m", leg.clearance_m ? json(*leg.clearance_m) : json(nullptr)},
         {"length_m", leg.length_m},
         {"duration_s", leg.duration_s},
     });

@@ -96,9 +96,14 @@ void drawView(std::string& svg, const View& view, const bridge::Surfaces& surfac
   }
   int order = 0;
   for (const auto& leg : plan.legs) {
-    std::vector<Vec3> points{leg.entry.position};
-    points.insert(points.end(), leg.waypoints.begin(), leg.waypoints.end());
-    points.push_back(leg.exit.position);
+    // The leg's path (a hop round the structure: every corner); plans written before legs
+    // carried one draw entry, corners, exit.
+    std::vector<Vec3> points = leg.path;
+    if (points.size() < 2) {
+      points.assign({leg.entry.position});
+      points.insert(points.end(), leg.waypoints.begin(), leg.waypoints.end());
+      points.push_back(leg.exit.position);
+    }
     const char* style = leg.kind == LegKind::Inspect   ? "stroke=\"#1f5fbf\" stroke-width=\"2.5\""
                         : leg.kind == LegKind::Transit ? "stroke=\"#1f5fbf\" stroke-width=\"1.5\" "
                                                          "stroke-dasharray=\"6,4\""
@@ -110,6 +115,7 @@ void drawView(std::string& svg, const View& view, const bridge::Surfaces& surfac
                                     leg.routine ? fmt::format(" {}", bridge::toString(*leg.routine))
                                                 : std::string(),
                                     leg.length_m);
+    if (leg.clearance_m) hover += fmt::format(", {:.2f} m from the structure", *leg.clearance_m);
     if (leg.slab_edges) {
       hover += fmt::format(", slab edges left {:.2f} m, right {:.2f} m", leg.slab_edges->left_m,
                            leg.slab_edges->right_m);
@@ -164,6 +170,7 @@ std::string planSvg(const bridge::Surfaces& surfaces, const Plan& plan) {
     points.push_back(leg.entry.position);
     points.push_back(leg.exit.position);
     points.insert(points.end(), leg.waypoints.begin(), leg.waypoints.end());
+    points.insert(points.end(), leg.path.begin(), leg.path.end());
   }
   const View side = makeView([](const Vec3& p) { return Vec2(p.x(), p.z()); }, points, 0.0);
   const bool with_top = horizontal || (left && right);

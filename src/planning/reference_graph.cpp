@@ -1,8 +1,12 @@
 #include "planning/reference_graph.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
+#include <queue>
+
+#include <fmt/core.h>
 
 namespace bi::planning {
 namespace {
@@ -91,6 +95,7 @@ ReferenceGraph::ReferenceGraph(const bridge::Surfaces& surfaces, const Structure
   straight_.assign(n * n, kInfinity);
   best_edge_.assign(n * n, -1);
   next_.assign(n * n, -1);
+  adjacency_.assign(n, {});
 
   for (std::size_t s = 0; s < surfaces.surfaces.size(); ++s) {
     const int a = static_cast<int>(2 * s);
@@ -104,6 +109,10 @@ ReferenceGraph::ReferenceGraph(const bridge::Surfaces& surfaces, const Structure
     if (node.surface < 0) return Vec3::UnitZ();
     return surfaces.surfaces[static_cast<std::size_t>(node.surface)].outward_normal;
   };
+  // Free space is searched where there are solids to plan round; a photo description has
+  // none, and its blocked hops try the fixed ways round.
+  const bool free_space = view.solids() != nullptr && !view.solids()->mesh.triangles.empty();
+  std::vector<BlockedPair> blocked;
   std::vector<Vec3> points;
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j) {
@@ -117,6 +126,11 @@ ReferenceGraph::ReferenceGraph(const bridge::Surfaces& surfaces, const Structure
       if (!view.checkFlight(p.position, q.position)) {
         straight_[index(a, b)] = straight_[index(b, a)] = straight;
         addEdge({a, b, EdgeKind::Hop, -1, straight, {}});
+        ++stats_.straight;
+        continue;
+      }
+      if (free_space) {
+        blocked.push_back({a, b, straight});
         continue;
       }
       // Blocked: the shortest way round that passes, if any.
@@ -133,14 +147,128 @@ ReferenceGraph::ReferenceGraph(const bridge::Surfaces& surfaces, const Structure
       }
     }
   }
+  if (free_space) planThroughFreeSpace(view, std::move(blocked));
   solveShortestPaths();
+}
+
+double ReferenceGraph::weightWithin(int a, int b, double limit) const {
+  std::vector<double> best(nodes_.size(), kInfinity);
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  best[static_cast<std::size_t>(a)] = 0.0;
+  open.push({0.0, a});
+  while (!open.empty()) {
+    const auto [w, at] = open.top();
+    open.pop();
+    if (w > limit) break;
+    if (at == b) return w;
+    if (w > best[static_cast<std::size_t>(at)]) continue;
+    for (const auto& [next, weight] : adjacency_[static_cast<std::size_t>(at)]) {
+      const double candidate = w + weight;
+      if (candidate < best[static_cast<std::size_t>(next)]) {
+        best[static_cast<std::size_t>(next)] = candidate;
+        open.push({candidate, next});
+      }
+    }
+  }
+  return kInfinity;
+}
+
+void ReferenceGraph::planThroughFreeSpace(const StructureView& view,
+                                          std::vector<BlockedPair> blocked) {
+  stats_.blocked = static_cast<int>(blocked.size());
+  if (blocked.empty()) return;
+  using Clock = std::chrono::steady_clock;
+  const auto grid_start = Clock::now();
+  std::vector<Vec3> points;
+  for (const auto& node : nodes_) points.push_back(node.position);
+  const FreeSpace space(*view.solids(), view, points);
+  stats_.cells = space.cellCount();
+  stats_.cell_m = space.cellSize();
+  const auto search_start = Clock::now();
+  stats_.grid_s = std::chrono::duration<double>(search_start - grid_start).count();
+
+  std::stable_sort(blocked.begin(), blocked.end(), [](const BlockedPair& x, const BlockedPair& y) {
+    return x.straight_m < y.straight_m;
+  });
+  const double max_hop = view.rules().max_hop_m;
+  const double clearance = std::max(view.rules().hop_clearance_m, kDefaultWayOut_m);
+  // The longest hop whose weight stays below w (hopWeight inverted).
+  const auto longestBelow = [&](double w) {
+    const double linear = w / (1.0 + kHopPreference);
+    if (long_hop_m_ <= 0.0 || linear <= long_hop_m_) return linear;
+    return (w + long_hop_m_) / (2.0 + kHopPreference);
+  };
+  for (const BlockedPair& pair : blocked) {
+    // A hop is never shorter than the straight line: if the graph already has a way no
+    // heavier than that, no hop here can shorten any way through the graph.
+    const double floor = hopWeight(pair.straight_m);
+    const double ceiling = max_hop > 0.0 ? hopWeight(max_hop) : kInfinity;
+    const double existing = weightWithin(pair.a, pair.b, ceiling);
+    if (existing <= floor) {
+      ++stats_.unneeded;
+      continue;
+    }
+    double longest = max_hop > 0.0 ? max_hop : kInfinity;
+    if (existing < kInfinity) longest = std::min(longest, longestBelow(existing));
+    // Without a hop limit a search still ends: a way round the structure is not longer than
+    // going out by the clearance, round, and back several times over.
+    if (!std::isfinite(longest)) longest = 3.0 * pair.straight_m + 8.0 * clearance + 20.0;
+    ++stats_.planned;
+    const auto& p = nodes_[static_cast<std::size_t>(pair.a)].position;
+    const auto& q = nodes_[static_cast<std::size_t>(pair.b)].position;
+    FreeSpaceResult result = space.plan(p, q, longest);
+    stats_.expanded += result.expanded;
+    if (!result.hop) {
+      std::string why;
+      switch (result.reason) {
+        case NoPathReason::OutsideGrid:
+          why = "an end lies outside the free-space grid";
+          break;
+        case NoPathReason::EndBlocked:
+          why = "no way out of an end keeps the hop clearance";
+          break;
+        case NoPathReason::RuleFailed:
+          why = result.loss && result.loss->reason == LossReason::TooClose
+                    ? fmt::format("the path found through free space passes {:.2f} m from {} "
+                                  "(allowed {:.2f} m)",
+                                  result.loss->distance_m, result.loss->what,
+                                  result.loss->allowed_m)
+                    : "the path found through free space loses the reference";
+          break;
+        case NoPathReason::NoPath:
+        case NoPathReason::None:
+          why = fmt::format("no path through free space of at most {:.1f} m keeps the hop "
+                            "clearance and the structure in range",
+                            longest);
+          break;
+      }
+      no_path_.emplace_back(pair.a, pair.b, std::move(why));
+      continue;
+    }
+    ++stats_.found;
+    std::vector<Vec3> corners(result.hop->points.begin() + 1, result.hop->points.end() - 1);
+    addEdge({pair.a, pair.b, EdgeKind::Hop, -1, result.hop->length_m, std::move(corners)});
+  }
+  stats_.search_s = std::chrono::duration<double>(Clock::now() - search_start).count();
+}
+
+std::optional<std::string> ReferenceGraph::whyNoPath(int from, int to) const {
+  const int a = std::min(from, to);
+  const int b = std::max(from, to);
+  for (const auto& [x, y, why] : no_path_) {
+    if (x == a && y == b) return why;
+  }
+  return std::nullopt;
 }
 
 void ReferenceGraph::addEdge(GraphEdge edge) {
   const int id = static_cast<int>(edges_.size());
+  const double weight = edge.kind == EdgeKind::Hop ? hopWeight(edge.length_m) : edge.length_m;
+  adjacency_[static_cast<std::size_t>(edge.a)].emplace_back(edge.b, weight);
+  adjacency_[static_cast<std::size_t>(edge.b)].emplace_back(edge.a, weight);
   for (const auto& [from, to] : {std::pair{edge.a, edge.b}, std::pair{edge.b, edge.a}}) {
     const std::size_t k = index(from, to);
-    const double weight = edge.kind == EdgeKind::Hop ? hopWeight(edge.length_m) : edge.length_m;
     if (weight < weight_[k]) {
       weight_[k] = weight;
       distance_[k] = edge.length_m;

@@ -2,15 +2,19 @@
 // The reference graph: where the drone can fly without losing its LiDAR reference. Its nodes
 // are the surfaces' entry/exit nodes (plus the launch and landing points); its edges are the
 // sweeps along surfaces (flown with the surface's routine) and hops, short flights between
-// nodes that keep the structure in view and clear of it (straight, or turning at one or two
-// corners when the straight line would cut through structure or pass too near it). The planner's transition cost between two nodes
-// is the shortest path here; a path that uses a sweep is a transit leg.
+// nodes that keep the structure in view and clear of it: straight where the straight line
+// passes, else a path through free space (FreeSpace: under the girder, round its end, over
+// the deck), or, without solids (a photo description), turning at one or two corners from a
+// fixed list of ways round. The planner's transition cost between two nodes is the shortest
+// path here; a path that uses a sweep is a transit leg.
 
 #include <optional>
+#include <tuple>
 #include <string>
 #include <vector>
 
 #include "bridge/surfaces.hpp"
+#include "planning/free_space.hpp"
 #include "planning/structure_view.hpp"
 
 namespace bi::planning {
@@ -31,6 +35,20 @@ struct GraphEdge {
   int surface = -1;  // the swept surface (Sweep only)
   double length_m = 0.0;
   std::vector<geometry::Vec3> corners;  // Hop only: where a non-straight hop turns, in order a → b
+};
+
+// What planning the blocked hops through free space did (for benchmarks and reports).
+struct HopPlanningStats {
+  int straight = 0;      // pairs joined by a straight hop
+  int blocked = 0;       // pairs within max_hop_m whose straight hop fails
+  int unneeded = 0;      // blocked pairs the graph already joins no dearer than the straight line
+  int planned = 0;       // blocked pairs searched through free space
+  int found = 0;         // of those, joined by a hop
+  std::size_t cells = 0;     // free-space grid cells (0: no grid built)
+  double cell_m = 0.0;       // its cell size
+  std::size_t expanded = 0;  // cells expanded over all searches
+  double grid_s = 0.0;       // wall time building the grid
+  double search_s = 0.0;     // wall time searching
 };
 
 // One step of a path, oriented in the direction flown.
@@ -63,6 +81,12 @@ class ReferenceGraph {
   // Connected component label of each node (same label: reachable from each other).
   int component(int node) const { return component_[static_cast<std::size_t>(node)]; }
 
+  // Why no hop joins two nodes after their straight flight failed, when free space was
+  // searched for one (e.g. "no path through free space of at most 40 m keeps the hop
+  // clearance"); nullopt when it was not searched.
+  std::optional<std::string> whyNoPath(int from, int to) const;
+  const HopPlanningStats& hopStats() const { return stats_; }
+
  private:
   // What a hop weighs when the way between two nodes is chosen (long hops weigh more).
   double hopWeight(double length_m) const;
@@ -72,6 +96,17 @@ class ReferenceGraph {
   }
   void addEdge(GraphEdge edge);
   void solveShortestPaths();
+  struct BlockedPair {
+    int a = 0, b = 0;
+    double straight_m = 0.0;
+  };
+  // Joins blocked pairs through free space, shortest first, skipping a pair the graph
+  // already joins no dearer than its straight line (no hop between them could then shorten
+  // any way through the graph).
+  void planThroughFreeSpace(const StructureView& view, std::vector<BlockedPair> blocked);
+  // The least weight of a way from a to b through the edges so far, or +inf when it would
+  // exceed `limit` (Dijkstra, stopped there).
+  double weightWithin(int a, int b, double limit) const;
 
   std::vector<GraphNode> nodes_;
   std::vector<GraphEdge> edges_;
@@ -84,6 +119,9 @@ class ReferenceGraph {
   std::vector<int> best_edge_;  // edge joining a pair directly (-1: none), for path recovery
   std::vector<int> next_;       // first node after `from` on the shortest path to `to`
   std::vector<int> component_;
+  std::vector<std::vector<std::pair<int, double>>> adjacency_;  // (node, weight) per node
+  std::vector<std::tuple<int, int, std::string>> no_path_;       // (a, b, why), a < b
+  HopPlanningStats stats_;
 };
 
 }  // namespace bi::planning

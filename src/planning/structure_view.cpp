@@ -66,7 +66,7 @@ std::optional<double> crossingParameter(const Vec2& a, const Vec2& b, const Vec2
 
 StructureView::StructureView(const bridge::Surfaces& surfaces, const bridge::Solids* solids,
                              ReferenceRules rules)
-    : rules_(rules) {
+    : rules_(rules), solids_(solids) {
   for (const auto& surface : surfaces.surfaces) {
     const auto& vertices = surface.polygon.vertices;
     if (vertices.size() < 3) continue;
@@ -220,6 +220,25 @@ double StructureView::clearance(const Vec3& point) const {
     }
   }
   return best;
+}
+
+std::optional<ClosestApproach> StructureView::closestApproach(std::span<const Vec3> points) const {
+  if (runs_.empty() || points.empty()) return std::nullopt;
+  constexpr double kMinStep_m = 0.05;
+  ClosestApproach closest{clearance(points.front()), points.front()};
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    const Vec3& a = points[i];
+    const Vec3 d = points[i + 1] - a;
+    const double length = d.norm();
+    double here = clearance(a);
+    for (double s = 0.0; s < length;) {
+      s = std::min(length, s + std::max(kMinStep_m, here - closest.distance_m));
+      const Vec3 p = a + d * (s / length);
+      here = clearance(p);
+      if (here < closest.distance_m) closest = {here, p};
+    }
+  }
+  return closest;
 }
 
 std::optional<ReferenceLoss> StructureView::tooClose(std::span<const Vec3> points) const {

@@ -56,6 +56,12 @@ inline constexpr double kClearanceGrowth = 0.25;
 
 enum class LossReason { None, OutOfRange, ThroughSolid, ThroughSurface, TooClose };
 
+// The closest a flight comes to the solids, and where.
+struct ClosestApproach {
+  double distance_m = 0.0;
+  geometry::Vec3 where = geometry::Vec3::Zero();
+};
+
 // Why a hop loses its reference or its clearance, and where.
 struct ReferenceLoss {
   LossReason reason = LossReason::None;
@@ -72,6 +78,10 @@ class StructureView {
                 ReferenceRules rules);
 
   const ReferenceRules& rules() const { return rules_; }
+  // The solids the view was built from (null for a photo description). Borrowed: valid as
+  // long as the solids passed to the constructor; the reference graph plans hops through
+  // them while the view's owner is being built.
+  const bridge::Solids* solids() const { return solids_; }
 
   // Distance to the nearest inspection surface polygon; +inf when there are none.
   double distanceToSurfaces(const geometry::Vec3& point) const;
@@ -82,6 +92,10 @@ class StructureView {
   // The same for a hop turning at corners: `points` from the first end through the corners to
   // the last end. Every segment keeps the reference; the clearance's ends are the hop's ends.
   std::optional<ReferenceLoss> checkHop(std::span<const geometry::Vec3> points) const;
+  // The least distance from a flight along `points` (straight between them) to any solid,
+  // within 2.5 cm (the distance is 1-Lipschitz: each sample is as far on as the last one is
+  // above the least so far, at least 5 cm); nullopt without solids.
+  std::optional<ClosestApproach> closestApproach(std::span<const geometry::Vec3> points) const;
   // The solid part (or, without solids, the surface outline) containing the point.
   std::optional<std::string> containingStructure(const geometry::Vec3& point) const;
 
@@ -117,6 +131,7 @@ class StructureView {
   const std::string& partName(std::size_t part) const;
 
   ReferenceRules rules_;
+  const bridge::Solids* solids_ = nullptr;
   std::vector<FlatPolygon> polygons_;
   std::vector<SolidTriangle> triangles_;
   std::vector<std::string> part_names_;

@@ -166,8 +166,8 @@ TEST(HopClearance, ThePaperBridgePlanIsUnchanged) {
   EXPECT_DOUBLE_EQ(with.plan->length_m, without.plan->length_m);
 }
 
-// A low bridge: its soffit's sweep runs 1.5 m above the ground near the abutments, so no hop
-// from the side face reaches it 3 m clear of everything; the error says which rule refused.
+// A low bridge: its soffit's sweep runs 1.5 m above the ground near the abutments, so no
+// straight hop from the side face reaches it 3 m clear of everything.
 constexpr const char* kLowBridge = R"(format: model
 name: low
 supports:
@@ -185,21 +185,23 @@ inspect: {faces: [right, bottom], standoff_m: 3.0, sweep_below_top_m: 1.5,
           column_foot_clearance_m: 3.0}
 )";
 
-TEST(HopClearance, ASurfaceNoClearHopReachesIsRefusedSayingWhy) {
+// The low bridge's soffit sweep runs about 1.5 m above the ground near its ends: no straight
+// hop or hop with one or two corners reaches it keeping 3 m, a path through free space does
+// (docs/planning.md, "Hops through free space").
+TEST(HopClearance, ALowSoffitIsReachedThroughFreeSpaceKeepingTheClearance) {
   const auto bridge = bridge::parseBridge(kLowBridge, "low.yaml");
   PlannerOptions options;
-  try {
-    (void)planInspection(bridge, options);
-    FAIL() << "expected an InputError";
-  } catch (const InputError& error) {
-    const std::string what = error.what();
-    EXPECT_NE(what.find("BOT-A"), std::string::npos) << what;
-    EXPECT_NE(what.find("hop_clearance_m"), std::string::npos) << what;
+  const auto result = planInspection(bridge, options);
+  ASSERT_TRUE(result.plan) << result.failure;
+  EXPECT_EQ(result.plan->tour.size(), bridge.surfaces.surfaces.size());
+  const StructureView view(bridge.surfaces, &*bridge.solids, options.reference);
+  for (const Leg& leg : result.plan->legs) {
+    if (leg.kind != LegKind::Hop) continue;
+    std::vector<Vec3> points{leg.entry.position};
+    points.insert(points.end(), leg.waypoints.begin(), leg.waypoints.end());
+    points.push_back(leg.exit.position);
+    EXPECT_FALSE(view.checkHop(points)) << "hop to " << leg.surface;
   }
-  options.reference.hop_clearance_m = 1.5;
-  const auto relaxed = planInspection(bridge, options);
-  ASSERT_TRUE(relaxed.plan) << relaxed.failure;
-  EXPECT_EQ(relaxed.plan->tour.size(), bridge.surfaces.surfaces.size());
 }
 
 }  // namespace
