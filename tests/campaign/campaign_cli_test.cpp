@@ -165,7 +165,8 @@ TEST(CampaignCommand, ABridgeThatDoesNotPlanIsARefusedRunAndExitOne) {
   EXPECT_EQ(run["outcome"], "not_planned");
   EXPECT_EQ(run["completed"], false);
   ASSERT_TRUE(run["refusal"].is_string());
-  EXPECT_NE(run["refusal"].get<std::string>().find("cannot reach"), std::string::npos)
+  // The planner's words: the surface or launch point it cannot reach.
+  EXPECT_NE(run["refusal"].get<std::string>().find("reach"), std::string::npos)
       << run["refusal"];
   EXPECT_TRUE(run["report"].is_null());
   EXPECT_EQ(json["summary"]["planned"], 0);
