@@ -87,9 +87,9 @@ TEST(PlanCli, VttiPlanFliesLongWaysBesideColumnsAsTransitsNotAsLongHops) {
   ASSERT_EQ(unweighted.exit_code, 0) << unweighted.err;
   const auto a = nlohmann::json::parse(weighted.out);
   const auto b = nlohmann::json::parse(unweighted.out);
-  // With hops through free space VTTI's sides are joined under the girder, and the long
-  // hops left (24.7-31.0 m, round the girder) have no transit beside them: the weighting
-  // can only keep or shorten them.
+  // With hops through free space VTTI's sides are joined round the piers under the girder,
+  // and its long hops (24.7-31.0 m: round a pier, and down from a soffit to a column's foot)
+  // have no transit beside them, weighted or not: the weighting can only keep or shorten them.
   EXPECT_LE(longHopExcess(a), longHopExcess(b));
   // The way is about as long: the transit follows the column the hop would have flown beside.
   EXPECT_LT(a.at("length_m").get<double>(), 1.01 * b.at("length_m").get<double>());
@@ -169,7 +169,7 @@ TEST(PlanCli, MissionPlanningSectionSetsSpeedAndIsCheckedWithLines) {
   const std::string mission = std::string(::testing::TempDir()) + "plan_cli_mission.yaml";
   {
     std::ofstream out(mission);
-    out << "vehicle: {preset: whatever}\nplanning:\n  nominal_speed_mps: 1.0\n  solver: lns\n";
+    out << "planning:\n  nominal_speed_mps: 1.0\n  solver: lns\n";
   }
   auto result = runCli("plan " + example("paper-five-span.yaml") + " --json --mission " + mission);
   ASSERT_EQ(result.exit_code, 0) << result.err;
@@ -185,6 +185,16 @@ TEST(PlanCli, MissionPlanningSectionSetsSpeedAndIsCheckedWithLines) {
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.err.find(":3:"), std::string::npos) << result.err;
   EXPECT_NE(result.err.find("lidar_range_m"), std::string::npos) << result.err;  // suggestion
+  // The whole file is read, as `simulate` reads it (its camera bounds how far a sweep may move
+  // out): a bad value in another section is refused here too, at its line.
+  {
+    std::ofstream out(mission);
+    out << "planning:\n  nominal_speed_mps: 1.0\nvehicle: {preset: whatever}\n";
+  }
+  result = runCli("plan " + example("paper-five-span.yaml") + " --mission " + mission);
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find(":3:"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("vehicle.preset"), std::string::npos) << result.err;
   std::filesystem::remove(mission);
 }
 
