@@ -133,6 +133,7 @@ Vec3 FreeSpace::centre(std::size_t index) const { return centre(cellOf(index)); 
 // is farther than the band from every solid, which is more than any hop asks for.
 void FreeSpace::markSurfaceCells(const bridge::Solids& solids) {
   const double r = band_;
+  const double r2 = r * r;
   const auto& mesh = solids.mesh;
   const std::array<int, 3> dims{nx_, ny_, nz_};
   for (const auto& tri : mesh.triangles) {
@@ -171,8 +172,11 @@ void FreeSpace::markSurfaceCells(const bridge::Solids& solids) {
           ijk[static_cast<std::size_t>(v)] = iv;
           ijk[static_cast<std::size_t>(w)] = iw;
           const std::size_t cell = index(ijk[0], ijk[1], ijk[2]);
-          const double d = geometry::distanceToTriangle(centre(Cell{ijk[0], ijk[1], ijk[2]}), a, b, c);
-          if (d <= r && !(static_cast<double>(exact_[cell]) <= d)) exact_[cell] = static_cast<float>(d);
+          const Vec3 p = centre(Cell{ijk[0], ijk[1], ijk[2]});
+          const double d2 = (p - geometry::closestPointOnTriangle(p, a, b, c)).squaredNorm();
+          if (d2 > r2) continue;
+          const double d = std::sqrt(d2);
+          if (!(static_cast<double>(exact_[cell]) <= d)) exact_[cell] = static_cast<float>(d);
         }
       }
     }

@@ -11,6 +11,10 @@
 #include <vector>
 
 #include "bridge/load.hpp"
+#if __has_include("bridge/generate.hpp")
+#include "bridge/generate.hpp"
+#define BI_HAVE_GENERATOR 1
+#endif
 #include "core/input_error.hpp"
 #include "geometry/distance.hpp"
 #include "planning/free_space.hpp"
@@ -269,6 +273,23 @@ TEST_P(ExampleHops, EveryHopKeepsItsClearanceByAnIndependentQuery) {
 INSTANTIATE_TEST_SUITE_P(Examples, ExampleHops,
                          ::testing::Values("paper-five-span.yaml", "vtti-smart-road.yaml",
                                            "two-span-curve.yaml"));
+
+#ifdef BI_HAVE_GENERATOR
+// Generated bridges (bridge::generateBridge): the five of seeds 1-11 that plan fastest, every
+// hop checked by the same independent query.
+TEST(FreeSpace, GeneratedBridgesHopsKeepTheirClearanceByAnIndependentQuery) {
+  for (const std::uint64_t seed : {1u, 2u, 3u, 9u, 11u}) {
+    const auto generated = bridge::generateBridge(seed);
+    const auto bridge = bridge::parseBridge(generated.yaml, generated.name + ".yaml");
+    PlannerOptions options;
+    options.launch = bridge.launch;
+    const auto result = planInspection(bridge, options);
+    ASSERT_TRUE(result.plan) << generated.name << ": " << result.failure;
+    expectEveryHopClear(*result.plan, *bridge.solids, options.reference.hop_clearance_m,
+                        generated.name);
+  }
+}
+#endif
 
 }  // namespace
 }  // namespace bi::planning
