@@ -110,8 +110,9 @@ bi::cli::CommandRunner setupGtsp(CLI::App& parent) {
       "Solvers: exact (dynamic programming over cluster subsets, proves optimality, refuses "
       "instances beyond its size limit), lns (heuristic: a memetic population search, then "
       "annealed large-neighbourhood trials; best found, no proof), auto (exact where it is fast, "
-      "else lns). The lns stops on lack of progress within a time cap that adapts to the "
-      "instance (about 0.15 s at 40 clusters, 11 s at 157, 30 s at 217); --time-limit replaces "
+      "else lns). The lns stops by its own rules (generations, populations and trials without "
+      "progress); a safety-net time cap far above its convergence time (10 s up to 48 "
+      "clusters, 60 s at 100, 416 s at 217) only stops a run gone wrong; --time-limit replaces "
       "the cap.\n"
       "Output: cost and tour (one node per cluster, 1-based ids as in the file, in visiting "
       "order); with --json one object {cost, tour, status, time_s, time_to_best_s, solver, "
@@ -122,7 +123,8 @@ bi::cli::CommandRunner setupGtsp(CLI::App& parent) {
   cmd->add_option("FILE", args->file, "GTSPLIB instance (.gtsp)")->required();
   cmd->add_option("--solver", args->solver, "auto | exact | lns (default auto)");
   cmd->add_option("--time-limit", args->time_limit_s,
-                  "wall-clock limit in seconds; 0 (default) = adaptive budget");
+                  "wall-clock limit in seconds; 0 (default) = the search's own stop rules, with a "
+                  "safety-net cap");
   cmd->add_option("--seed", args->seed, "random seed of the LNS (default 1); same seed, same tour "
                                         "unless the time limit cuts the search");
   cmd->add_flag("--json", args->json, "print one JSON object instead of text");

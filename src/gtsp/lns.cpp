@@ -244,31 +244,13 @@ void runTrials(detail::LnsSearch& search, const detail::LnsProblem& problem, con
 }  // namespace
 
 double defaultLnsTimeCap(int clusters) {
-  // 90 % of glns-cpp's default-mode times on GTSPLIB (issue 3, 2 cores), interpolated log-log
-  // between them; cubic below and above, floor 0.1 s, ceiling 120 s.
-  constexpr std::array<std::array<double, 2>, 6> kAnchors{{{40.0, 0.16},
-                                                           {89.0, 1.66},
-                                                           {107.0, 2.93},
-                                                           {157.0, 12.5},
-                                                           {201.0, 20.5},
-                                                           {217.0, 33.9}}};
+  // A safety net, not a budget: the search ends by its own rules (generations, populations and
+  // trials without progress). The cap only stops a run that something has gone wrong with, so
+  // it sits far above the slowest convergence measured on every instance family we have
+  // (GTSPLIB and the generated set, docs/gtsp.md "Budget"): 60 s x (m / 100)^2.5, which grows
+  // faster than those convergence times do, within 10 s .. 1 h.
   const double m = static_cast<double>(std::max(1, clusters));
-  double t = 0.0;
-  if (m <= kAnchors.front()[0]) {
-    t = kAnchors.front()[1] * std::pow(m / kAnchors.front()[0], 3.0);
-  } else if (m >= kAnchors.back()[0]) {
-    t = kAnchors.back()[1] * std::pow(m / kAnchors.back()[0], 3.0);
-  } else {
-    for (std::size_t i = 0; i + 1 < kAnchors.size(); ++i) {
-      const auto& lo = kAnchors[i];
-      const auto& hi = kAnchors[i + 1];
-      if (m > hi[0]) continue;
-      const double f = std::log(m / lo[0]) / std::log(hi[0] / lo[0]);
-      t = std::exp(std::log(lo[1]) + f * (std::log(hi[1]) - std::log(lo[1])));
-      break;
-    }
-  }
-  return std::clamp(0.9 * t, 0.1, 120.0);
+  return std::clamp(60.0 * std::pow(m / 100.0, 2.5), 10.0, 3600.0);
 }
 
 SolveResult solveLns(const Instance& instance, const SolveOptions& options) {

@@ -15,7 +15,8 @@ namespace bi::gtsp {
 // no tour avoiding forbidden edges was found within the limits.
 SolveResult solveLns(const Instance& instance, const SolveOptions& options);
 
-// The default hard time cap of the adaptive budget for an instance of m clusters (seconds).
+// The default time cap (seconds) for an instance of m clusters: a safety net far above the
+// search's own convergence time, used when SolveOptions::time_limit_s <= 0.
 double defaultLnsTimeCap(int clusters);
 
 }  // namespace bi::gtsp

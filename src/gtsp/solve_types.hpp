@@ -80,8 +80,9 @@ struct LnsOptions {
 
 struct SolveOptions {
   Solver solver = Solver::kAuto;
-  // <= 0 (default): adaptive — the LNS stops on its own (stalled restarts) with a hard cap that
-  // grows with the instance; the exact solver is bounded by its size limits instead.
+  // <= 0 (default): the LNS stops by its own rules (no progress in generations, populations
+  // and trials), with only a safety-net cap far above that (defaultLnsTimeCap); the exact solver
+  // is bounded by its size limits instead.
   double time_limit_s = 0.0;
   std::uint64_t seed = 1;
   TourShape shape = TourShape::kCycle;
