@@ -1,9 +1,10 @@
 # gtsp_bench: Google Benchmark micro figures (exact solver on the paper-size instance, parser,
-# one LNS solve). gtsp_suite: the whole GTSPLIB set x seeds, printing the docs/benchmarks.md table.
+# one LNS solve). gtsp_suite: GTSPLIB and the generated set x seeds, printing the docs/benchmarks.md tables.
 add_executable(gtsp_bench gtsp_bench.cpp)
 target_link_libraries(gtsp_bench PRIVATE bi::gtsp benchmark::benchmark bi_warnings)
 target_compile_definitions(gtsp_bench PRIVATE BI_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 
 add_executable(gtsp_suite gtsp_suite.cpp)
 target_link_libraries(gtsp_suite PRIVATE bi::gtsp bi_warnings)
-target_compile_definitions(gtsp_suite PRIVATE BI_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+target_compile_definitions(gtsp_suite PRIVATE BI_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+                                             BI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -3,6 +3,7 @@
 bi_add_module(gtsp
   SOURCES
     exact.cpp
+    generate.cpp
     gtsplib.cpp
     instance.cpp
     lns.cpp

@@ -421,7 +421,7 @@ double forbiddenPenalty(const Instance& instance) {
   return std::ceil((largest + 1.0) * static_cast<double>(instance.clusterCount() + 1));
 }
 
-std::string writeGtsplib(const Instance& instance) {
+std::string writeGtsplib(const Instance& instance, ForbiddenAs forbidden) {
   const int n = instance.nodeCount();
   const double penalty = forbiddenPenalty(instance);
   std::string out;
@@ -429,7 +429,9 @@ std::string writeGtsplib(const Instance& instance) {
   out += std::string("TYPE : ") + (instance.symmetric() ? "GTSP" : "AGTSP") + "\n";
   out += "COMMENT : written by bridgeinspect";
   if (instance.hasForbiddenEdges())
-    out += "; forbidden edges cost " + std::to_string(static_cast<long long>(penalty));
+    out += forbidden == ForbiddenAs::kInfinity
+               ? std::string("; forbidden edges are written inf")
+               : "; forbidden edges cost " + std::to_string(static_cast<long long>(penalty));
   out += "\n";
   out += "DIMENSION : " + std::to_string(n) + "\n";
   out += "GTSP_SETS : " + std::to_string(instance.clusterCount()) + "\n";
@@ -438,6 +440,10 @@ std::string writeGtsplib(const Instance& instance) {
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
       double c = i == j ? 0.0 : instance.cost(i, j);
+      if (c == kForbidden && forbidden == ForbiddenAs::kInfinity) {
+        out += j ? " inf" : "inf";
+        continue;
+      }
       if (c == kForbidden) c = penalty;
       if (c == std::floor(c) && std::fabs(c) < 9e15)
         std::snprintf(buffer, sizeof buffer, "%s%lld", j ? " " : "", static_cast<long long>(c));
@@ -460,10 +466,10 @@ std::string writeGtsplib(const Instance& instance) {
   return out;
 }
 
-void writeGtsplibFile(const Instance& instance, const std::string& path) {
+void writeGtsplibFile(const Instance& instance, const std::string& path, ForbiddenAs forbidden) {
   std::ofstream out(path, std::ios::binary);
   if (!out) throw ParseError(path, 0, 0, "cannot open the file for writing");
-  out << writeGtsplib(instance);
+  out << writeGtsplib(instance, forbidden);
   if (!out) throw ParseError(path, 0, 0, "write failed");
 }
 

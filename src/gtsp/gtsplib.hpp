@@ -21,12 +21,15 @@ Instance readGtsplib(const std::string& path);
 // `file_name` is used in error messages only.
 Instance parseGtsplib(const std::string& text, const std::string& file_name);
 
+// How writeGtsplib writes a forbidden edge: as a finite penalty (forbiddenPenalty) that GLNS
+// and glns-cpp read, or as this reader's "inf" extension, which reads back as forbidden.
+enum class ForbiddenAs { kPenalty, kInfinity };
+
 // The GLNS `.gtsp` form: TYPE AGTSP (GTSP if symmetric), EDGE_WEIGHT_TYPE EXPLICIT,
-// FULL_MATRIX, GTSP_SET_SECTION. Forbidden edges are written as a large finite penalty
-// (forbiddenPenalty) because the format has no infinity; non-integer costs are written with 17
-// significant digits.
-std::string writeGtsplib(const Instance& instance);
-void writeGtsplibFile(const Instance& instance, const std::string& path);
+// FULL_MATRIX, GTSP_SET_SECTION. Non-integer costs are written with 17 significant digits.
+std::string writeGtsplib(const Instance& instance, ForbiddenAs forbidden = ForbiddenAs::kPenalty);
+void writeGtsplibFile(const Instance& instance, const std::string& path,
+                      ForbiddenAs forbidden = ForbiddenAs::kPenalty);
 // A cost larger than any tour made of allowed edges, safe in 64-bit integers.
 double forbiddenPenalty(const Instance& instance);
 

@@ -7,5 +7,6 @@ bi_add_test(gtsp_tests
     lns_moves_test.cpp
     noon_bean_test.cpp
     cli_gtsp_test.cpp
+    generate_test.cpp
   LIBS bi::gtsp nlohmann_json::nlohmann_json)
 add_dependencies(gtsp_tests bridgeinspect)
