@@ -247,10 +247,10 @@ double defaultLnsTimeCap(int clusters) {
   // A safety net, not a budget: the search ends by its own rules (generations, populations and
   // trials without progress). The cap only stops a run that something has gone wrong with, so
   // it sits far above the slowest convergence measured on every instance family we have
-  // (GTSPLIB and the generated set, docs/gtsp.md "Budget"): 60 s x (m / 100)^2.5, which grows
-  // faster than those convergence times do, within 10 s .. 1 h.
+  // (GTSPLIB and the generated set, docs/gtsp.md "Budget"): 300 s x (m / 100)^2 within
+  // 30 s .. 1 h, at least 9x the slowest run of each size at load 10 on the 2-core machine.
   const double m = static_cast<double>(std::max(1, clusters));
-  return std::clamp(60.0 * std::pow(m / 100.0, 2.5), 10.0, 3600.0);
+  return std::clamp(300.0 * (m / 100.0) * (m / 100.0), 30.0, 3600.0);
 }
 
 SolveResult solveLns(const Instance& instance, const SolveOptions& options) {
