@@ -1,7 +1,8 @@
 #pragma once
 // The entry point: solve a GTSP instance with the chosen solver. Never throws for any Instance
 // (an invalid one gives status kInvalidInput with the reason in stop_reason); bounded by
-// options.time_limit_s when set, by the adaptive budget otherwise.
+// options.time_limit_s when set; otherwise the LNS stops by its own rules under a safety-net cap
+// (defaultLnsTimeCap) and the exact solver is bounded by its size limits.
 
 #include "gtsp/exact.hpp"
 #include "gtsp/instance.hpp"
