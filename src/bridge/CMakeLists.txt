@@ -9,5 +9,6 @@ bi_add_module(bridge
     read_model.cpp
     photo.cpp
     load.cpp
+    generate.cpp
   DEPS core geometry
-  PRIVATE_LIBS yaml-cpp)
+  PRIVATE_LIBS yaml-cpp fmt::fmt)

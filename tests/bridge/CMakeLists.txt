@@ -8,6 +8,7 @@ bi_add_test(bridge_tests
     photo_test.cpp
     bad_input_test.cpp
     cli_bridge_test.cpp
+    generate_test.cpp
   LIBS bi::bridge nlohmann_json::nlohmann_json)
 target_include_directories(bridge_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 # The CLI tests run the built program.
