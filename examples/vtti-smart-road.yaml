@@ -64,11 +64,8 @@ terrain:
 inspect:
   faces: [left, right, bottom, top]
   standoff_m:
-    # 0.5 m more than the paper's flights: at 4.5 m, 2.5 m under the deck's top, the sweep line
-    # passes 2.41 m from this 14 m deck's edge (it overhangs the webs by 2.4-3.1 m), inside the
-    # 2.5 m at which the drone backs away (`bridgeinspect plan` warns of such sweeps). At 5.0 m
-    # it keeps 2.66 m.
-    girder: 5.0
+    girder: 4.5   # as in the paper's flights; the planner moves a sweep that passes too near
+                  # the deck's overhang (`bridgeinspect plan` says where and how)
     column: 4.5   # as in the paper's flights
     bottom: 4.5
     top: 5.0      # a little higher over the deck, clear of traffic and lamp posts (assumed)

@@ -13,6 +13,8 @@
 #include "command_registry.hpp"
 #include "core/exit_codes.hpp"
 #include "core/input_error.hpp"
+#include "mission/fly_bridge.hpp"
+#include "mission/settings.hpp"
 #include "planning/mission_planning.hpp"
 #include "planning/plan_json.hpp"
 #include "planning/plan_svg.hpp"
@@ -89,9 +91,10 @@ void printTable(const bi::planning::Plan& plan, std::size_t surfaces) {
 
 int runPlan(const PlanCommandOptions& options) {
   const auto bridge = bi::bridge::loadBridge(options.bridge);
-  bi::planning::PlannerOptions planner;
-  planner.launch = bridge.launch;
-  if (!options.mission.empty()) bi::planning::applyMissionPlanning(options.mission, planner);
+  // The mission's planning section and its camera (which bounds how far a sweep may move out).
+  bi::mission::MissionSettings settings;
+  if (!options.mission.empty()) settings = bi::mission::loadMissionSettings(options.mission);
+  bi::planning::PlannerOptions planner = bi::mission::plannerOptions(bridge, settings);
   if (!options.start.empty()) planner.launch = parsePoint(options.start, "--start");
   if (!options.landing.empty()) planner.landing = parsePoint(options.landing, "--landing");
   if (!options.solver.empty()) planner.solver = *bi::gtsp::parseSolver(options.solver);
@@ -114,6 +117,7 @@ int runPlan(const PlanCommandOptions& options) {
   for (const auto& warning : bi::planning::sweepClearanceWarnings(plan)) {
     fmt::print(stderr, "warning: {}\n", warning);
   }
+  for (const auto& note : bi::planning::placementNotes(plan)) fmt::print(stderr, "{}\n", note);
   if (!options.svg.empty()) {
     std::ofstream out(options.svg);
     out << bi::planning::planSvg(bridge.surfaces, plan);

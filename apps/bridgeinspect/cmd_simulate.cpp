@@ -49,6 +49,7 @@ int runSimulate(const SimulateOptions& options) {
       for (const auto& warning : bi::planning::sweepClearanceWarnings(plan)) {
         fmt::print(stderr, "warning: {}\n", warning);
       }
+      for (const auto& note : bi::planning::placementNotes(plan)) fmt::print(stderr, "{}\n", note);
     };
     fly.progress = [](const bi::mission::Progress& p) {
       fmt::print(stderr, "{}\n", bi::mission::formatProgress(p));

@@ -683,6 +683,7 @@ void SupervisorCore::selectLeg() {
   const planning::Leg& l = plan_.legs[static_cast<std::size_t>(leg_)];
   follower_.setStandoff(l.standoff_m > 0.0 ? l.standoff_m : config_.control.standoff_m);
   follower_.setSlabEdgeOffset(slabEdgeOffset(leg_));
+  follower_.setGirderBelowTop(l.below_top_m);
 }
 
 msg::VelocityCommand SupervisorCore::acquire(const perception::PerceptionResult&, double dt) {

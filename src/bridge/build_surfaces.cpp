@@ -115,6 +115,7 @@ Surface girderFace(const Model& model, std::size_t span, Face face, const std::s
   double x1 = clearOfAbutment(model, span + 1, 1, node, surface.standoff_m);
   if (x0 > x1) x0 = x1 = 0.5 * (x0 + x1);
   surface.nodes = {node(x0), node(x1)};
+  surface.sweep_below_top_m = model.inspection.sweep_below_top_m;
   // docs/conventions.md: on the right face GR moves +x, on the left face GR moves -x.
   surface.routines = face == Face::Right ? std::array{Routine::GR, Routine::GL}
                                          : std::array{Routine::GL, Routine::GR};

@@ -233,6 +233,7 @@ Surfaces buildSurfaces(const PhotoDescription& photo) {
         return Node{0, Vec3(x, y_node, top - inspection.sweep_below_top_m)};
       };
       surface.nodes = {node(outline.x_min), node(outline.x_max)};
+      surface.sweep_below_top_m = inspection.sweep_below_top_m;
       surface.routines = photo.face == Face::Right ? std::array{Routine::GR, Routine::GL}
                                                    : std::array{Routine::GL, Routine::GR};
     }

@@ -67,6 +67,10 @@ struct Surface {
   // Soffit and deck surfaces of the model form (a whole span or one lane of it); none for
   // girders, columns and the photo form.
   std::optional<SlabEdges> slab_edges;
+  // Girder faces: how far below the girder's top edge (the deck top) the sweep flies, the
+  // altitude the GR/GL routines hold (the description's inspect.sweep_below_top_m). None for
+  // the other kinds.
+  std::optional<double> sweep_below_top_m;
 };
 
 struct Surfaces {

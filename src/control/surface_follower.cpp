@@ -33,6 +33,13 @@ void SurfaceFollower::select(RoutineId routine) {
   }
 }
 
+void SurfaceFollower::setGirderBelowTop(std::optional<double> below_top_m) {
+  girder_below_top_m_.reset();
+  if (below_top_m && std::isfinite(*below_top_m) && *below_top_m >= 0.0) {
+    girder_below_top_m_ = below_top_m;
+  }
+}
+
 void SurfaceFollower::setStandoff(double standoff_m) {
   if (std::isfinite(standoff_m) && standoff_m > 0.0) standoff_m_ = standoff_m;
 }
@@ -86,7 +93,8 @@ double SurfaceFollower::edgeAlongAxis(const perception::SurfaceFix& fix,
 
 double SurfaceFollower::edgeTarget() const {
   switch (spec().edge_target) {
-    case EdgeTarget::kBelowGirderTop: return -config_.girder_below_top_m;
+    case EdgeTarget::kBelowGirderTop:
+      return -(girder_below_top_m_ ? *girder_below_top_m_ : config_.girder_below_top_m);
     case EdgeTarget::kColumnCentre: return config_.column_centre_offset_m;
     case EdgeTarget::kSoffitEdge:
       return slab_edge_offset_m_ ? *slab_edge_offset_m_ : config_.soffit_edge_offset_m;

@@ -51,6 +51,10 @@ class SurfaceFollower {
   // config's soffit/deck_edge_offset_m (the plan knows where its sweep line is); none: the
   // config's. Non-finite or negative values are ignored.
   void setSlabEdgeOffset(std::optional<double> offset_m);
+  // A girder routine's altitude below the top edge for this sweep, instead of the config's
+  // girder_below_top_m (the planner may have moved the sweep clear of an overhang); none: the
+  // config's. Non-finite or negative values are ignored.
+  void setGirderBelowTop(std::optional<double> below_top_m);
   // The IMU's attitude at the next step: the girder's edge height is levelled with it.
   void setAttitude(double roll_rad, double pitch_rad);
   void reset();
@@ -72,6 +76,7 @@ class SurfaceFollower {
  private:
   double edgeAlongAxis(const perception::SurfaceFix& fix, const perception::EdgeFeature& edge) const;
   std::optional<double> slab_edge_offset_m_;
+  std::optional<double> girder_below_top_m_;
   double roll_rad_ = 0.0;
   double pitch_rad_ = 0.0;
   ControlConfig config_;

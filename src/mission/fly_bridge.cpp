@@ -10,6 +10,17 @@
 
 namespace bi::mission {
 
+planning::PlannerOptions plannerOptions(const bridge::LoadedBridge& bridge,
+                                        const MissionSettings& settings) {
+  planning::PlannerOptions planner;
+  planner.launch = bridge.launch;
+  if (!settings.text.empty()) planning::applyMissionPlanningText(settings.text, settings.path, planner);
+  const sim::CameraConfig& camera = settings.simulator.camera;
+  planner.sweeps.max_standoff_m = planning::resolutionLimitedStandoff(
+      camera.width_px, geometry::degToRad(camera.horizontal_fov_deg), camera.max_gsd_mm / 1000.0);
+  return planner;
+}
+
 FlownBridge flyBridge(const std::string& bridge_path, const FlyOptions& options) {
   FlownBridge flown;
   flown.bridge = bridge::loadBridge(bridge_path);
@@ -29,9 +40,7 @@ FlownBridge flyBridge(const std::string& bridge_path, const FlyOptions& options)
     simulator.wind.mean_speed_mps = *options.wind_mps;
   }
 
-  planning::PlannerOptions planner;
-  planner.launch = flown.bridge.launch;
-  if (!options.mission_path.empty()) planning::applyMissionPlanning(options.mission_path, planner);
+  const planning::PlannerOptions planner = plannerOptions(flown.bridge, flown.settings);
   auto planned = planning::planInspection(flown.bridge, planner);
   if (!planned.plan) {
     flown.plan_failure = planned.failure;

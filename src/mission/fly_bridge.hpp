@@ -11,6 +11,7 @@
 #include "mission/loop.hpp"
 #include "mission/settings.hpp"
 #include "planning/plan.hpp"
+#include "planning/planner_options.hpp"
 
 namespace bi::mission {
 
@@ -30,6 +31,12 @@ struct FlownBridge {
   std::string plan_failure;
   MissionRun run;
 };
+
+// What the planner is told for this bridge and mission: the file's launch point, the mission's
+// planning section, and the farthest standoff the mission's camera still resolves the surface
+// from (sweeps are never moved out past it).
+planning::PlannerOptions plannerOptions(const bridge::LoadedBridge& bridge,
+                                        const MissionSettings& settings);
 
 // Throws bi::InputError for bad input (bridge or mission file, a photo-form bridge, a wind
 // outside [0, 40] m/s).

@@ -70,10 +70,11 @@ std::optional<double> beyondExit(const bridge::Surface& surface, const geometry:
 
 CoverageProblem::CoverageProblem(bridge::Surfaces surfaces, const bridge::Solids* solids,
                                  PlannerOptions options, std::string source)
-    : surfaces_(std::move(surfaces)),
-      options_(std::move(options)),
+    : options_(std::move(options)),
       source_(std::move(source)),
-      view_(surfaces_, solids, options_.reference),
+      view_(surfaces, solids, options_.reference),
+      placed_(placeSweeps(surfaces, view_, options_.sweeps, solids)),
+      surfaces_(placed_.surfaces),
       graph_(checkedGraph()) {
   const int n = static_cast<int>(2 * surfaces_.surfaces.size());
   int next = n;
@@ -89,6 +90,13 @@ CoverageProblem::CoverageProblem(bridge::Surfaces surfaces, const bridge::Solids
 ReferenceGraph CoverageProblem::checkedGraph() const {
   const std::string& where = source_;
   if (surfaces_.surfaces.empty()) {
+    if (!placed_.refused.empty()) {
+      std::string reasons;
+      for (const auto& refusal : placed_.refused) {
+        reasons += fmt::format("; surface {}: {}", refusal.surface, refusal.reason);
+      }
+      throwInputError(where, "no surface can be inspected clear of the structure" + reasons);
+    }
     throwInputError(where, "the bridge has no surfaces to inspect: nothing to plan (is every "
                             "face switched off in its inspection section?)");
   }
@@ -338,29 +346,20 @@ void CoverageProblem::appendTransition(int from, int to, std::vector<Leg>& legs)
   }
 }
 
-// The least distance from a sweep's straight line to the solids. The distance is 1-Lipschitz
-// along the line, so the next sample can be as far on as this one is above the least so far
-// (less a quarter metre), and no point nearer than that is skipped.
-void CoverageProblem::measureSweepClearance(Leg& leg) const {
-  const geometry::Vec3 a = leg.entry.position;
-  const geometry::Vec3 d = leg.exit.position - a;
-  const double length = d.norm();
-  double least = view_.clearance(a);
-  if (!std::isfinite(least)) return;  // no solids (a photo description)
-  geometry::Vec3 where = a;
-  constexpr double kMinStep_m = 0.25;
-  double here = least;  // the clearance at the last sample
-  for (double s = 0.0; s < length;) {
-    s = std::min(length, s + std::max(kMinStep_m, here - least));
-    const geometry::Vec3 p = a + d * (s / length);
-    here = view_.clearance(p);
-    if (here < least) {
-      least = here;
-      where = p;
+// What the placement decided for the leg's surface: where it is flown, how near it passes.
+void CoverageProblem::applyPlacement(Leg& leg) const {
+  for (std::size_t i = 0; i < surfaces_.surfaces.size(); ++i) {
+    if (surfaces_.surfaces[i].id != leg.surface) continue;
+    const SweepPlacement& placement = placed_.placements[i];
+    if (std::isfinite(placement.clearance_m)) {
+      leg.sweep_clearance_m = placement.clearance_m;
+      leg.sweep_closest = placement.closest;
     }
+    leg.below_top_m = placement.below_top_m;
+    leg.adjusted_because = placement.adjusted_because;
+    leg.not_flown_m = placement.not_flown_m;
+    return;
   }
-  leg.sweep_clearance_m = least;
-  leg.sweep_closest = where;
 }
 
 Plan CoverageProblem::toPlan(const gtsp::SolveResult& result) const {
@@ -413,12 +412,13 @@ Plan CoverageProblem::toPlan(const gtsp::SolveResult& result) const {
   // The objective without the tie-break term: every sweep and every flight, in metres.
   plan.cost = plan.length_m;
   for (Leg& leg : plan.legs) {
-    if (leg.kind != LegKind::Hop) measureSweepClearance(leg);
+    if (leg.kind != LegKind::Hop) applyPlacement(leg);
     leg.path.assign({leg.entry.position});
     leg.path.insert(leg.path.end(), leg.waypoints.begin(), leg.waypoints.end());
     leg.path.push_back(leg.exit.position);
     if (const auto closest = view_.closestApproach(leg.path)) leg.clearance_m = closest->distance_m;
   }
+  plan.refused = placed_.refused;
   return plan;
 }
 

@@ -16,6 +16,7 @@
 #include "planning/planner_options.hpp"
 #include "planning/reference_graph.hpp"
 #include "planning/structure_view.hpp"
+#include "planning/sweep_placement.hpp"
 
 namespace bi::planning {
 
@@ -31,7 +32,10 @@ class CoverageProblem {
   const gtsp::Instance& instance() const { return instance_; }
   gtsp::SolveOptions solveOptions() const;
   const ReferenceGraph& graph() const { return graph_; }
+  // The surfaces planned: the description's, each sweep placed clear of the solids (its nodes
+  // moved where the nominal sweep passes too near), without those refused.
   const bridge::Surfaces& surfaces() const { return surfaces_; }
+  const PlacedSweeps& placedSweeps() const { return placed_; }
   const PlannerOptions& options() const { return options_; }
 
   // The solver's tour (status optimal or feasible) as the plan the supervisor flies.
@@ -40,16 +44,19 @@ class CoverageProblem {
  private:
   ReferenceGraph checkedGraph() const;
   void checkReachable() const;
-  void measureSweepClearance(Leg& leg) const;
+  void applyPlacement(Leg& leg) const;
   void buildInstance();
   double transition(int from, int to) const;
   void appendTransition(int from, int to, std::vector<Leg>& legs) const;
 
-  bridge::Surfaces surfaces_;
   PlannerOptions options_;
   std::string source_;
+  // Built from every surface of the description, the refused ones too: they are still there
+  // to be seen and not flown through.
   StructureView view_;
-  ReferenceGraph graph_;  // after view_: built from it
+  PlacedSweeps placed_;      // after view_: placed against it
+  bridge::Surfaces surfaces_;  // placed_.surfaces
+  ReferenceGraph graph_;  // after view_ and surfaces_: built from them
   gtsp::Instance instance_;
   int launch_ = -1;   // graph/GTSP node index of the launch point, -1 if none
   int landing_ = -1;  // graph/GTSP node index of the landing point, -1 if none

@@ -23,7 +23,7 @@ void apply(const YAML::Node& root_node, const std::string& path, PlannerOptions&
   const auto section = root.optionalMap("planning");
   if (!section) return;
   section->allowKeys({"nominal_speed_mps", "lidar_range_m", "min_sample_step_m", "max_hop_m",
-                      "long_hop_m", "hop_clearance_m", "support_clearance_m", "solver", "time_limit_s",
+                      "long_hop_m", "hop_clearance_m", "support_clearance_m", "sweep_clearance_m", "solver", "time_limit_s",
                       "seed", "transits", "launch", "landing"});
   options.nominal_speed_mps = section->number("nominal_speed_mps", options.nominal_speed_mps,
                                               yaml::Range::positive(20.0));
@@ -41,6 +41,8 @@ void apply(const YAML::Node& root_node, const std::string& path, PlannerOptions&
   options.reference.support_clearance_m =
       section->number("support_clearance_m", options.reference.support_clearance_m,
                       yaml::Range::nonNegative(100.0));
+  options.sweeps.clearance_m = section->number("sweep_clearance_m", options.sweeps.clearance_m,
+                                               yaml::Range::nonNegative(100.0));
   if (section->has("solver")) {
     options.solver = *gtsp::parseSolver(section->choice("solver", {"auto", "exact", "lns"}));
   }

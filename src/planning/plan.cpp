@@ -71,4 +71,18 @@ std::vector<std::string> sweepClearanceWarnings(const Plan& plan, double clearan
   return out;
 }
 
+std::vector<std::string> placementNotes(const Plan& plan) {
+  std::vector<std::string> out;
+  for (const auto& refusal : plan.refused) {
+    out.push_back("warning: surface " + refusal.surface + " is not planned: " + refusal.reason);
+  }
+  for (std::size_t i = 0; i < plan.legs.size(); ++i) {
+    const Leg& leg = plan.legs[i];
+    if (!leg.inspect() || leg.adjusted_because.empty()) continue;
+    out.push_back("note: leg " + std::to_string(i + 1) + " (" + leg.surface +
+                  "): " + leg.adjusted_because);
+  }
+  return out;
+}
+
 }  // namespace bi::planning

@@ -55,14 +55,20 @@ struct Leg {
   // face's end (a column's top node sits at the girder's sweep height, metres above the pier's
   // head, where CU's end cue fires). None for slabs and hops.
   std::optional<double> surface_beyond_exit_m;
-  // Inspect/Transit, with the bridge's solids known: the least distance from the straight line
-  // between the nodes to any solid (girder, deck, column, abutment, terrain), and where on the
-  // line. The routine follows the surface itself, so on a haunched soffit the drone flies
-  // nearer to it than this line; on a girder face or a column the line is where it flies. A
-  // sweep nearer than the supervisor's back-away distance (2.5 m) is flown, but bumps it away
-  // from a corner it passes (sweepClearanceWarnings).
+  // Inspect/Transit, with the bridge's solids known: the least distance from the sweep as the
+  // routine flies it (along the girder's top edge, the slab's own curve, up the column) to any
+  // solid (girder, deck, column, abutment, terrain), and where. The planner places every sweep
+  // at least PlannerOptions::sweeps.clearance_m clear (sweep_placement.hpp).
   std::optional<double> sweep_clearance_m;
   std::optional<geometry::Vec3> sweep_closest;
+  // Girder faces: the altitude below the girder's top edge (the deck top) the GR/GL routine
+  // holds on this leg: the description's sweep_below_top_m, or where the planner moved it.
+  std::optional<double> below_top_m;
+  // Inspect/Transit: why the sweep is not where the description puts it (moved up or down its
+  // face, farther out, shortened), empty when it is; and how much of its nominal length is not
+  // flown (shortened away at its ends), m.
+  std::string adjusted_because;
+  double not_flown_m = 0.0;
   // Corners a hop turns at, in order (empty: a straight line from entry to exit).
   std::vector<geometry::Vec3> waypoints;
   // Where the leg flies, world frame: entry, the hop's corners, exit (an inspect or transit
@@ -74,6 +80,12 @@ struct Leg {
   double duration_s = 0.0;  // at the plan's nominal speed
 
   bool inspect() const { return kind == LegKind::Inspect; }
+};
+
+// A surface the plan leaves out, and why (no sweep placement images it clear of the solids).
+struct SurfaceRefusal {
+  std::string surface;
+  std::string reason;
 };
 
 enum class PlanStatus {
@@ -103,6 +115,9 @@ struct Plan {
   std::string solver;       // which algorithm answered ("exact", "lns")
   double solve_time_s = 0.0;
 
+  // Requested surfaces the plan does not inspect, each with the reason.
+  std::vector<SurfaceRefusal> refused;
+
   // The inspect legs' surfaces in order: the order the bridge gets covered.
   std::vector<std::string> inspectionOrder() const;
 };
@@ -114,5 +129,9 @@ struct Plan {
 inline constexpr double kSweepWarningClearance_m = 2.5;
 std::vector<std::string> sweepClearanceWarnings(const Plan& plan,
                                                 double clearance_m = kSweepWarningClearance_m);
+
+// One line per surface the plan refused ("warning: ...") and per inspect leg whose sweep the
+// planner moved or shortened ("note: ..."), for a user to read before flying.
+std::vector<std::string> placementNotes(const Plan& plan);
 
 }  // namespace bi::planning

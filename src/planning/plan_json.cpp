@@ -175,6 +175,18 @@ Leg legFromJson(const Reader& in, const json& value, const std::string& field) {
     leg.clearance_m = in.number(*found, field + ".clearance_m");
     if (*leg.clearance_m < 0.0) in.fail(field + ".clearance_m", "negative");
   }
+  // Optional: written by the planner's sweep placement.
+  if (const auto found = value.find("below_top_m"); found != value.end() && !found->is_null()) {
+    leg.below_top_m = in.number(*found, field + ".below_top_m");
+    if (*leg.below_top_m < 0.0) in.fail(field + ".below_top_m", "negative");
+  }
+  if (const auto found = value.find("adjusted_because"); found != value.end() && !found->is_null()) {
+    leg.adjusted_because = in.text(*found, field + ".adjusted_because");
+  }
+  if (const auto found = value.find("not_flown_m"); found != value.end() && !found->is_null()) {
+    leg.not_flown_m = in.number(*found, field + ".not_flown_m");
+    if (leg.not_flown_m < 0.0) in.fail(field + ".not_flown_m", "negative");
+  }
   leg.length_m = in.number(in.member(value, "length_m", field), field + ".length_m");
   leg.duration_s = in.number(in.member(value, "duration_s", field), field + ".duration_s");
   if (leg.length_m < 0.0) in.fail(field + ".length_m", "negative");
@@ -206,6 +218,9 @@ json planToJson(const Plan& plan) {
          leg.surface_beyond_exit_m ? json(*leg.surface_beyond_exit_m) : json(nullptr)},
         {"sweep_clearance_m", leg.sweep_clearance_m ? json(*leg.sweep_clearance_m) : json(nullptr)},
         {"sweep_closest", leg.sweep_closest ? vecToJson(*leg.sweep_closest) : json(nullptr)},
+        {"below_top_m", leg.below_top_m ? json(*leg.below_top_m) : json(nullptr)},
+        {"adjusted_because", leg.adjusted_because.empty() ? json(nullptr) : json(leg.adjusted_because)},
+        {"not_flown_m", leg.not_flown_m},
         {"waypoints", waypoints},
         {"path", path},
         {"clearance_m", leg.clearance_m ? json(*leg.clearance_m) : json(nullptr)},
@@ -213,8 +228,11 @@ json planToJson(const Plan& plan) {
         {"duration_s", leg.duration_s},
     });
   }
+  json refused = json::array();
+  for (const auto& r : plan.refused) refused.push_back(json{{"surface", r.surface}, {"reason", r.reason}});
   return json{
       {"bridge", plan.bridge},
+      {"refused", refused},
       {"from_model", plan.from_model},
       {"launch", plan.launch ? vecToJson(*plan.launch) : json(nullptr)},
       {"landing", plan.landing ? vecToJson(*plan.landing) : json(nullptr)},
@@ -262,6 +280,15 @@ Plan planFromJson(const json& value, const std::string& path_for_messages) {
   plan.status = *parsed;
   plan.solver = in.text(in.member(value, "solver", ""), "solver");
   plan.solve_time_s = in.number(in.member(value, "solve_time_s", ""), "solve_time_s");
+  // Optional: plans written before the planner could refuse a surface have none.
+  if (const auto found = value.find("refused"); found != value.end() && !found->is_null()) {
+    if (!found->is_array()) in.fail("refused", "expected an array");
+    for (std::size_t i = 0; i < found->size(); ++i) {
+      const std::string field = "refused[" + std::to_string(i) + "]";
+      plan.refused.push_back({in.text(in.member((*found)[i], "surface", field), field + ".surface"),
+                              in.text(in.member((*found)[i], "reason", field), field + ".reason")});
+    }
+  }
   return plan;
 }
 

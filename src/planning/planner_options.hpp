@@ -8,11 +8,13 @@
 #include "geometry/types.hpp"
 #include "gtsp/solve_types.hpp"
 #include "planning/structure_view.hpp"
+#include "planning/sweep_placement.hpp"
 
 namespace bi::planning {
 
 struct PlannerOptions {
   ReferenceRules reference;        // LiDAR range and the sampling behind pruning
+  SweepRules sweeps;               // how far every sweep keeps from the solids, and its limits
   double nominal_speed_mps = 0.5;  // the routines' nominal speed: leg durations
   gtsp::Solver solver = gtsp::Solver::kAuto;
   double time_limit_s = 0.0;       // <= 0: the solver's own adaptive budget

@@ -169,7 +169,7 @@ TEST(PlanCli, MissionPlanningSectionSetsSpeedAndIsCheckedWithLines) {
   const std::string mission = std::string(::testing::TempDir()) + "plan_cli_mission.yaml";
   {
     std::ofstream out(mission);
-    out << "vehicle: {preset: whatever}\nplanning:\n  nominal_speed_mps: 1.0\n  solver: lns\n";
+    out << "planning:\n  nominal_speed_mps: 1.0\n  solver: lns\n";
   }
   auto result = runCli("plan " + example("paper-five-span.yaml") + " --json --mission " + mission);
   ASSERT_EQ(result.exit_code, 0) << result.err;
@@ -185,6 +185,16 @@ TEST(PlanCli, MissionPlanningSectionSetsSpeedAndIsCheckedWithLines) {
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.err.find(":3:"), std::string::npos) << result.err;
   EXPECT_NE(result.err.find("lidar_range_m"), std::string::npos) << result.err;  // suggestion
+  // The whole file is read, as `simulate` reads it (its camera bounds how far a sweep may move
+  // out): a bad value in another section is refused here too, at its line.
+  {
+    std::ofstream out(mission);
+    out << "planning:\n  nominal_speed_mps: 1.0\nvehicle: {preset: whatever}\n";
+  }
+  result = runCli("plan " + example("paper-five-span.yaml") + " --mission " + mission);
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find(":3:"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("vehicle.preset"), std::string::npos) << result.err;
   std::filesystem::remove(mission);
 }
 

@@ -76,7 +76,9 @@ TEST(Planner, EverySurfaceIsInspectedExactlyOnceAndLegsAreContinuous) {
 TEST(Planner, EdgeCostIsTheSweepOfAPlusTheFlightToB) {
   const auto bridge = paperSideFace();
   const CoverageProblem problem(bridge.surfaces, &bridge.solids, fromLaunch(), "paper");
-  const auto& s = bridge.surfaces.surfaces;
+  // The surfaces as placed (the hand-built columns' feet, 2 m over the ground, are raised clear
+  // of it): the nodes the costs are made of.
+  const auto& s = problem.surfaces().surfaces;
   // GTSP node 2 s + k is surface s's nodes[k]. A1 → B1: cover A from its foot, fly A's top → B1.
   const double expected = (s[0].nodes[1].position - s[0].nodes[0].position).norm() +
                           (s[1].nodes[0].position - s[0].nodes[1].position).norm();

@@ -100,28 +100,19 @@ TEST(SweepClearance, SurvivesTheJsonRoundTrip) {
   }
 }
 
-// VTTI's girder sweeps at the paper's 4.5 m standoff, 2.5 m under the deck's top, pass 2.41 m
-// from the 14 m deck's edge at mid-span: `plan` says so on stderr, and still plans (exit 0).
-// The example sweeps at 5.0 m for that reason, and the paper's bridge has no such sweep.
-TEST(SweepClearance, PlanWarnsOfSweepsNearerThanTheBackAwayDistance) {
-  std::ifstream in(example("vtti-smart-road.yaml"));
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string yaml = text.str();
-  const std::string girder = "    girder: 5.0";
-  const auto at = yaml.find(girder);
-  ASSERT_NE(at, std::string::npos) << "the example's girder standoff moved";
-  yaml.replace(at, girder.size(), "    girder: 4.5");
-  const std::string paper_standoff = ::testing::TempDir() + "vtti-girder-4.5.yaml";
-  std::ofstream(paper_standoff) << yaml;
-  const auto near = bi::test::runCli("plan " + paper_standoff);
-  ASSERT_EQ(near.exit_code, 0) << near.err;
-  EXPECT_NE(near.err.find("warning: leg "), std::string::npos) << near.err;
-  EXPECT_NE(near.err.find("sweeps 2.41 m from the structure"), std::string::npos) << near.err;
-  for (const char* clear : {"vtti-smart-road.yaml", "paper-five-span.yaml"}) {
-    const auto plan = bi::test::runCli(std::string("plan ") + example(clear));
+// VTTI's girder sweeps at the paper's 4.5 m standoff, 2.5 m under the deck's top, would pass
+// 2.41 m from the 14 m deck's edge at mid-span: the planner moves them and says so on stderr
+// (a note per moved sweep), and no sweep is left nearer than the supervisor backs away.
+TEST(SweepClearance, PlanMovesSweepsThatWouldPassTooNearAndSaysHow) {
+  for (const char* name : {"vtti-smart-road.yaml", "paper-five-span.yaml"}) {
+    const auto plan = bi::test::runCli(std::string("plan ") + example(name));
     ASSERT_EQ(plan.exit_code, 0) << plan.err;
-    EXPECT_EQ(plan.err.find("warning:"), std::string::npos) << clear << ": " << plan.err;
+    EXPECT_EQ(plan.err.find("warning:"), std::string::npos) << name << ": " << plan.err;
+    const bool vtti = std::string(name) == "vtti-smart-road.yaml";
+    EXPECT_EQ(plan.err.find("note: leg ") != std::string::npos, vtti) << name << ": " << plan.err;
+    if (vtti) {
+      EXPECT_NE(plan.err.find("the nominal sweep passes 2.4"), std::string::npos) << plan.err;
+    }
   }
 }
 
