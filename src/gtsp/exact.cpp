@@ -94,13 +94,21 @@ class SubsetDp {
         const double* prev_row = table_.data() + prev * np_;
         for (int v = cluster_begin_[c]; v < cluster_begin_[c + 1]; ++v) {
           const double* into_v = into_.data() + static_cast<std::size_t>(v) * np_;
-          double best = kForbidden;
-          for (int p : members) {
-            if (p == c) continue;
-            for (int u = cluster_begin_[p]; u < cluster_begin_[p + 1]; ++u)
-              best = std::min(best, prev_row[u] + into_v[u]);
-            relaxations += cluster_begin_[p + 1] - cluster_begin_[p];
+          // A scan over every node, not only prev's: entries of clusters outside prev are
+          // +inf in its row (never written) and into_v is +inf inside v's cluster, so they
+          // cannot win, and the branch-free scan with four independent minima runs faster
+          // than the loops over prev's clusters.
+          double m0 = kForbidden, m1 = kForbidden, m2 = kForbidden, m3 = kForbidden;
+          std::size_t u = 0;
+          for (; u + 4 <= np_; u += 4) {
+            m0 = std::min(m0, prev_row[u] + into_v[u]);
+            m1 = std::min(m1, prev_row[u + 1] + into_v[u + 1]);
+            m2 = std::min(m2, prev_row[u + 2] + into_v[u + 2]);
+            m3 = std::min(m3, prev_row[u + 3] + into_v[u + 3]);
           }
+          for (; u < np_; ++u) m0 = std::min(m0, prev_row[u] + into_v[u]);
+          relaxations += static_cast<std::int64_t>(np_);
+          const double best = std::min(std::min(m0, m1), std::min(m2, m3));
           row[v] = best;
           any = any || best < kForbidden;
         }
