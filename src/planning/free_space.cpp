@@ -263,7 +263,7 @@ void FreeSpace::surfaceRange(const StructureView& view) {
     for (int j = 0; j < cny_; ++j) {
       for (int i = 0; i < cnx_; ++i) {
         const Vec3 p = coarse_origin_ + coarse_h_ * Vec3(i + 0.5, j + 0.5, k + 0.5);
-        const double d = view.distanceToSurfaces(p);
+        const double d = view.distanceInView(p);
         surface_distance_[c++] = static_cast<float>(std::isfinite(d) ? d : kFar);
       }
     }

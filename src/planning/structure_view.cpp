@@ -100,8 +100,10 @@ StructureView::StructureView(const bridge::Surfaces& surfaces, const bridge::Sol
       triangles_.push_back(triangle);
     }
     part_clearance_.assign(part_names_.size() + 1, std::max(0.0, rules_.hop_clearance_m));
+    part_in_view_.assign(part_names_.size() + 1, false);
     for (std::size_t part = 0; part < solids->parts.size(); ++part) {
       const bridge::SolidKind kind = solids->parts[part].kind;
+      part_in_view_[part] = kind != bridge::SolidKind::Terrain && kind != bridge::SolidKind::Clutter;
       if (kind == bridge::SolidKind::Column || kind == bridge::SolidKind::Abutment) {
         part_clearance_[part] = std::max(part_clearance_[part], rules_.support_clearance_m);
       }
@@ -140,6 +142,22 @@ double StructureView::distanceToSurfaces(const Vec3& point) const {
   for (const auto& polygon : polygons_) {
     if (distanceToBox(polygon.bounds, point) >= best) continue;
     best = std::min(best, distanceTo(polygon, point));
+  }
+  return best;
+}
+
+double StructureView::distanceInView(const Vec3& point) const {
+  double best = distanceToSurfaces(point);
+  for (const ChunkRun& run : runs_) {
+    if (!part_in_view_[run.part] || distanceToBox(run.bounds, point) >= best) continue;
+    for (std::size_t c = run.begin; c < run.end; ++c) {
+      const Chunk& chunk = chunks_[c];
+      if (distanceToBox(chunk.bounds, point) >= best) continue;
+      for (std::size_t i = chunk.begin; i < chunk.end; ++i) {
+        const SolidTriangle& t = triangles_[i];
+        best = std::min(best, geometry::distanceToTriangle(point, t.a, t.b, t.c));
+      }
+    }
   }
   return best;
 }
@@ -312,7 +330,7 @@ std::optional<ReferenceLoss> StructureView::checkSegment(const Vec3& a, const Ve
   const double min_step = std::max(rules_.min_sample_step_m, 1e-3);
   for (double s = 0.0;;) {
     const Vec3 point = a + s * direction;
-    const double distance = distanceToSurfaces(point);
+    const double distance = distanceInView(point);
     if (!(distance <= range)) {
       return ReferenceLoss{LossReason::OutOfRange, point, distance, 0.0, {}};
     }

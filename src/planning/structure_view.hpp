@@ -85,6 +85,10 @@ class StructureView {
 
   // Distance to the nearest inspection surface polygon; +inf when there are none.
   double distanceToSurfaces(const geometry::Vec3& point) const;
+  // Distance to the nearest part of the structure the LiDARs can hold on to: an inspection
+  // surface, or any solid but the terrain (a pier the drone climbs beside to reach a deck is in
+  // view although only the deck is inspected). The pruning rule's range is measured to this.
+  double distanceInView(const geometry::Vec3& point) const;
   // Distance to the nearest solid; +inf without solids.
   double clearance(const geometry::Vec3& point) const;
   // nullopt when the straight hop a → b keeps its reference and its clearance.
@@ -137,6 +141,9 @@ class StructureView {
   std::vector<std::string> part_names_;
   // Per part, and one more for triangles without a part: hop_clearance_m, or more for supports.
   std::vector<double> part_clearance_;
+  // Per part (and one more for triangles without a part): whether it counts as structure in
+  // view (not the terrain, not clutter).
+  std::vector<bool> part_in_view_;
   std::vector<Chunk> chunks_;
   // Runs of consecutive chunks of one part under one box: the clearance check skips a whole
   // girder span or column at once.

@@ -22,6 +22,12 @@ constexpr double kMinBelowTop_m = 0.5;
 // A moved girder sweep still looks at its face: the point of the web square to the drone stays
 // this far above the web's bottom edge.
 constexpr double kFaceMargin_m = 0.25;
+// A moved girder sweep's horizontal scan plane stays this far above the web's bottom edge, so the
+// web is still in it with the drone tilted a few degrees at the standoff (5 deg at 6 m: 0.5 m).
+constexpr double kScanAboveBottom_m = 1.0;
+// Where the description's own sweep is nearer the bottom edge than that, a moved one may sink
+// only this much below it (moving 1 m out from a 15 deg web lowers a sweep 0.26 m).
+constexpr double kScanDrop_m = 0.3;
 // Shorter than this, what is left of a sweep images nothing worth a leg.
 constexpr double kMinSweep_m = 1.0;
 // Clearance sampling: distance is 1-Lipschitz along a sweep, so after a sample that clears the
@@ -78,7 +84,11 @@ class SweepCurve {
       up_ = n.cross(Vec3::UnitX());
       if (up_.z() < 0.0) up_ = -up_;
       up_.normalize();
-      if (const auto edge = edgeAt(surface.polygon, a.x(), true)) offset_ = a - *edge;
+      // The node sits off the top edge along the web's normal, which leans along x on a grade:
+      // its station may lie a few centimetres past the polygon's end.
+      if (const auto edge = edgeAt(surface.polygon, std::clamp(a.x(), x_min_, x_max_), true)) {
+        offset_ = a - *edge;
+      }
     }
   }
 
@@ -93,7 +103,7 @@ class SweepCurve {
       case SurfaceKind::Column: return a + t * (b - a) + move.out_m * surface_.outward_normal;
       case SurfaceKind::Girder: {
         const double x = a.x() + t * (b.x() - a.x());
-        const auto edge = edgeAt(surface_.polygon, x, true);
+        const auto edge = edgeAt(surface_.polygon, std::clamp(x - offset_.x(), x_min_, x_max_), true);
         const Vec3 nominal = edge ? Vec3(*edge + offset_) : Vec3(a + t * (b - a));
         return nominal + move.out_m * surface_.outward_normal + move.up_m * up_;
       }
@@ -118,17 +128,28 @@ class SweepCurve {
   }
 
   // Whether a girder sweep moved this way still looks at its face from a routine's altitude.
+  // Whether a girder sweep moved this way still follows its face: the point of the web square to
+  // the drone stays on the web (the camera looks at it), and the horizontal LiDAR's plane, at
+  // the drone's own height, still cuts the web clear of its bottom edge all along the sweep, or
+  // little nearer to it than the description's sweep did (a leaning web's normal points down, so
+  // the foot lies above the drone; where a haunched girder is shallow the bottom edge rises).
   bool onFace(const Move& move) const {
-    if (surface_.kind != SurfaceKind::Girder || move.up_m == 0.0) return true;
+    if (surface_.kind != SurfaceKind::Girder || (move.up_m == 0.0 && move.out_m == 0.0)) return true;
     const double below = belowTop(move);
     if (below < std::min(kMinBelowTop_m, *surface_.sweep_below_top_m)) return false;
-    for (const double s : {0.0, 0.5 * length_, length_}) {
+    constexpr double kStation_m = 2.0;
+    for (double s = 0.0;; s = std::min(length_, s + kStation_m)) {
       const Vec3 p = at(s, move);
       const Vec3 foot = p - (surface_.standoff_m + move.out_m) * surface_.outward_normal;
-      const auto bottom = edgeAt(surface_.polygon, p.x(), false);
-      const auto top = edgeAt(surface_.polygon, p.x(), true);
+      // A normal leaning along x (a grade) puts the sweep's ends a hair past the polygon's.
+      const double x = std::clamp(p.x(), x_min_, x_max_);
+      const auto bottom = edgeAt(surface_.polygon, x, false);
+      const auto top = edgeAt(surface_.polygon, x, true);
       if (!bottom || !top) return false;
       if (foot.z() < bottom->z() + kFaceMargin_m || foot.z() > top->z()) return false;
+      const double nominal_above = at(s, Move{}).z() - bottom->z();
+      if (p.z() - bottom->z() < std::min(kScanAboveBottom_m, nominal_above - kScanDrop_m)) return false;
+      if (s >= length_) break;
     }
     return true;
   }

@@ -74,8 +74,8 @@ std::vector<Vec3> flownSweep(const bridge::Model& m, const Leg& leg) {
 
 bridge::LoadedBridge bridgeFrom(const std::string& yaml) { return bridge::parseBridge(yaml, "test.yaml"); }
 
-// A box girder with webs leaning 15 deg under a deck overhanging them by 3.5 m: at 4.5 m from
-// the web and 1.5 m under the deck top the sweep passes under the overhang's edge.
+// A box girder with webs leaning 15 deg under a deck overhanging them: at 4.5 m from the web
+// and 0.45 of its depth under the deck top the sweep passes under the overhang's edge.
 std::string overhangBridge(double depth_m, double overhang_m, const std::string& faces,
                            double span_m = 60.0) {
   const auto x = [&](int i) { return std::to_string(i * span_m); };
@@ -111,7 +111,7 @@ TEST(SweepPlacement, TheDefaultCameraResolvesThreeMillimetresToAboutSixMetres) {
 }
 
 TEST(SweepPlacement, ASweepUnderAnOverhangIsMovedClearAndTheLegSaysHow) {
-  const auto bridge = bridgeFrom(overhangBridge(3.0, 3.5, "right"));
+  const auto bridge = bridgeFrom(overhangBridge(3.0, 3.0, "right"));
   PlannerOptions options;
   options.launch = bridge.launch;
   // Nominally the girder sweeps pass nearer than the limit: the case under test.
