@@ -237,7 +237,7 @@ void FreeSpace::markInside(const bridge::Solids& solids) {
     int active = 0;
     int k = 0;
     for (; at < crossings.size() && crossings[at].column == column; ++at) {
-      const double z = crossings[at].z;
+      const double z = static_cast<double>(crossings[at].z);  // clang: -Wdouble-promotion
       for (; k < nz_ && origin_.z() + (k + 0.5) * h_ < z; ++k) {
         inside_[index(i, j, k)] = active > 0 ? 1 : 0;
       }
