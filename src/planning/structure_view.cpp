@@ -147,19 +147,7 @@ double StructureView::distanceToSurfaces(const Vec3& point) const {
 }
 
 double StructureView::distanceInView(const Vec3& point) const {
-  double best = distanceToSurfaces(point);
-  for (const ChunkRun& run : runs_) {
-    if (!part_in_view_[run.part] || distanceToBox(run.bounds, point) >= best) continue;
-    for (std::size_t c = run.begin; c < run.end; ++c) {
-      const Chunk& chunk = chunks_[c];
-      if (distanceToBox(chunk.bounds, point) >= best) continue;
-      for (std::size_t i = chunk.begin; i < chunk.end; ++i) {
-        const SolidTriangle& t = triangles_[i];
-        best = std::min(best, geometry::distanceToTriangle(point, t.a, t.b, t.c));
-      }
-    }
-  }
-  return best;
+  return nearestSolid(point, distanceToSurfaces(point), true);
 }
 
 bool StructureView::crossesInterior(const FlatPolygon& polygon, const Vec3& a,
@@ -225,8 +213,14 @@ const std::string& StructureView::partName(std::size_t part) const {
 }
 
 double StructureView::clearance(const Vec3& point) const {
-  double best = kInfinity;
+  return nearestSolid(point, kInfinity, false);
+}
+
+// The least of `best` and the distance to the solids (only those in view when asked), skipping
+// whole runs and chunks of triangles whose boxes lie farther than the least found so far.
+double StructureView::nearestSolid(const Vec3& point, double best, bool in_view_only) const {
   for (const ChunkRun& run : runs_) {
+    if (in_view_only && !part_in_view_[run.part]) continue;
     if (distanceToBox(run.bounds, point) >= best) continue;
     for (std::size_t c = run.begin; c < run.end; ++c) {
       const Chunk& chunk = chunks_[c];

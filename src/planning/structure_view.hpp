@@ -127,6 +127,7 @@ class StructureView {
   };
 
   double distanceTo(const FlatPolygon& polygon, const geometry::Vec3& point) const;
+  double nearestSolid(const geometry::Vec3& point, double best, bool in_view_only) const;
   bool crossesInterior(const FlatPolygon& polygon, const geometry::Vec3& a,
                        const geometry::Vec3& b) const;
   std::optional<ReferenceLoss> checkSegment(const geometry::Vec3& a, const geometry::Vec3& b) const;
