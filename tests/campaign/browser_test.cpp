@@ -6,7 +6,6 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <regex>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -66,10 +65,8 @@ TEST(CampaignPage, RendersInHeadlessChromiumWithEveryRunListedAndNoScriptError) 
 
   // Every run is a row of the rendered table, each once, with its bridge and its status.
   std::set<std::size_t> rows;
-  const std::regex row("<tr id=\"run-([0-9]+)\"");
-  for (auto it = std::sregex_iterator(dom.begin(), dom.end(), row); it != std::sregex_iterator();
-       ++it) {
-    EXPECT_TRUE(rows.insert(std::stoul((*it)[1])).second) << "run listed twice: " << (*it)[1];
+  for (const std::size_t run : test::listedRuns(dom)) {
+    EXPECT_TRUE(rows.insert(run).second) << "run listed twice: " << run;
   }
   EXPECT_EQ(rows, (std::set<std::size_t>{0, 1, 2}));
   for (const auto& run : json["runs"]) {

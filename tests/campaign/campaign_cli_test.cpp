@@ -87,7 +87,8 @@ TEST(CampaignCommand, FliesEveryRunAndWritesTheJsonAndThePage) {
     EXPECT_EQ(run["completed"], true);
     EXPECT_TRUE(run["failure"].is_null());
     // The figures are the run's own mission.json's.
-    const auto mission = readJson(dir + "/runs/one-span-s" + std::to_string(i + 1) + "/mission.json");
+    const auto mission = readJson(
+        std::string(dir).append("/runs/one-span-s").append(std::to_string(i + 1)).append("/mission.json"));
     EXPECT_EQ(run["coverage_min_pct"], mission["coverage_min_pct"]);
     EXPECT_EQ(run["min_clearance_m"], mission["min_clearance_m"]);
     EXPECT_EQ(run["sim_time_s"], mission["sim_time_s"]);

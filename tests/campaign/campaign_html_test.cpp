@@ -3,9 +3,9 @@
 
 #include <gtest/gtest.h>
 
-#include <regex>
 
 #include "campaign/campaign_html.hpp"
+#include "test_support.hpp"
 
 namespace bi::campaign {
 namespace {
@@ -14,7 +14,7 @@ RunResult run(std::size_t index, const std::string& outcome, bool completed, dou
               double clearance) {
   RunResult r;
   r.index = index;
-  r.bridge = "b" + std::to_string(index);
+  r.bridge = std::string("b").append(std::to_string(index));
   r.sim_seed = 1;
   r.planned = outcome != kNotPlanned;
   r.outcome = outcome;
@@ -22,8 +22,8 @@ RunResult run(std::size_t index, const std::string& outcome, bool completed, dou
   r.coverage_min_pct = coverage;
   r.min_clearance_m = clearance;
   if (outcome == kNotPlanned) r.refusal = "refused <because> & so";
-  if (!completed && outcome != kNotPlanned) r.failure = "failure of run " + std::to_string(index);
-  if (r.planned == true) r.report = "runs/b" + std::to_string(index) + " s1/report.html";
+  if (!completed && outcome != kNotPlanned) r.failure = std::string("failure of run ").append(std::to_string(index));
+  if (r.planned == true) r.report = std::string("runs/b").append(std::to_string(index)).append(" s1/report.html");
   return r;
 }
 
@@ -47,13 +47,7 @@ TEST(CampaignHtml, ListsEveryRunWorstFirstWithWhyAndItsReport) {
   campaign.info.total_runs = 8;
   campaign.runs = mixed();
   const std::string html = campaignHtml(campaign);
-  std::vector<std::size_t> listed;
-  const std::regex row("<tr id=\"run-([0-9]+)\"");
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), row); it != std::sregex_iterator();
-       ++it) {
-    listed.push_back(std::stoul((*it)[1]));
-  }
-  EXPECT_EQ(listed, worstFirst(campaign.runs));
+  EXPECT_EQ(test::listedRuns(html), worstFirst(campaign.runs));
   EXPECT_NE(html.find("refused &lt;because&gt; &amp; so"), std::string::npos);
   EXPECT_NE(html.find("failure of run 6"), std::string::npos);
   EXPECT_NE(html.find("<a href=\"runs/b1%20s1/report.html\">report</a>"), std::string::npos);

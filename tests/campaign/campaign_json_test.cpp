@@ -28,7 +28,7 @@ RunResult flown(std::size_t index, bool completed, double coverage, double clear
   r.sim_time_s = 100.0 + static_cast<double>(index);
   r.wall_time_s = 0.5;
   r.failure = completed ? "" : "aborted on leg 2 of 3";
-  r.report = "runs/one-span-s" + std::to_string(index + 1) + "/report.html";
+  r.report = std::string("runs/one-span-s").append(std::to_string(index + 1)).append("/report.html");
   return r;
 }
 

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace bi::campaign::test {
 
@@ -45,6 +46,25 @@ inline std::string writeScript(const std::string& path, const std::string& body)
   return path;
 }
 
+// The run numbers of a page's rows (<tr id="run-N"), in the order listed. A plain scan, not
+// std::regex: GCC 12 warns falsely inside <regex> under the sanitizers (-Wmaybe-uninitialized).
+inline std::vector<std::size_t> listedRuns(const std::string& html) {
+  static const std::string kRow = "<tr id=\"run-";
+  std::vector<std::size_t> runs;
+  for (auto at = html.find(kRow); at != std::string::npos; at = html.find(kRow, at + 1)) {
+    std::size_t end = at + kRow.size();
+    std::size_t number = 0;
+    while (end < html.size() && html[end] >= '0' && html[end] <= '9') {
+      number = number * 10 + static_cast<std::size_t>(html[end] - '0');
+      ++end;
+    }
+    if (end < html.size() && html[end] == '"' && end > at + kRow.size()) runs.push_back(number);
+  }
+  return runs;
+}
+
+// Strings are built with append() in these tests: `"a" + std::to_string(n)` trips GCC 12's
+// -Wrestrict false positive once inlined (it did in the sanitizer build).
 inline const std::string kOneSpan = std::string(BI_SOURCE_DIR) + "/tests/mission/one-span.yaml";
 
 }  // namespace bi::campaign::test
