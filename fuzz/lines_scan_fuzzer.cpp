@@ -4,8 +4,9 @@
 // exception.
 //
 // The command's reader lives in the command's own file (readScan() in an unnamed namespace), so
-// this target compiles that file into itself rather than a copy of the reader; the file's
-// command registration goes to the stub below.
+// this target compiles that file into itself rather than a copy of the reader. The file
+// registers its command with the CLI's registry, which is not linked here: the registerCommand
+// below accepts the registration and does nothing with it.
 
 #include <cstddef>
 #include <cstdint>

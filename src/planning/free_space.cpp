@@ -297,24 +297,23 @@ bool FreeSpace::pointClear(const Vec3& p, double need) const {
   return sum >= need;
 }
 
-double FreeSpace::viewFactor(const Vec3& p) const {
+// The distance to the structure in view at p's coarse cell (its centre's).
+double FreeSpace::coarseViewDistance(const Vec3& p) const {
   const Vec3 f = (p - coarse_origin_) / coarse_h_;
   const int i = std::clamp(static_cast<int>(f.x()), 0, cnx_ - 1);
   const int j = std::clamp(static_cast<int>(f.y()), 0, cny_ - 1);
   const int k = std::clamp(static_cast<int>(f.z()), 0, cnz_ - 1);
-  const double d =
-      static_cast<double>(surface_distance_[(static_cast<std::size_t>(k) * cny_ + j) * cnx_ + i]);
+  return static_cast<double>(surface_distance_[(static_cast<std::size_t>(k) * cny_ + j) * cnx_ + i]);
+}
+
+double FreeSpace::viewFactor(const Vec3& p) const {
+  const double d = coarseViewDistance(p);
   const double half = 0.5 * view_.rules().lidar_range_m;
   return 1.0 + settings_.view_weight * std::clamp((d - half) / half, 0.0, 1.0);
 }
 
 bool FreeSpace::outOfRange(const Vec3& p) const {
-  const Vec3 f = (p - coarse_origin_) / coarse_h_;
-  const int i = std::clamp(static_cast<int>(f.x()), 0, cnx_ - 1);
-  const int j = std::clamp(static_cast<int>(f.y()), 0, cny_ - 1);
-  const int k = std::clamp(static_cast<int>(f.z()), 0, cnz_ - 1);
-  const double d =
-      static_cast<double>(surface_distance_[(static_cast<std::size_t>(k) * cny_ + j) * cnx_ + i]);
+  const double d = coarseViewDistance(p);
   // Surely out of range: farther than the range by more than the coarse cell's half diagonal.
   return d - 0.5 * std::sqrt(3.0) * coarse_h_ > view_.rules().lidar_range_m;
 }

@@ -101,6 +101,7 @@ class FreeSpace {
   // The same at any point, the distance interpolated between the cell centres around it:
   // for pulling a path tight (the exact check follows).
   bool pointClear(const geometry::Vec3& p, double need) const;
+  double coarseViewDistance(const geometry::Vec3& p) const;
   double viewFactor(const geometry::Vec3& p) const;
   bool outOfRange(const geometry::Vec3& p) const;
 
