@@ -5,6 +5,13 @@
 
 namespace bi::autonomy {
 
+geometry::Vec3 levelUp(const msg::Imu& imu) {
+  const double roll = std::isfinite(imu.roll) ? imu.roll : 0.0;
+  const double pitch = std::isfinite(imu.pitch) ? imu.pitch : 0.0;
+  return geometry::Vec3(-std::sin(pitch), std::cos(pitch) * std::sin(roll),
+                        std::cos(pitch) * std::cos(roll));
+}
+
 ClearanceMonitor::ClearanceMonitor(const perception::PerceptionConfig& perception,
                                    const ClearanceConfig& config)
     : config_(config),
@@ -22,8 +29,7 @@ void ClearanceMonitor::accumulate(const perception::ScanPoints& points, bool ver
   for (const geometry::Vec2& p : points.plane) {
     const double r = p.norm();
     if (!std::isfinite(r) || r <= 0.0) continue;
-    const geometry::Vec3 body = vertical ? geometry::Vec3(p.x(), 0.0, p.y())
-                                         : geometry::Vec3(p.x(), p.y(), 0.0);
+    const geometry::Vec3 body = bodyPoint(p, vertical);
     if (ground_filter && level_z.dot(body) < -config_.ground_band_m) continue;
     if (std::isnan(last_.min_range_m) || r < last_.min_range_m) last_.min_range_m = r;
     if (r < config_.min_clearance_m + last_.lead_m) ++last_.close_returns;
@@ -69,13 +75,8 @@ const Clearance& ClearanceMonitor::update(const msg::SensorFrame& frame, double 
   vertical_.convert(frame.vertical, roi_, vertical_points_);
   last_ = Clearance{};
   geometry::Vec3 sum = geometry::Vec3::Zero();
-  // Z-Y-X attitude: the level frame is the body rotated by pitch then roll; its z row.
-  const double roll = std::isfinite(frame.imu.roll) ? frame.imu.roll : 0.0;
-  const double pitch = std::isfinite(frame.imu.pitch) ? frame.imu.pitch : 0.0;
   const geometry::Vec3 level_z =
-      ground_below_ok ? geometry::Vec3(-std::sin(pitch), std::cos(pitch) * std::sin(roll),
-                                       std::cos(pitch) * std::cos(roll))
-                      : geometry::Vec3::Constant(perception::kNaN);
+      ground_below_ok ? levelUp(frame.imu) : geometry::Vec3::Constant(perception::kNaN);
   geometry::Vec3 soft_sum = geometry::Vec3::Zero();
   // The drone's momentum, from the scans that have changed since the last update.
   const double reach_m = config_.min_clearance_m + margin_m + config_.max_lead_m;

@@ -13,6 +13,17 @@
 
 namespace bi::autonomy {
 
+// A scan's plane-frame point (ScanConverter's output) in the body frame: the horizontal scan's
+// plane is body x–y, the vertical scan's body x–z.
+inline geometry::Vec3 bodyPoint(const geometry::Vec2& p, bool vertical) {
+  return vertical ? geometry::Vec3(p.x(), 0.0, p.y()) : geometry::Vec3(p.x(), p.y(), 0.0);
+}
+
+// The z row of the body → level rotation from the IMU's roll and pitch (Z-Y-X; non-finite
+// angles read as level): its dot product with a body point is the point's height above the
+// drone's level plane. How the clearance checks tell the ground below from structure.
+geometry::Vec3 levelUp(const msg::Imu& imu);
+
 struct ClearanceConfig {
   double airframe_m = 0.3;      // returns nearer are the drone itself
   double min_clearance_m = 2.5;

@@ -3,7 +3,10 @@
 // follow it with the leg's routine, recognise from LiDAR cues that it is done, carry out the
 // transition to the next leg, fly hops by dead reckoning. Failsafes (stale scans → hold, too
 // close → back away, reference lost → hold, re-acquire, abort) come before everything else.
-// It never sees ground truth: only SensorFrames, the plan and its own commands.
+// Every command then passes the safety layer (safety_layer.hpp: stale stream, speed envelope,
+// braking clearance from the scans and the map) on its way out: step() and stepWith() cannot
+// return a command it has not seen. It never sees ground truth: only SensorFrames, the plan,
+// its own commands and (setMapObstacles) what the caller found in the bridge model.
 //
 //   bi::autonomy::Supervisor supervisor(plan, bi::autonomy::defaultSupervisorConfig(),
 //                                       bi::perception::defaultPerceptionConfig());
@@ -17,6 +20,7 @@
 #include <optional>
 #include <vector>
 
+#include "autonomy/safety_layer.hpp"
 #include "autonomy/supervisor_config.hpp"
 #include "autonomy/supervisor_types.hpp"
 #include "core/messages.hpp"
@@ -38,12 +42,23 @@ class Supervisor {
   Supervisor(Supervisor&&) noexcept;
   Supervisor& operator=(Supervisor&&) noexcept;
 
-  // One control period: perception on the frame's scans, then the decision. Never throws.
+  // One control period: perception on the frame's scans, then the decision, then the safety
+  // layer. Never throws.
   msg::VelocityCommand step(const msg::SensorFrame& frame);
   // The same decision with the perception result given (tests, replay). The frame's scans are
-  // still used for the clearance check and its stamps and freshness for the timeouts.
+  // still used for the clearance checks and its stamps and freshness for the timeouts.
   msg::VelocityCommand stepWith(const msg::SensorFrame& frame,
                                 const perception::PerceptionResult& perceived);
+
+  // The bridge model's solids near the drone (from the localized pose) for the next steps'
+  // safety layer, in the body frame; kept until replaced (an empty list: none).
+  void setMapObstacles(std::vector<MapObstacle> obstacles);
+  // Episodes in which the safety layer changed a command (each counted once), their log, and
+  // what it did at the last step.
+  int safetyInterventions() const;
+  const std::vector<SafetyEvent>& safetyEvents() const;
+  const SafetyStep& safetyStep() const;
+  const SafetyLayer& safety() const;
 
   // The surface kind perception should look for at the next step.
   perception::SurfaceKind expectedSurface() const;
@@ -61,7 +76,14 @@ class Supervisor {
   const planning::Plan& plan() const;
 
  private:
+  // Taking off or landing (the ground below is where the drone is meant to go): the core's
+  // state after its decision and the plan's launch and landing points.
+  bool groundBelowExpected() const;
+  msg::VelocityCommand guarded(const msg::SensorFrame& frame, const msg::VelocityCommand& command);
+
   std::unique_ptr<SupervisorCore> core_;
+  std::unique_ptr<SafetyLayer> safety_;
+  std::vector<MapObstacle> map_obstacles_;
 };
 
 }  // namespace bi::autonomy

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "autonomy/line_odometry.hpp"
+#include "autonomy/safety_layer_config.hpp"
 #include "autonomy/web_aim.hpp"
 #include "control/control_config.hpp"
 #include "geometry/types.hpp"
@@ -112,6 +113,10 @@ struct SupervisorConfig {
   // Where the inspection camera looks on a girder's web (its field of view, and the two
   // alternating aims of a web deeper than the frame).
   WebAimConfig web_aim;
+
+  // The safety layer every command passes through on its way out (safety_layer.hpp); checked
+  // by its own validate() and read from the mission file's `safety:` section.
+  SafetyConfig safety;
 };
 
 SupervisorConfig defaultSupervisorConfig();
