@@ -31,7 +31,7 @@ find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 
 # Modules in dependency order (DESIGN.md: arrows are the only allowed dependencies).
-set(BI_MODULES core geometry bridge gtsp planning perception control autonomy sim mission report
+set(BI_MODULES core geometry bridge gtsp planning perception localization control autonomy sim mission report
                campaign)
 foreach(module IN LISTS BI_MODULES)
   if(EXISTS ${CMAKE_SOURCE_DIR}/src/${module}/CMakeLists.txt)

@@ -1,7 +1,7 @@
 # Run as `cmake -DSOURCE_DIR=... -P check_include_boundary.cmake` (a CTest test).
-# The autonomy side (perception, control, autonomy) must not include the simulator, the mission
+# The autonomy side (perception, localization, control, autonomy) must not include the simulator, the mission
 # loop or the report: it sees only scans, the IMU and the plan, as a real drone does.
-set(onboard perception control autonomy)
+set(onboard perception localization control autonomy)
 set(forbidden "sim/" "mission/" "report/")
 set(violations "")
 foreach(module IN LISTS onboard)
