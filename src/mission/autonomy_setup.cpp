@@ -1,5 +1,6 @@
 #include "mission/autonomy_setup.hpp"
 
+#include "autonomy/safety_layer_config.hpp"
 #include "autonomy/supervisor_config_yaml.hpp"
 #include "control/control_config_yaml.hpp"
 #include "geometry/types.hpp"
@@ -66,6 +67,22 @@ void readHeadingFilter(const MapReader& section, perception::HeadingFilterConfig
   h.max_scan_age_s = section.number("max_scan_age_s", h.max_scan_age_s, Range::between(0.0, 10.0));
 }
 
+// The safety layer brakes and bounds its speeds by the vehicle flown (the autonomy cannot read
+// the simulator's settings: they are copied here) and holds each command one loop period.
+void copyVehicleLimits(const MissionSettings& settings, autonomy::SafetyConfig& safety) {
+  const sim::VehicleConfig& v = settings.simulator.vehicle;
+  autonomy::VehicleLimits& limits = safety.vehicle;
+  limits.max_speed_horizontal_mps = v.max_speed_horizontal_mps;
+  limits.max_speed_up_mps = v.max_speed_up_mps;
+  limits.max_speed_down_mps = v.max_speed_down_mps;
+  limits.max_yaw_rate_rad_s = geometry::degToRad(v.max_yaw_rate_deg_s);
+  limits.tilt_max_rad = geometry::degToRad(v.tilt_max_deg);
+  limits.max_thrust_to_weight = v.max_thrust_to_weight;
+  limits.horizontal_velocity_gain = v.horizontal_p;
+  limits.attitude_time_constant_s = v.attitude_time_constant_s;
+  safety.control_period_s = 1.0 / settings.loop.control_rate_hz;
+}
+
 }  // namespace
 
 perception::PerceptionConfig readPerceptionSection(const MapReader* section,
@@ -112,6 +129,7 @@ AutonomySetup autonomySetup(const MissionSettings& settings, const bridge::Model
     // The side sweeps fly where the planner put their nodes.
     setup.supervisor.control.girder_below_top_m = model->inspection.sweep_below_top_m;
   }
+  copyVehicleLimits(settings, setup.supervisor.safety);
   if (settings.text.empty()) {
     setup.perception = readPerceptionSection(nullptr, model);
     return setup;
@@ -122,6 +140,9 @@ AutonomySetup autonomySetup(const MissionSettings& settings, const bridge::Model
   }
   if (const auto section = root.optionalMap("supervisor")) {
     autonomy::readSupervisorConfig(*section, setup.supervisor);
+  }
+  if (const auto section = root.optionalMap("safety")) {
+    autonomy::readSafetyConfig(*section, setup.supervisor.safety);
   }
   const auto section = root.optionalMap("perception");
   setup.perception = readPerceptionSection(section ? &*section : nullptr, model);
@@ -135,6 +156,9 @@ void checkAutonomySections(const MapReader& root) {
   }
   if (const auto section = root.optionalMap("supervisor")) {
     autonomy::readSupervisorConfig(*section, scratch.supervisor);
+  }
+  if (const auto section = root.optionalMap("safety")) {
+    autonomy::readSafetyConfig(*section, scratch.supervisor.safety);
   }
   if (const auto section = root.optionalMap("perception")) {
     readPerceptionSection(&*section, nullptr);

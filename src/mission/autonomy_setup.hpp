@@ -1,8 +1,10 @@
 #pragma once
 // The autonomy's configuration for one mission: the Supervisor's and the control law's
 // defaults, perception's expectations sized from the bridge (perception_setup.hpp), the ground
-// cue at the column feet from the bridge's foot clearance, then the mission file's `control:`,
-// `supervisor:` and `perception:` sections on top (docs/missions.md lists their fields).
+// cue at the column feet from the bridge's foot clearance, the safety layer's vehicle limits
+// from the `vehicle:` section and its period from `mission.control_rate_hz`, then the mission
+// file's `control:`, `supervisor:`, `safety:` and `perception:` sections on top
+// (docs/missions.md and docs/control.md list their fields).
 
 #include "autonomy/supervisor_config.hpp"
 #include "bridge/model.hpp"
@@ -27,7 +29,7 @@ AutonomySetup autonomySetup(const MissionSettings& settings, const bridge::Model
 perception::PerceptionConfig readPerceptionSection(const yaml::MapReader* section,
                                                    const bridge::Model* model);
 
-// Checks the three sections of a parsed mission file without a bridge (a typo fails before
+// Checks the four sections of a parsed mission file without a bridge (a typo fails before
 // anything is planned). Throws bi::InputError.
 void checkAutonomySections(const yaml::MapReader& root);
 

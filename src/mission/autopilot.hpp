@@ -59,6 +59,9 @@ class Autopilot {
   // Every decision so far, oldest first.
   virtual const std::vector<AutopilotEvent>& events() const = 0;
   virtual const std::vector<SwitchRecord>& switches() const = 0;
+  // Episodes in which a safety layer between the decision and the vehicle changed a command
+  // (0 for an autopilot without one).
+  virtual int safetyInterventions() const { return 0; }
 };
 
 }  // namespace bi::mission

@@ -280,6 +280,7 @@ MissionRun runMission(const MissionSetup& setup, Autopilot& autopilot,
   r.column_edge_rms_m = column_edge.value();
   r.tracking_samples = standoff.count();
   r.switches = autopilot.switches();
+  r.safety_interventions = autopilot.safetyInterventions();
   r.sim_time_s = end_t;
   r.time_limit_s = limit;
   r.wall_time_s = wallSeconds();

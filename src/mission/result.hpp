@@ -80,6 +80,9 @@ struct MissionResult {
   double real_time_factor = 0.0;  // sim time / wall time
   std::uint64_t seed = 0;
   double wind_mean_mps = 0.0;
+  // Episodes in which the autonomy's safety layer changed a command (Autopilot::
+  // safetyInterventions: each counted once, from the step it began).
+  int safety_interventions = 0;
 };
 
 struct MissionLog {

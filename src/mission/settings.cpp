@@ -57,7 +57,7 @@ MissionSettings parseMissionSettings(const std::string& yaml_text,
   const auto root = MapReader::root(yaml::parseText(yaml_text, path_for_messages),
                                     path_for_messages);
   root.allowKeys({"mission", "vehicle", "lidars", "camera", "wind", "clutter", "sim",
-                  "planning", "control", "supervisor", "perception"});
+                  "planning", "control", "supervisor", "safety", "perception"});
   if (const auto section = root.optionalMap("mission")) readLoop(*section, settings.loop);
   auto& simulator = settings.simulator;
   if (const auto section = root.optionalMap("vehicle")) readVehicle(*section, simulator.vehicle);

@@ -22,10 +22,16 @@ msg::VelocityCommand SupervisorAutopilot::step(const msg::SensorFrame& frame) {
   status_.correction_body = s.correction_body;
   status_.nominal_body = s.nominal_body;
   const auto& events = supervisor_.events();
-  for (std::size_t i = events_.size(); i < events.size(); ++i) {
-    const auto& e = events[i];
+  for (; supervisor_seen_ < events.size(); ++supervisor_seen_) {
+    const auto& e = events[supervisor_seen_];
     events_.push_back({e.t_s, e.leg, std::string(autonomy::toString(e.state)), e.decision,
                        e.reason});
+  }
+  // The safety layer's episodes, in the state the supervisor was in when they began or ended.
+  const auto& safety = supervisor_.safetyEvents();
+  for (; safety_seen_ < safety.size(); ++safety_seen_) {
+    const auto& e = safety[safety_seen_];
+    events_.push_back({e.t_s, status_.leg, status_.phase, e.decision, e.reason});
   }
   const auto& switches = supervisor_.switches();
   for (std::size_t i = switches_.size(); i < switches.size(); ++i) {

@@ -1,6 +1,7 @@
 #pragma once
 // The autonomy's Supervisor as the mission loop's autopilot: frames in, commands out, and its
-// status, decisions and switches translated into the mission's log records.
+// status, decisions and switches translated into the mission's log records (the safety layer's
+// episodes among the decisions, as `safety_limit` and `safety_release`).
 
 #include <vector>
 
@@ -22,11 +23,14 @@ class SupervisorAutopilot final : public Autopilot {
   bool aborted() const override { return supervisor_.aborted(); }
   const std::vector<AutopilotEvent>& events() const override { return events_; }
   const std::vector<SwitchRecord>& switches() const override { return switches_; }
+  int safetyInterventions() const override { return supervisor_.safetyInterventions(); }
 
  private:
   autonomy::Supervisor supervisor_;
   AutopilotStatus status_;
   std::vector<AutopilotEvent> events_;
+  std::size_t supervisor_seen_ = 0;  // of supervisor_.events(), copied into events_
+  std::size_t safety_seen_ = 0;      // of supervisor_.safetyEvents()
   std::vector<SwitchRecord> switches_;
 };
 

@@ -54,7 +54,8 @@ nlohmann::json missionJson(const mission::MissionResult& r) {
           {"wall_time_s", number(r.wall_time_s)},
           {"real_time_factor", number(r.real_time_factor)},
           {"seed", r.seed},
-          {"wind_mean_mps", number(r.wind_mean_mps)}};
+          {"wind_mean_mps", number(r.wind_mean_mps)},
+          {"safety_interventions", r.safety_interventions}};
 }
 
 }  // namespace bi::report
