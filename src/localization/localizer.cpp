@@ -140,8 +140,11 @@ geometry::Vec3 toBody(const geometry::Vec2& p, bool vertical) {
 
 // Deskew: a return swept `age` before the frame, the drone having moved and turned since.
 double sweepAge(const msg::LaserScan& scan, double stamp_s, int ray) {
+  // A scan far older than the frame is not deskewed by the motion of the moment: at most
+  // kMaxAge_s (two turns of a 2 Hz LiDAR) of it.
+  constexpr double kMaxAge_s = 1.0;
   if (!std::isfinite(scan.time_increment) || !std::isfinite(scan.stamp_s)) return 0.0;
-  return std::max(0.0, stamp_s - (scan.stamp_s + ray * scan.time_increment));
+  return std::clamp(stamp_s - (scan.stamp_s + ray * scan.time_increment), 0.0, kMaxAge_s);
 }
 
 }  // namespace
@@ -290,8 +293,7 @@ int Localizer::update(perception::ScanRole role, const msg::LaserScan& scan,
                       const msg::SensorFrame& frame) {
   if (!config_.enabled || !map_) return 0;
   if (collect(role, scan, frame) < config_.min_matches) return 0;
-  if (std::sqrt(p_.topLeftCorner<2, 2>().diagonal().maxCoeff()) > config_.search_above_sigma_m)
-    searchStart();
+  if (std::sqrt(p_(kYaw, kYaw)) > config_.search_above_yaw_sigma_rad) searchStart();
   const State prior = x_;
   const Covariance prior_info = p_.inverse();
   const double sigma_pos = std::sqrt(p_.topLeftCorner<3, 3>().diagonal().maxCoeff());

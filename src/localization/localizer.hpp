@@ -66,10 +66,12 @@ struct LocalizationConfig {
   int iterations = 2;                  // re-associations per update once converged
   int converging_iterations = 6;       // while the position is uncertain (σ above healthy)
   int min_matches = 8;                 // fewer matched returns: the scan is not used
-  // While the horizontal position's 1σ exceeds this, each update first searches a grid of
-  // starts over the prior's ±2σ (2·search_steps + 1 per axis, heading and x, y) scored by the
-  // distance of the scan to the map, truncated at search_truncation_m (localizer.cpp).
-  double search_above_sigma_m = 1.0;
+  // While the heading's 1σ exceeds this (after a reset: the launch), each update first searches
+  // a grid of starts over the prior's ±2σ (2·search_steps + 1 per axis, heading and x, y)
+  // scored by the distance of the scan to the map, truncated at search_truncation_m
+  // (localizer.cpp). Not for the position alone: along a web it stays uncertain, and no start
+  // fits better than another there.
+  double search_above_yaw_sigma_rad = geometry::degToRad(3.0);
   int search_steps = 4;
   double search_truncation_m = 0.5;
   double search_gain = 0.7;  // the best start must cost less than this fraction of the prior's
