@@ -25,4 +25,11 @@ std::string exactRefusal(const Instance& instance, const SolveOptions& options);
 // kTimeout when options.time_limit_s (> 0) ran out first.
 SolveResult solveExact(const Instance& instance, const SolveOptions& options);
 
+namespace detail {
+// The LNS's window polish: the optimum (status kOptimal) if some tour costs at most `below`
+// (within rounding), else status kInfeasible, stop_reason "no tour below the bound". One DP run
+// that drops every state unable to beat `below`, instead of the search for a bound.
+SolveResult solveExactBelow(const Instance& instance, const SolveOptions& options, double below);
+}  // namespace detail
+
 }  // namespace bi::gtsp

@@ -641,7 +641,7 @@ bool LnsSearch::windowPolish(std::vector<int>& tour, int width) {
     options.shape = TourShape::kPath;
     options.start_cluster = 0;
     options.end_cluster = width + 1;
-    const SolveResult exact = solveExact(window, options);
+    const SolveResult exact = solveExactBelow(window, options, current - eps_);
     if (exact.status != SolveStatus::kOptimal || !(exact.cost < current - eps_)) continue;
     for (int i = 1; i <= width; ++i)
       tour[static_cast<std::size_t>(wrap(start + i, len))] =

@@ -37,6 +37,10 @@ struct ExactLimits {
   // solver=auto only: the exact solver is chosen when its estimated work is below this (about 0.8 s on the
   // development machine), else the LNS runs.
   double auto_max_work = 4e8;
+  // Drop DP states that cannot beat the best tour in hand (a greedy tour, then bounds just above
+  // a lower bound, widened until one holds a tour). false: the plain DP over every reachable
+  // state, the same optimum (kept for cross-checks and measurements).
+  bool bounded = true;
 };
 
 // Tuning of the LNS. Defaults are the benchmarked settings; a user should not need to touch them.

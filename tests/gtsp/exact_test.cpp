@@ -6,7 +6,9 @@
 #include <cmath>
 
 #include "brute_force.hpp"
+#include "gtsp/exact.hpp"
 #include "gtsp/solve.hpp"
+#include "gtsp/tour.hpp"
 #include "random_instances.hpp"
 #include "referee.hpp"
 
@@ -33,6 +35,53 @@ TEST(ExactSolver, AgreesWithBruteForceOnThousandsOfRandomInstances) {
     }
   }
   EXPECT_GE(checked, 3000);
+}
+
+// The bounds only drop states that cannot beat a tour in hand, so the bounded DP must give the
+// plain DP's cost on every instance, and a tour of that cost; beyond brute force's reach
+// (7-12 clusters), on every family of random instance and tour shape.
+TEST(ExactSolver, BoundedDpGivesThePlainDpsOptimum) {
+  int checked = 0;
+  const int instances = 150;
+  for (std::uint64_t seed = 1; seed <= instances; ++seed) {
+    const int clusters = 7 + static_cast<int>(seed % 6);
+    const Instance instance = test::randomInstance(test::variedSpec(seed, clusters, 3), seed);
+    const SolveOptions options = test::variedShape(seed, clusters);
+    if (options.start_cluster && options.end_cluster && *options.start_cluster == *options.end_cluster) continue;
+    SolveOptions plain = options;
+    plain.exact.bounded = false;
+    const SolveResult bounded = solveExact(instance, options);
+    const SolveResult reference = solveExact(instance, plain);
+    const std::string what = "seed " + std::to_string(seed);
+    ASSERT_EQ(bounded.status, reference.status) << what;
+    if (reference.status != SolveStatus::kOptimal) continue;
+    EXPECT_EQ(bounded.cost, reference.cost) << what;
+    EXPECT_DOUBLE_EQ(tourCost(instance, bounded.tour, options.shape), bounded.cost) << what;
+    EXPECT_EQ(checkTour(instance, bounded.tour, options), "") << what;
+    ++checked;
+  }
+  EXPECT_GE(checked, 100);
+}
+
+// The window polish's question: the optimum when some tour is at most the bound, else none.
+TEST(ExactSolver, BelowABoundGivesTheOptimumOrNothing) {
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    const int clusters = 4 + static_cast<int>(seed % 6);
+    const Instance instance = test::randomInstance(test::variedSpec(seed, clusters, 3), seed);
+    const SolveOptions options = test::variedShape(seed, clusters);
+    if (options.start_cluster && options.end_cluster && *options.start_cluster == *options.end_cluster) continue;
+    const SolveResult optimum = solveExact(instance, options);
+    if (optimum.status != SolveStatus::kOptimal) continue;
+    const std::string what = "seed " + std::to_string(seed);
+    const SolveResult at = detail::solveExactBelow(instance, options, optimum.cost);
+    EXPECT_EQ(at.status, SolveStatus::kOptimal) << what;
+    EXPECT_EQ(at.cost, optimum.cost) << what;
+    EXPECT_EQ(at.tour, optimum.tour) << what;
+    const double under = optimum.cost - 1e-6 * std::max(1.0, std::fabs(optimum.cost));
+    const SolveResult none = detail::solveExactBelow(instance, options, under);
+    EXPECT_EQ(none.status, SolveStatus::kInfeasible) << what;
+    EXPECT_EQ(none.stop_reason, "no tour below the bound") << what;
+  }
 }
 
 TEST(ExactSolver, SymmetricFlagIsDetected) {
