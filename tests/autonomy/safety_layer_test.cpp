@@ -409,42 +409,73 @@ TEST(SafetyLayer, PropertyNoOutputExceedsAnyLimit) {
   EXPECT_GT(checked, kRandomCases / 5);
 }
 
-// The same property through the Supervisor facade: whatever the state machine decides on
-// random scans (with a plan and without structure where it expects some), what leaves it is
-// inside the envelope. The safety layer cannot be bypassed by either step.
-TEST(SafetyLayer, PropertySupervisorOutputStaysInsideTheEnvelope) {
+// The same property through the Supervisor facade, issue 21's: over random plans (hops and
+// every routine, a launch and a landing point or none), random scans (structure where the
+// plan expects it or not, frames without fresh scans, gaps) and the states they drive the
+// supervisor through, nothing leaves outside the envelope. The core is configured to ask for
+// more than the envelope allows (a 3 m/s back-away and hops), so the layer has work to do;
+// step() cannot bypass it.
+planning::Plan randomPlan(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
   planning::Plan plan;
-  plan.bridge = "scripted";
-  plan.legs.push_back(test::surfaceLeg("A", bridge::Routine::CU, {0, -4.5, 3.0}, {0, -4.5, 16.0}));
-  plan.legs.push_back(test::hopLeg("B", {0, -4.5, 16.0}, {30, -4.5, 17.5}));
-  plan.legs.push_back(test::surfaceLeg("C", bridge::Routine::GR, {30, -4.5, 17.5}, {0, -4.5, 17.5}));
-  SupervisorConfig config = defaultSupervisorConfig();
-  config.back_away_speed_mps = 3.0;  // the core may ask 4× this: the envelope must cut it
-  config.hop_speed_mps = 3.0;
-  Supervisor supervisor(plan, config, perception::defaultPerceptionConfig());
-  const SafetyLayer::Envelope& e = supervisor.safety().envelope();
-  std::mt19937_64 rng(21002);
-  double t = 0.0;
-  for (int i = 0; i < kRandomCases / 10 && !supervisor.aborted(); ++i, t += 0.5) {
-    const RandomCase c = randomCase(rng);
-    msg::SensorFrame frame = frameIn(c.world, t);
-    frame.imu.roll = c.roll;
-    frame.velocity.velocity_body = c.moving;
-    frame.velocity.valid = true;
-    const msg::VelocityCommand out = supervisor.step(frame);
-    ASSERT_TRUE(out.linear_body.allFinite());
-    ASSERT_LE(std::hypot(out.linear_body.x(), out.linear_body.y()), e.horizontal_mps + 1e-9);
-    ASSERT_LE(out.linear_body.z(), e.climb_mps + 1e-9);
-    ASSERT_GE(out.linear_body.z(), -e.sink_mps - 1e-9);
-    ASSERT_LE(std::abs(out.yaw_rate), e.yaw_rate_rad_s + 1e-12);
-    ASSERT_EQ(out.linear_body, supervisor.safetyStep().output.linear_body);
+  plan.bridge = "random";
+  const int legs = 1 + static_cast<int>(rng() % 5);
+  Vec3 at(10.0 * u(rng), 10.0 * u(rng), 5.0 + 5.0 * std::abs(u(rng)));
+  if (rng() % 2 == 0) plan.launch = at;
+  static const char* kNames[] = {"A", "B", "C", "D", "E"};
+  for (int k = 0; k < legs; ++k) {
+    const Vec3 next = at + Vec3(10.0 * u(rng), 10.0 * u(rng), 5.0 * u(rng));
+    if (rng() % 3 == 0) {
+      plan.legs.push_back(test::hopLeg(kNames[k], at, next));
+    } else {
+      const auto routine = static_cast<bridge::Routine>(rng() % 8);
+      plan.legs.push_back(test::surfaceLeg(kNames[k], routine, at, next));
+    }
+    at = next;
   }
-  EXPECT_EQ(static_cast<std::size_t>(supervisor.safetyInterventions()),
-            [&] {
-              std::size_t begun = 0;
-              for (const SafetyEvent& ev : supervisor.safetyEvents()) begun += ev.begins ? 1 : 0;
-              return begun;
-            }());
+  if (rng() % 2 == 0) plan.landing = at;
+  return plan;
+}
+
+TEST(SafetyLayer, PropertySupervisorOutputStaysInsideTheEnvelope) {
+  std::mt19937_64 rng(21002);
+  SupervisorConfig config = defaultSupervisorConfig();
+  config.back_away_speed_mps = 3.0;  // the core may ask 4× this
+  config.hop_speed_mps = 3.0;
+  int steps = 0, limited = 0;
+  for (int p = 0; p < 20; ++p) {
+    Supervisor supervisor(randomPlan(rng), config, perception::defaultPerceptionConfig());
+    const SafetyLayer::Envelope& e = supervisor.safety().envelope();
+    double t = 0.0;
+    for (int i = 0; i < kRandomCases / 20 && !supervisor.aborted() && !supervisor.finished();
+         ++i) {
+      t += (rng() % 20 == 0) ? 2.5 : 0.5;  // now and then a gap
+      const RandomCase c = randomCase(rng);
+      msg::SensorFrame frame = frameIn(c.world, t);
+      frame.horizontal_fresh = rng() % 10 != 0;
+      frame.vertical_fresh = rng() % 10 != 0;
+      frame.imu.roll = c.roll;
+      frame.imu.yaw_rate = 0.3 * c.roll;
+      frame.velocity.velocity_body = c.moving;
+      frame.velocity.valid = rng() % 4 != 0;
+      const msg::VelocityCommand out = supervisor.step(frame);
+      ++steps;
+      ASSERT_TRUE(out.linear_body.allFinite());
+      ASSERT_TRUE(std::isfinite(out.yaw_rate));
+      ASSERT_LE(std::hypot(out.linear_body.x(), out.linear_body.y()), e.horizontal_mps + 1e-9);
+      ASSERT_LE(out.linear_body.z(), e.climb_mps + 1e-9);
+      ASSERT_GE(out.linear_body.z(), -e.sink_mps - 1e-9);
+      ASSERT_LE(std::abs(out.yaw_rate), e.yaw_rate_rad_s + 1e-12);
+      const SafetyStep& step = supervisor.safetyStep();
+      ASSERT_EQ(out.linear_body, step.output.linear_body);
+      if ((step.input.linear_body - out.linear_body).norm() > 1e-3) ++limited;
+    }
+    std::size_t begun = 0;
+    for (const SafetyEvent& ev : supervisor.safetyEvents()) begun += ev.begins ? 1 : 0;
+    EXPECT_EQ(static_cast<std::size_t>(supervisor.safetyInterventions()), begun);
+  }
+  EXPECT_GT(steps, kRandomCases / 4);
+  EXPECT_GT(limited, 0);  // the core did ask for too much, and the layer cut it
 }
 
 TEST(SafetyConfigCheck, NamesTheFieldAndReadsTheSection) {
