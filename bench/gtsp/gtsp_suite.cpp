@@ -7,7 +7,8 @@
 //   gtsp_suite [--set gtsplib|generated|all] [--data DIR] [--best-known TSV] [--seeds N]
 //              [--first-seed S] [--solver auto|exact|lns] [--time-limit S]
 //              [--only SUBSTR[,SUBSTR...]] [--max-clusters M] [tuning: --memetic 0|1
-//              --population N --stall-generations N --stall-populations N --min-restarts N ...]
+//              --population N --population-growth F --stall-generations N --stall-populations N
+//              --min-restarts N ...]
 //   gtsp_suite --write-generated DIR   # the generated set as GTSPLIB files, then exit
 
 #include <algorithm>
@@ -189,6 +190,7 @@ int main(int argc, char** argv) {
     else if (arg == "--anneal-after" && has_value) options.lns.anneal_trials_after = std::atoi(argv[++i]);
     else if (arg == "--population" && has_value) options.lns.population = std::atoi(argv[++i]);
     else if (arg == "--stall-generations" && has_value) options.lns.stall_generations = std::atoi(argv[++i]);
+    else if (arg == "--population-growth" && has_value) options.lns.population_growth = std::atof(argv[++i]);
     else if (arg == "--max-clusters" && has_value) max_clusters = std::atoi(argv[++i]);
     else if (arg == "--time-limit" && has_value) options.time_limit_s = std::atof(argv[++i]);
     else if (arg == "--solver" && has_value) {
@@ -202,7 +204,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "usage: gtsp_suite [--set gtsplib|generated|all] [--data DIR] [--best-known TSV] "
                            "[--seeds N] [--first-seed S] [--solver auto|exact|lns] [--time-limit S] "
                            "[--only SUBSTR[,SUBSTR...]] [--max-clusters M] [--memetic 0|1] [--population N] "
-                           "[--stall-generations N] [--stall-populations N] [--min-restarts N] "
+                           "[--stall-generations N] [--population-growth F] [--stall-populations N] [--min-restarts N] "
                            "[--write-generated DIR]\n");
       return 2;
     }

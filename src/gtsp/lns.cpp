@@ -104,8 +104,14 @@ void runPopulations(detail::LnsSearch& search, const detail::LnsProblem& problem
   settings.polish_width = tuning.polish_width;
   settings.max_children = tuning.max_iterations;
   settings.time_cap_s = cap;
-  const std::vector<int> no_seed;
+  std::vector<std::vector<int>> seeds;
   int stale = 0;
+  // Independent populations that end at different costs show that a population of this size
+  // does not reliably reach the best basin (the asymmetric generated families: five
+  // populations of 50 tours at 10976-11079 on sweep-080-s1, whose best known is 10933): each
+  // population that ends off the best so far makes the next one `population_growth` times
+  // larger, up to 320 tours. Where they agree (most of GTSPLIB) nothing changes.
+  const int max_population = std::max(settings.population, 320);
   while (true) {
     if (result.restarts >= tuning.max_restarts) {
       progress.reason = "restart cap (" + std::to_string(tuning.max_restarts) + ")";
@@ -116,10 +122,16 @@ void runPopulations(detail::LnsSearch& search, const detail::LnsProblem& problem
       return;
     }
     ++result.restarts;
-    const detail::MemeticOutcome out =
-        memetic.run(settings, result.iterations, tuning.warm_restarts ? progress.best : no_seed, elapsed);
+    seeds.clear();
+    if (tuning.warm_restarts && !progress.best.empty()) seeds.push_back(progress.best);
+    const detail::MemeticOutcome out = memetic.run(settings, result.iterations, seeds, elapsed);
     result.iterations += out.children;
-    stale = improves(out.best_cost, progress.best_cost, problem.m) ? 0 : stale + 1;
+    const bool first = progress.best.empty();
+    const bool better = improves(out.best_cost, progress.best_cost, problem.m);
+    const bool worse = improves(progress.best_cost, out.best_cost, problem.m);
+    stale = better ? 0 : stale + 1;
+    if (!first && (better || worse) && tuning.population <= 0)
+      settings.population = std::min(max_population, static_cast<int>(std::lround(settings.population * tuning.population_growth)));
     if (out.best_cost < progress.best_cost) {
       progress.best_cost = out.best_cost;
       progress.best = out.best;

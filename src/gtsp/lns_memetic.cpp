@@ -99,7 +99,7 @@ void Memetic::crossover(const std::vector<int>& first, const std::vector<int>& s
 }
 
 MemeticOutcome Memetic::run(const MemeticSettings& settings, std::int64_t children_before,
-                            const std::vector<int>& seed_tour, const std::function<double()>& elapsed) {
+                            const std::vector<std::vector<int>>& seeds, const std::function<double()>& elapsed) {
   MemeticOutcome out;
   const int size = std::max(4, settings.population);
   const int elite = std::max(2, size / 3);
@@ -129,7 +129,7 @@ MemeticOutcome Memetic::run(const MemeticSettings& settings, std::int64_t childr
   for (; filled < size; ++filled) {
     if (filled >= 2 && capsHit()) break;
     Member& member = population[static_cast<std::size_t>(filled)];
-    if (filled == 0 && !seed_tour.empty()) member.tour = seed_tour;
+    if (static_cast<std::size_t>(filled) < seeds.size()) member.tour = seeds[static_cast<std::size_t>(filled)];
     else member.tour = search_.initialTour();
     member.cost = search_.cost(member.tour);
     consider(member.tour, member.cost);

@@ -39,9 +39,9 @@ class Memetic {
   Memetic(LnsSearch& search, const LnsProblem& problem);
   // One population from fresh random tours until it stalls or a cap hits. `children_before`
   // counts children of earlier populations against `max_children`.
-  // `seed_tour`, if not empty, joins the first generation (the best tour of earlier populations).
+  // `seeds` (tours of earlier populations) join the first generation beside fresh tours.
   MemeticOutcome run(const MemeticSettings& settings, std::int64_t children_before,
-                     const std::vector<int>& seed_tour, const std::function<double()>& elapsed);
+                     const std::vector<std::vector<int>>& seeds, const std::function<double()>& elapsed);
 
  private:
   void crossover(const std::vector<int>& first, const std::vector<int>& second, std::vector<int>& child);

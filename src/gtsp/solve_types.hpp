@@ -70,7 +70,10 @@ struct LnsOptions {
   // Memetic layer (Gutin & Karapetyan 2010) first: populations of locally optimal tours bred by
   // ordered crossover, then anneal_trials_after warm trials. false: cold annealed trials only.
   bool memetic = true;
-  int population = 0;            // 0 = adaptive: m^2 / 128 tours, within 40 .. 320
+  int population = 0;            // 0 = adaptive: m^2 / 128 tours, within 40 .. 320, grown as below
+  // With the adaptive population: each population that ends at a cost other than the best so
+  // far (populations disagree) makes the next this many times larger, up to 320; 1 = fixed.
+  double population_growth = 2.0;
   // A population ends after this many generations without a new best; 0 = adaptive: half the
   // cluster count, within 5 .. 25.
   int stall_generations = 0;
