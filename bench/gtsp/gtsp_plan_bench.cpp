@@ -75,6 +75,22 @@ void BM_PaperPlanSolve(benchmark::State& state) {
 }
 BENCHMARK(BM_PaperPlanSolve)->Unit(benchmark::kMicrosecond);
 
+// The same DP without its bounds (ExactLimits::bounded = false): every reachable state, as the
+// DP of earlier releases enumerated them; where the bounded run's time goes by comparison.
+void BM_PaperPlanSolvePlainDp(benchmark::State& state) {
+  const auto& problem = paperProblem();
+  auto options = problem.solveOptions();
+  options.exact.bounded = false;
+  bi::gtsp::SolveResult result;
+  for (auto _ : state) {
+    result = bi::gtsp::solve(problem.instance(), options);
+    keep(result.cost);
+  }
+  if (result.status != bi::gtsp::SolveStatus::kOptimal) state.SkipWithError("not optimal");
+  label(state, problem.instance(), options, result);
+}
+BENCHMARK(BM_PaperPlanSolvePlainDp)->Unit(benchmark::kMicrosecond);
+
 // The solver's own clock (result.time_s) as the plan reports it, as a counter beside the
 // benchmark's: the mean of the iterations' time_s.
 void BM_PaperPlanReportedTime(benchmark::State& state) {
