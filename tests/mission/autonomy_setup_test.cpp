@@ -147,6 +147,40 @@ TEST(AutonomySetup, TheHopOdometryIsSetFromTheFile) {
             std::string::npos);
 }
 
+TEST(AutonomySetup, TheSafetyLayerGetsTheVehicleTheLoopAndItsSection) {
+  // The autonomy cannot read sim::VehicleConfig: the mission copies the figures across.
+  const MissionSettings settings = parseMissionSettings(
+      "mission: {control_rate_hz: 4}\n"
+      "vehicle: {preset: iris, max_speed_down_mps: 0.8, tilt_max_deg: 30, horizontal_p: 2.5,\n"
+      "          attitude_time_constant_s: 0.1, max_yaw_rate_deg_s: 40}\n"
+      "safety: {min_clearance_m: 2.5, max_sink_mps: 0.6}\n",
+      "m.yaml");
+  const AutonomySetup s = autonomySetup(settings, nullptr);
+  const autonomy::SafetyConfig& safety = s.supervisor.safety;
+  const sim::VehicleConfig& v = settings.simulator.vehicle;
+  EXPECT_EQ(safety.vehicle.max_speed_horizontal_mps, v.max_speed_horizontal_mps);
+  EXPECT_EQ(safety.vehicle.max_speed_up_mps, v.max_speed_up_mps);
+  EXPECT_EQ(safety.vehicle.max_speed_down_mps, 0.8);
+  EXPECT_NEAR(safety.vehicle.max_yaw_rate_rad_s, geometry::degToRad(40.0), 1e-12);
+  EXPECT_NEAR(safety.vehicle.tilt_max_rad, geometry::degToRad(30.0), 1e-12);
+  EXPECT_EQ(safety.vehicle.max_thrust_to_weight, v.max_thrust_to_weight);
+  EXPECT_EQ(safety.vehicle.horizontal_velocity_gain, 2.5);
+  EXPECT_EQ(safety.vehicle.attitude_time_constant_s, 0.1);
+  EXPECT_EQ(safety.control_period_s, 0.25);
+  EXPECT_EQ(safety.min_clearance_m, 2.5);
+  EXPECT_EQ(safety.max_sink_mps, 0.6);
+  // Without a file: the default vehicle (the S900) and loop.
+  static const MissionSettings kNoFile;
+  const AutonomySetup plain = autonomySetup(kNoFile, nullptr);
+  EXPECT_EQ(plain.supervisor.safety.vehicle.max_speed_down_mps,
+            sim::VehicleConfig{}.max_speed_down_mps);
+  EXPECT_EQ(plain.supervisor.safety.control_period_s, 0.5);
+  const std::string typo = errorOf("safety:\n  min_clearence_m: 2\n");
+  EXPECT_EQ(typo.rfind("m.yaml:2:3: ", 0), 0u) << typo;
+  EXPECT_NE(typo.find("min_clearance_m"), std::string::npos) << typo;
+  EXPECT_NE(errorOf("safety: {brake_fraction: 0}\n").find("brake_fraction"), std::string::npos);
+}
+
 TEST(AutonomySetup, BadSectionsNameTheLineAndField) {
   const std::string typo = errorOf("supervisor:\n  lost_timout_s: 5\n");
   EXPECT_EQ(typo.rfind("m.yaml:2:3: ", 0), 0u) << typo;
