@@ -27,6 +27,7 @@
 #include "core/exit_codes.hpp"
 #include "core/input_error.hpp"
 #include "mission/settings.hpp"
+#include "sim/faults.hpp"
 
 namespace {
 
@@ -41,6 +42,8 @@ struct CampaignOptions {
   long long first_seed = 1;
   std::string seeds = "1";
   std::optional<double> wind_mps;
+  std::optional<double> as_built_error_m;
+  std::vector<std::string> faults;
   std::string mission;
   std::string out;
   long long jobs = 0;  // 0: one per hardware thread
@@ -103,11 +106,12 @@ int finish(const Campaign& campaign, const std::string& directory, bool json) {
 
 int runMerge(const CampaignOptions& options) {
   if (!options.bridges.empty() || options.generate > 0 || options.seeds != "1" ||
-      options.wind_mps || !options.mission.empty() || !options.shard.empty() ||
+      options.wind_mps || options.as_built_error_m || !options.faults.empty() ||
+      !options.mission.empty() || !options.shard.empty() ||
       options.jobs > 0 || options.run_timeout_s != kDefaultRunTimeoutS) {
     usage("--merge", "--merge joins finished shards: give only their directories, --out and "
-                     "--json (no bridges, --generate, --seeds, --wind, --mission, --shard, "
-                     "--jobs or --run-timeout)");
+                     "--json (no bridges, --generate, --seeds, --wind, --as-built-error, "
+                     "--fault, --mission, --shard, --jobs or --run-timeout)");
   }
   makeDirectory(options.out);
   const Campaign merged = mergeCampaigns(options.merge, options.out);
@@ -179,6 +183,10 @@ int runCampaign(const CampaignOptions& options) {
   runner.simulate.executable = fs::read_symlink("/proc/self/exe").string();
   if (!options.mission.empty()) runner.simulate.mission_path = fs::absolute(options.mission);
   runner.simulate.wind_mps = options.wind_mps;
+  runner.simulate.as_built_error_m = options.as_built_error_m;
+  runner.simulate.faults = options.faults;
+  // A bad fault spec stops the campaign before it starts, not in every run.
+  for (const auto& spec : options.faults) (void)bi::sim::parseFaultSpec(spec);
   runner.directory = options.out;
   runner.jobs = options.jobs > 0 ? static_cast<std::size_t>(options.jobs) : usableCpus();
   runner.run_timeout_s = options.run_timeout_s;
@@ -216,8 +224,8 @@ bi::cli::CommandRunner setupCampaign(CLI::App& parent) {
       "Runs: each BRIDGE file and each generated bridge (--generate N: seeds S..S+N-1 of "
       "`bridgeinspect generate`, written to DIR/bridges/gen-<seed>.yaml) is flown once per "
       "simulator seed of --seeds, numbered bridge by bridge; run i is flown by `simulate "
-      "BRIDGE --seed S --json --quiet --out DIR/runs/<bridge>-s<seed>` (with --wind and "
-      "--mission passed on). A run whose process crashes, or outlives --run-timeout, is a "
+      "BRIDGE --seed S --json --quiet --out DIR/runs/<bridge>-s<seed>` (with --wind, "
+      "--as-built-error, --fault and --mission passed on). A run whose process crashes, or outlives --run-timeout, is a "
       "failed run with the reason, never a failed campaign.\n"
       "Output: a progress bar on stderr on a terminal (runs done/total, completed, running, "
       "elapsed, ETA), one line per finished run otherwise, nothing with --quiet; a summary "
@@ -251,6 +259,15 @@ bi::cli::CommandRunner setupCampaign(CLI::App& parent) {
                       "mean wind speed for every run, m/s (0 to 40; default: the mission "
                       "file's, calm without one)")
       ->check(CLI::Range(0.0, 40.0));
+  command->add_option("--as-built-error", options->as_built_error_m,
+                      "fly every run in an as-built world: sigma of the positional error in m "
+                      "(0 to 10; passed on to simulate, docs/simulator.md)")
+      ->check(CLI::Range(0.0, 10.0));
+  command->add_option("--fault", options->faults,
+                      "inject this fault in every run, KIND:key=value,... (repeatable; passed "
+                      "on to simulate, docs/simulator.md)")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->allow_extra_args(false);
   command->add_option("--mission", options->mission,
                       "mission settings file (YAML) for every run (docs/missions.md)");
   command->add_option("--out", options->out,

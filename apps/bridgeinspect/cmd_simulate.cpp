@@ -7,6 +7,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -16,6 +17,7 @@
 #include "mission/loop.hpp"
 #include "report/mission_json.hpp"
 #include "report/outputs.hpp"
+#include "sim/faults.hpp"
 #ifdef BI_HAVE_SUPERVISOR
 #include "mission/fly_bridge.hpp"
 #endif
@@ -28,6 +30,8 @@ struct SimulateOptions {
   std::string out;
   long long seed = -1;  // < 0: the file's sim.seed
   double wind_mps = -1.0;  // < 0: the file's wind.mean_speed_mps
+  double as_built_error_m = -1.0;  // < 0: the file's as_built.error_m (0 without one)
+  std::vector<std::string> faults;  // --fault SPEC, each as sim::parseFaultSpec reads it
   bool json = false;
   bool quiet = false;
 };
@@ -42,6 +46,8 @@ int runSimulate(const SimulateOptions& options) {
   fly.mission_path = options.mission;
   if (options.seed >= 0) fly.seed = static_cast<std::uint64_t>(options.seed);
   if (options.wind_mps >= 0.0) fly.wind_mps = options.wind_mps;
+  if (options.as_built_error_m >= 0.0) fly.as_built_error_m = options.as_built_error_m;
+  for (const auto& spec : options.faults) fly.faults.push_back(bi::sim::parseFaultSpec(spec));
   if (!options.quiet) {
     fly.on_plan = [](const bi::planning::Plan& plan, double limit) {
       fmt::print(stderr, "simulate: {} legs, planned {:.0f} s; watchdog at {:.0f} s sim time\n",
@@ -66,6 +72,7 @@ int runSimulate(const SimulateOptions& options) {
   inputs.surfaces = &flown.bridge.surfaces;
   inputs.plan = &*flown.plan;
   inputs.run = &flown.run;
+  if (flown.as_built) inputs.as_built = &*flown.as_built;
   const auto paths = bi::report::writeMissionOutputs(options.out, inputs);
   const auto& r = flown.run.result;
   if (options.json) {
@@ -74,6 +81,7 @@ int runSimulate(const SimulateOptions& options) {
                        {"trajectory_csv", paths.trajectory_csv},
                        {"events_csv", paths.events_csv},
                        {"report_html", paths.report_html}};
+    if (!paths.as_built_json.empty()) json["outputs"]["as_built_json"] = paths.as_built_json;
     fmt::print("{}\n", json.dump());
   } else {
     fmt::print("{}: {} ({}), coverage min {:.1f}% mean {:.1f}%, closest {:.2f} m, standoff RMS "
@@ -107,7 +115,15 @@ bi::cli::CommandRunner setupSimulate(CLI::App& parent) {
       "ignored while climbing off it) and, when the plan ends at a column's foot or a landing "
       "point, lands at the end. --seed N sets sim.seed (every random process of the "
       "simulator: noise, dropouts, turbulence, gusts); --wind M_PER_S sets the mean wind speed "
-      "(m/s, turbulence follows it). Options override the file.\n"
+      "(m/s, turbulence follows it); --as-built-error M flies a world built from a perturbed "
+      "copy of the bridge (sigma M m of the positional error, sizes, deck elevation and grade "
+      "scaled from it; the mission file's as_built section sets each; planning and the "
+      "autonomy keep the file as described; DIR/as-built.json holds both); --fault SPEC "
+      "(repeatable) injects a fault in the simulator, KIND:key=value,... with KIND "
+      "lidar_blackout, lidar_dead, velocity_bias, gyro_bias, gust or command_loss (e.g. "
+      "lidar_blackout:start_s=60,duration_s=5,lidar=both; docs/simulator.md, \"Injected "
+      "faults\"), logged in events.csv and mission.json's faults. Options override the file "
+      "(faults add to the file's).\n"
       "Output: a progress line on stderr every mission.progress_interval_s simulated seconds "
       "(sim time, leg i/n, routine, state, coverage so far, real-time factor), then a one-line "
       "summary on stdout (with --json the mission.json object plus \"outputs\" paths), and in "
@@ -129,6 +145,14 @@ bi::cli::CommandRunner setupSimulate(CLI::App& parent) {
       ->check(CLI::Range(0LL, 1LL << 62));
   command->add_option("--wind", options->wind_mps, "mean wind speed in m/s (0 to 40)")
       ->check(CLI::Range(0.0, 40.0));
+  command->add_option("--as-built-error", options->as_built_error_m,
+                      "sigma of the as-built world's positional error in m (0 to 10; default "
+                      "the mission file's as_built.error_m, 0: the world is the description)")
+      ->check(CLI::Range(0.0, 10.0));
+  command->add_option("--fault", options->faults,
+                      "inject a fault, KIND:key=value,... (repeatable; docs/simulator.md)")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->allow_extra_args(false);
   command->add_flag("--json", options->json, "print the summary as JSON");
   command->add_flag("--quiet", options->quiet, "no progress lines on stderr");
   return [options]() { return runSimulate(*options); };

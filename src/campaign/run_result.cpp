@@ -149,6 +149,14 @@ std::vector<std::string> simulateArguments(const SimulateCall& call, const RunSp
     argv.push_back("--wind");
     argv.push_back(fmt::format("{}", *call.wind_mps));
   }
+  if (call.as_built_error_m) {
+    argv.push_back("--as-built-error");
+    argv.push_back(fmt::format("{}", *call.as_built_error_m));
+  }
+  for (const auto& fault : call.faults) {
+    argv.push_back("--fault");
+    argv.push_back(fault);
+  }
   if (!call.mission_path.empty()) {
     argv.push_back("--mission");
     argv.push_back(call.mission_path);

@@ -9,6 +9,24 @@
 #include "sim/clutter.hpp"
 
 namespace bi::mission {
+namespace {
+
+// The command line's faults join the file's; the as-built world is drawn from its own seed.
+void applyFaultsAndAsBuilt(const FlyOptions& options, FlownBridge& flown) {
+  auto& simulator = flown.settings.simulator;
+  simulator.faults.insert(simulator.faults.end(), options.faults.begin(), options.faults.end());
+  sim::AsBuiltConfig& as_built = flown.settings.as_built;
+  if (options.as_built_error_m) {
+    as_built.error_m = *options.as_built_error_m;
+    sim::validate(as_built, {"--as-built-error", 0, 0});
+  }
+  const sim::AsBuiltSigmas sigmas = sim::resolveSigmas(as_built, *flown.bridge.model);
+  if (sigmas.zero()) return;  // the world is the description, bit for bit
+  flown.as_built = sim::perturb(*flown.bridge.model, sigmas,
+                                sim::asBuiltSeed(as_built, simulator.sim.seed));
+}
+
+}  // namespace
 
 planning::PlannerOptions plannerOptions(const bridge::LoadedBridge& bridge,
                                         const MissionSettings& settings) {
@@ -40,6 +58,8 @@ FlownBridge flyBridge(const std::string& bridge_path, const FlyOptions& options)
     simulator.wind.mean_speed_mps = *options.wind_mps;
   }
 
+  applyFaultsAndAsBuilt(options, flown);
+
   const planning::PlannerOptions planner = plannerOptions(flown.bridge, flown.settings);
   auto planned = planning::planInspection(flown.bridge, planner);
   if (!planned.plan) {
@@ -49,11 +69,18 @@ FlownBridge flyBridge(const std::string& bridge_path, const FlyOptions& options)
   flown.plan = std::move(planned.plan);
   const planning::Plan& plan = *flown.plan;
 
+  // Planning and the autonomy keep the description; only the world is built as built.
   bridge::Solids solids = *flown.bridge.solids;
+  std::optional<bridge::Surfaces> world_surfaces;
+  if (flown.as_built) {
+    solids = sim::asBuiltSolids(*flown.as_built);
+    world_surfaces = sim::asBuiltSurfaces(*flown.as_built);
+  }
   sim::appendClutter(solids, flown.settings.clutter);
   MissionSetup setup;
   setup.world = std::make_shared<const sim::World>(std::move(solids));
   setup.surfaces = &flown.bridge.surfaces;
+  if (world_surfaces) setup.world_surfaces = &*world_surfaces;
   setup.plan = &plan;
   setup.simulator = simulator;
   setup.loop = flown.settings.loop;
@@ -65,6 +92,7 @@ FlownBridge flyBridge(const std::string& bridge_path, const FlyOptions& options)
   SupervisorAutopilot autopilot(plan, autonomy.supervisor, autonomy.perception);
   if (options.on_plan) options.on_plan(plan, timeLimit(plan, setup.loop));
   flown.run = runMission(setup, autopilot, options.progress);
+  flown.run.result.as_built_error_m = flown.settings.as_built.error_m;
   return flown;
 }
 

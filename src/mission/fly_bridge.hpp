@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "bridge/load.hpp"
 #include "mission/loop.hpp"
@@ -19,6 +20,8 @@ struct FlyOptions {
   std::string mission_path;             // empty: the defaults
   std::optional<std::uint64_t> seed;    // overrides sim.seed
   std::optional<double> wind_mps;       // overrides wind.mean_speed_mps
+  std::optional<double> as_built_error_m;  // overrides as_built.error_m
+  std::vector<sim::FaultConfig> faults;    // injected besides the mission file's faults
   ProgressCallback progress;            // progress lines (none when empty)
   // Called once the plan is known, before flying (e.g. to print the plan's size).
   std::function<void(const planning::Plan&, double time_limit_s)> on_plan;
@@ -27,6 +30,9 @@ struct FlyOptions {
 struct FlownBridge {
   bridge::LoadedBridge bridge;
   MissionSettings settings;
+  // The world as built when it differs from the description (sim/as_built.hpp); none: the
+  // world is the description.
+  std::optional<sim::AsBuiltBridge> as_built;
   std::optional<planning::Plan> plan;  // none: the planner found no tour (nothing flown)
   std::string plan_failure;
   MissionRun run;

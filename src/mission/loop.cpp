@@ -84,6 +84,42 @@ class LegBook {
   bool in_order_ = true;
 };
 
+// Injected faults starting and ending, as the simulator's events (state "sim"), marked so that
+// nobody takes them for the autonomy's decisions.
+void logFaults(const sim::Simulator& simulator, int leg, std::size_t& seen,
+               std::vector<AutopilotEvent>& events) {
+  const auto& transitions = simulator.faults().transitions();
+  for (; seen < transitions.size(); ++seen) {
+    const auto& change = transitions[seen];
+    const auto& fault = simulator.faults().faults()[change.fault];
+    AutopilotEvent event;
+    event.t_s = change.t_s;
+    event.leg = leg;
+    event.state = "sim";
+    event.decision = change.started ? "fault_injected" : "fault_cleared";
+    event.reason = "INJECTED FAULT (simulator): " + sim::describe(fault);
+    if (change.started) event.reason += "; expected: " + sim::expectedBehaviour(fault);
+    events.push_back(std::move(event));
+  }
+}
+
+std::vector<FaultRecord> faultRecords(const sim::FaultInjector& injector) {
+  std::vector<FaultRecord> records;
+  for (const auto& fault : injector.faults()) {
+    FaultRecord r;
+    r.kind = std::string(sim::toString(fault.kind));
+    r.description = sim::describe(fault);
+    r.expected = sim::expectedBehaviour(fault);
+    r.start_s = fault.start_s;
+    if (std::isfinite(fault.duration_s)) r.end_s = fault.start_s + fault.duration_s;
+    records.push_back(std::move(r));
+  }
+  for (const auto& change : injector.transitions()) {
+    if (change.started) records[change.fault].reached = true;
+  }
+  return records;
+}
+
 }  // namespace
 
 std::string_view toString(Outcome outcome) {
@@ -138,8 +174,9 @@ MissionRun runMission(const MissionSetup& setup, Autopilot& autopilot,
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   };
 
-  sim::Simulator simulator(setup.world, *setup.surfaces, setup.simulator,
-                           startState(plan, *setup.surfaces));
+  sim::Simulator simulator(setup.world,
+                           setup.world_surfaces ? *setup.world_surfaces : *setup.surfaces,
+                           setup.simulator, startState(plan, *setup.surfaces));
   const LegTracker tracker(plan, *setup.surfaces, &simulator.world());
   const double limit = timeLimit(plan, setup.loop);
   const double control_dt = 1.0 / setup.loop.control_rate_hz;
@@ -150,6 +187,7 @@ MissionRun runMission(const MissionSetup& setup, Autopilot& autopilot,
   LegBook book(plan);
   Rms standoff, girder_edge, column_edge;
   std::uint64_t control_steps = 0, log_samples = 0, progress_lines = 0;
+  std::size_t autopilot_seen = 0, injected_seen = 0;  // events copied into the log so far
   msg::VelocityCommand command;
   AutopilotStatus status;
   Outcome outcome = Outcome::Timeout;
@@ -210,9 +248,10 @@ MissionRun runMission(const MissionSetup& setup, Autopilot& autopilot,
       if (const auto gimbal = autopilot.gimbal()) simulator.setGimbal(*gimbal);
       status = autopilot.status();
       book.update(status.leg, t, simulator);
+      logFaults(simulator, status.leg, injected_seen, run.log.events);
       const auto& events = autopilot.events();
-      for (std::size_t i = run.log.events.size(); i < events.size(); ++i) {
-        run.log.events.push_back(events[i]);
+      for (; autopilot_seen < events.size(); ++autopilot_seen) {
+        run.log.events.push_back(events[autopilot_seen]);
       }
       if (autopilot.finished()) {
         outcome = Outcome::Completed;
@@ -265,6 +304,8 @@ MissionRun runMission(const MissionSetup& setup, Autopilot& autopilot,
   r.in_planned_order = book.inOrder(r.completed);
   r.legs = std::move(book.legs());
   r.surfaces = simulator.coverage();
+  logFaults(simulator, status.leg, injected_seen, run.log.events);
+  r.faults = faultRecords(simulator.faults());
   if (!r.surfaces.empty()) {
     double sum = 0.0;
     r.coverage_min_pct = r.surfaces.front().coverage_pct;

@@ -43,6 +43,8 @@ struct MissionSetup {
   std::shared_ptr<const sim::World> world;
   const bridge::Surfaces* surfaces = nullptr;
   const planning::Plan* plan = nullptr;
+  // The surfaces as built, for the camera's coverage (same ids); null: `surfaces`.
+  const bridge::Surfaces* world_surfaces = nullptr;
   sim::SimulatorConfig simulator;
   LoopConfig loop;
 };

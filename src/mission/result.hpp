@@ -60,6 +60,16 @@ struct LegResult {
   double coverage_pct = kNotReached;  // the surface's coverage when the leg ended
 };
 
+// A fault the simulator injected (sim/faults.hpp): what, when, and what should happen.
+struct FaultRecord {
+  std::string kind;         // lidar_blackout, lidar_dead, velocity_bias, gyro_bias, gust, command_loss
+  std::string description;  // the spec in its own words ("lidar_blackout lidar=both ...")
+  std::string expected;     // the documented expected behaviour
+  double start_s = kNotReached;
+  double end_s = kNotReached;  // NaN: lasts to the end
+  bool reached = false;        // the flight lasted until start_s
+};
+
 struct MissionResult {
   bool completed = false;
   Outcome outcome = Outcome::Timeout;
@@ -73,6 +83,8 @@ struct MissionResult {
   double edge_rms_m = kNotReached;      // girder inspect legs, while following: altitude
   double column_edge_rms_m = kNotReached;  // column inspect legs, while following
   std::size_t tracking_samples = 0;
+  std::vector<FaultRecord> faults;  // injected, in the order given
+  double as_built_error_m = 0.0;    // sigma of the as-built world's positional error (0: as described)
   std::vector<SwitchRecord> switches;
   double sim_time_s = 0.0;
   double time_limit_s = 0.0;

@@ -57,7 +57,7 @@ MissionSettings parseMissionSettings(const std::string& yaml_text,
   const auto root = MapReader::root(yaml::parseText(yaml_text, path_for_messages),
                                     path_for_messages);
   root.allowKeys({"mission", "vehicle", "lidars", "camera", "wind", "clutter", "sim",
-                  "planning", "control", "supervisor", "safety", "perception"});
+                  "planning", "control", "supervisor", "safety", "perception", "faults", "as_built"});
   if (const auto section = root.optionalMap("mission")) readLoop(*section, settings.loop);
   auto& simulator = settings.simulator;
   if (const auto section = root.optionalMap("vehicle")) readVehicle(*section, simulator.vehicle);
@@ -74,6 +74,8 @@ MissionSettings parseMissionSettings(const std::string& yaml_text,
   if (const auto section = root.optionalMap("wind")) readWind(*section, simulator.wind);
   if (const auto section = root.optionalMap("clutter")) readClutter(*section, settings.clutter);
   if (const auto section = root.optionalMap("sim")) readSim(*section, simulator.sim);
+  if (const auto list = root.optionalSequence("faults", 0, 100)) readFaults(*list, simulator.faults);
+  if (const auto section = root.optionalMap("as_built")) readAsBuilt(*section, settings.as_built);
 #ifdef BI_HAVE_SUPERVISOR
   checkAutonomySections(root);
 #else

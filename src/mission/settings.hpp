@@ -15,6 +15,7 @@
 
 #include <string>
 
+#include "sim/as_built.hpp"
 #include "sim/config.hpp"
 
 namespace bi::mission {
@@ -32,6 +33,7 @@ struct MissionSettings {
   LoopConfig loop;
   sim::SimulatorConfig simulator;
   sim::ClutterConfig clutter;
+  sim::AsBuiltConfig as_built;  // the `as_built` section: the world as built (none: as described)
   // The file itself, for the sections other modules read (planning, control, supervisor,
   // perception). Empty when the defaults are used.
   std::string path;

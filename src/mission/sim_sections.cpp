@@ -2,6 +2,7 @@
 
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace bi::mission {
@@ -234,6 +235,64 @@ void readSim(const MapReader& section, sim::SimConfig& c) {
   }
   if (section.has("seed")) c.seed = static_cast<std::uint64_t>(section.integer("seed", 0, 1LL << 62));
   validateAt(section, c);
+}
+
+void readFaults(const yaml::SequenceReader& list, std::vector<sim::FaultConfig>& faults) {
+  faults.clear();
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const auto item = list.map(i);
+    const std::string field = list.fieldPath(i);
+    const std::string name = item.string("kind");
+    sim::FaultConfig fault = sim::defaultFault(sim::faultKind(name, item.locationOf("kind"), field + ".kind"));
+    auto keys = sim::faultKeys(fault.kind);
+    keys.push_back("kind");
+    item.allowKeys(keys);
+    const Range any = Range::magnitude(1e7);  // validate() below checks each field's own range
+    struct Number {
+      const char* key;
+      double* value;
+    };
+    for (const Number& n : {Number{"start_s", &fault.start_s}, Number{"duration_s", &fault.duration_s},
+                            Number{"bias_x_mps", &fault.bias_mps.x()},
+                            Number{"bias_y_mps", &fault.bias_mps.y()},
+                            Number{"bias_z_mps", &fault.bias_mps.z()},
+                            Number{"bias_deg_s", &fault.bias_deg_s}, Number{"peak_mps", &fault.peak_mps},
+                            Number{"toward_deg", &fault.toward_deg}}) {
+      if (item.has(n.key)) *n.value = item.number(n.key, any);
+    }
+    if (!item.has("start_s")) item.failHere("missing required field start_s");
+    if (item.has("lidar")) {
+      const auto lidar = item.choice("lidar", {"both", "horizontal", "vertical"});
+      fault.lidar = lidar == "horizontal" ? sim::LidarSelect::Horizontal
+                    : lidar == "vertical" ? sim::LidarSelect::Vertical
+                                          : sim::LidarSelect::Both;
+    }
+    if (item.has("frame")) {
+      fault.frame = item.choice("frame", {"body", "world"}) == "world" ? sim::BiasFrame::World
+                                                                     : sim::BiasFrame::Body;
+    }
+    sim::validate(fault, item.location(), field);
+    faults.push_back(fault);
+  }
+}
+
+void readAsBuilt(const MapReader& section, sim::AsBuiltConfig& c) {
+  section.allowKeys({"error_m", "pier_along_m", "pier_across_m", "size_m", "deck_elevation_m",
+                     "grade_pct", "seed"});
+  const Range metres = Range::between(0.0, 10.0);
+  c.error_m = section.number("error_m", c.error_m, metres);
+  for (auto [key, value] : {std::pair{"pier_along_m", &c.pier_along_m},
+                            std::pair{"pier_across_m", &c.pier_across_m},
+                            std::pair{"size_m", &c.size_m},
+                            std::pair{"deck_elevation_m", &c.deck_elevation_m}}) {
+    if (section.has(key)) *value = section.number(key, metres);
+  }
+  if (section.has("grade_pct")) c.grade_pct = section.number("grade_pct", Range::between(0.0, 5.0));
+  if (section.has("seed")) {
+    c.has_seed = true;
+    c.seed = static_cast<std::uint64_t>(section.integer("seed", 0, 1LL << 62));
+  }
+  sim::validate(c, section.location());
 }
 
 }  // namespace bi::mission

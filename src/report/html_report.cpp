@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "planning/plan_svg.hpp"
+#include "report/as_built_report.hpp"
 #include "report/svg_chart.hpp"
 
 namespace bi::report {
@@ -259,6 +260,22 @@ std::string eventTables(const mission::MissionRun& run) {
   return out + "</table>\n";
 }
 
+// The world as built against the description, and the faults the simulator injected.
+std::string asBuiltAndFaults(const ReportInputs& in) {
+  std::string out;
+  if (in.as_built != nullptr) out += "<h2>As built</h2>\n" + asBuiltTable(*in.as_built);
+  const auto& faults = in.run->result.faults;
+  if (faults.empty()) return out;
+  out += "<h2>Injected faults</h2>\n<table>\n<tr><th>fault</th><th>from s</th><th>to s</th>"
+         "<th>reached</th><th>expected</th></tr>\n";
+  for (const auto& f : faults) {
+    out += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+                       escapeXml(f.description), num(f.start_s, 1), num(f.end_s, 1),
+                       f.reached ? "yes" : "no", escapeXml(f.expected));
+  }
+  return out + "</table>\n";
+}
+
 }  // namespace
 
 std::string reportHtml(const ReportInputs& in) {
@@ -292,6 +309,7 @@ std::string reportHtml(const ReportInputs& in) {
   out += controlFigures(in);
   out += "<h2>Coverage per surface</h2>\n" + coverageBars(r);
   out += "<h2>Decisions</h2>\n" + eventTables(*in.run);
+  out += asBuiltAndFaults(in);
   out += "</body>\n</html>\n";
   return out;
 }

@@ -10,6 +10,7 @@
 #include "bridge/surfaces.hpp"
 #include "mission/result.hpp"
 #include "planning/plan.hpp"
+#include "sim/as_built.hpp"
 
 namespace bi::report {
 
@@ -19,6 +20,7 @@ struct ReportInputs {
   const bridge::Surfaces* surfaces = nullptr;
   const planning::Plan* plan = nullptr;
   const mission::MissionRun* run = nullptr;
+  const sim::AsBuiltBridge* as_built = nullptr;  // none: the world was the description
 };
 
 std::string reportHtml(const ReportInputs& inputs);

@@ -32,6 +32,15 @@ nlohmann::json missionJson(const mission::MissionResult& r) {
                         {"covered", s.covered},
                         {"coverage_pct", number(s.coverage_pct)}});
   }
+  nlohmann::json faults = nlohmann::json::array();
+  for (const auto& f : r.faults) {
+    faults.push_back({{"kind", f.kind},
+                      {"spec", f.description},
+                      {"expected", f.expected},
+                      {"start_s", number(f.start_s)},
+                      {"end_s", number(f.end_s)},
+                      {"reached", f.reached}});
+  }
   nlohmann::json switches = nlohmann::json::array();
   for (const auto& s : r.switches) {
     switches.push_back({{"t_s", number(s.t_s)}, {"from", s.from}, {"to", s.to}, {"cue", s.cue}});
@@ -48,6 +57,8 @@ nlohmann::json missionJson(const mission::MissionResult& r) {
           {"edge_rms_m", number(r.edge_rms_m)},
           {"column_edge_rms_m", number(r.column_edge_rms_m)},
           {"tracking_samples", r.tracking_samples},
+          {"faults", faults},
+          {"as_built_error_m", number(r.as_built_error_m)},
           {"switches", switches},
           {"sim_time_s", number(r.sim_time_s)},
           {"time_limit_s", number(r.time_limit_s)},

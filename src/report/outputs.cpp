@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/input_error.hpp"
+#include "report/as_built_report.hpp"
 #include "report/csv.hpp"
 #include "report/mission_json.hpp"
 
@@ -38,7 +39,7 @@ OutputPaths writeMissionOutputs(const std::string& directory, const ReportInputs
   }
   const std::filesystem::path dir(directory);
   OutputPaths paths{(dir / "mission.json").string(), (dir / "trajectory.csv").string(),
-                    (dir / "events.csv").string(), (dir / "report.html").string()};
+                    (dir / "events.csv").string(), (dir / "report.html").string(), std::string()};
   writeFile(paths.mission_json, missionJson(inputs.run->result).dump(2) + "\n");
   std::ostringstream trajectory;
   writeTrajectoryCsv(trajectory, inputs.run->log);
@@ -47,6 +48,10 @@ OutputPaths writeMissionOutputs(const std::string& directory, const ReportInputs
   writeEventsCsv(events, inputs.run->log);
   writeFile(paths.events_csv, events.str());
   writeFile(paths.report_html, reportHtml(inputs));
+  if (inputs.as_built != nullptr) {
+    paths.as_built_json = (dir / "as-built.json").string();
+    writeFile(paths.as_built_json, asBuiltJson(*inputs.as_built).dump(2) + "\n");
+  }
   return paths;
 }
 

@@ -14,6 +14,7 @@ struct OutputPaths {
   std::string trajectory_csv;
   std::string events_csv;
   std::string report_html;
+  std::string as_built_json;  // empty when the world was the description
 };
 
 OutputPaths writeMissionOutputs(const std::string& directory, const ReportInputs& inputs);

@@ -201,6 +201,11 @@ void validate(const SimulatorConfig& c, const SourceLocation& w) {
   validate(c.camera, w);
   validate(c.wind, w);
   validate(c.sim, w);
+  for (std::size_t i = 0; i < c.faults.size(); ++i) {
+    std::string field = "faults[";
+    field.append(std::to_string(i)).append("]");
+    validate(c.faults[i], w, field);
+  }
 }
 
 }  // namespace bi::sim

@@ -10,6 +10,7 @@
 
 #include "core/input_error.hpp"
 #include "geometry/types.hpp"
+#include "sim/faults.hpp"
 
 namespace bi::sim {
 
@@ -161,6 +162,7 @@ struct SimulatorConfig {
   CameraConfig camera;
   WindConfig wind;
   SimConfig sim;
+  std::vector<FaultConfig> faults;  // injected faults (sim/faults.hpp); none by default
 };
 
 // Each throws InputError("<where>: <section>.<field> ...") naming the field and its range.

@@ -46,7 +46,8 @@ Simulator::Simulator(std::shared_ptr<const World> world, const bridge::Surfaces&
       horizontal_(config_.horizontal, streamSeed(config_.sim.seed, 2)),
       vertical_(config_.vertical, streamSeed(config_.sim.seed, 3)),
       camera_(config_.camera, surfaces, world_.get()),
-      gimbal_(config_.camera) {
+      gimbal_(config_.camera),
+      faults_(config_.faults) {
   if (!world_) throw std::invalid_argument("Simulator: no world");
   if (!start.position.allFinite() || !std::isfinite(start.yaw)) {
     throw InputError({}, "start", "start pose must be finite");
@@ -149,7 +150,8 @@ double Simulator::currentClearance() const {
 void Simulator::step() {
   const double t0 = time();
   const VehicleTruth& truth = vehicle_.truth();
-  const geometry::Vec3 wind = wind_.step(t0, dt_, truth.position, truth.velocity);
+  geometry::Vec3 wind = wind_.step(t0, dt_, truth.position, truth.velocity);
+  if (!faults_.empty()) applyFaults(t0, wind);
   vehicle_.step(dt_, wind);
   ++steps_;
   // Time from the step count, so long runs do not accumulate rounding.
@@ -178,6 +180,13 @@ void Simulator::step() {
   updateTerrainContact();
 }
 
+void Simulator::applyFaults(double t0, geometry::Vec3& wind) {
+  const double t1 = t0 + dt_;
+  faults_.update(t1, vehicle_.truth().yaw);
+  wind += faults_.gustWind(t1);
+  vehicle_.setInjectedBiases(faults_.velocityBias(t0, vehicle_.truth().yaw), faults_.gyroBias(t0));
+}
+
 void Simulator::recordAttitude() {
   ++attitude_taken_;
   attitude_ring_[static_cast<std::size_t>(attitude_next_)] = vehicle_.gyroAttitude();
@@ -195,8 +204,22 @@ const msg::SensorFrame& Simulator::sensorFrame() {
   frame_.stamp_s = time();
   frame_.horizontal_fresh = horizontal_.scanCount() > horizontal_seen_;
   frame_.vertical_fresh = vertical_.scanCount() > vertical_seen_;
+  if (!faults_.empty()) {
+    // A dead LiDAR delivers no scan that ends after it died.
+    auto scanEnd = [](const msg::LaserScan& scan) { return scan.stamp_s + scan.scan_time; };
+    if (frame_.horizontal_fresh && faults_.silenced(LidarSelect::Horizontal, scanEnd(horizontal_.latest()))) {
+      frame_.horizontal_fresh = false;
+    }
+    if (frame_.vertical_fresh && faults_.silenced(LidarSelect::Vertical, scanEnd(vertical_.latest()))) {
+      frame_.vertical_fresh = false;
+    }
+  }
   if (frame_.horizontal_fresh) frame_.horizontal = horizontal_.latest();
   if (frame_.vertical_fresh) frame_.vertical = vertical_.latest();
+  if (!faults_.empty()) {
+    if (frame_.horizontal_fresh) faults_.blank(frame_.horizontal, LidarSelect::Horizontal);
+    if (frame_.vertical_fresh) faults_.blank(frame_.vertical, LidarSelect::Vertical);
+  }
   horizontal_seen_ = horizontal_.scanCount();
   vertical_seen_ = vertical_.scanCount();
   frame_.imu = vehicle_.imu();

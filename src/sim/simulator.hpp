@@ -15,6 +15,7 @@
 #include "core/messages.hpp"
 #include "sim/camera.hpp"
 #include "sim/config.hpp"
+#include "sim/faults.hpp"
 #include "sim/lidar.hpp"
 #include "sim/vehicle.hpp"
 #include "sim/wind.hpp"
@@ -45,7 +46,11 @@ class Simulator {
   // Fixed steps until time() ≥ t (to within a step's rounding). Never steps backwards.
   void advanceTo(double t);
 
-  void setCommand(const msg::VelocityCommand& command) { vehicle_.setCommand(command); }
+  // Dropped while an injected command loss lasts (the autopilot never receives it).
+  void setCommand(const msg::VelocityCommand& command) {
+    if (!faults_.empty() && faults_.commandsLost(time())) return;
+    vehicle_.setCommand(command);
+  }
   // The camera gimbal's set point (camera.gimbal: commanded; the fixed modes ignore it). The
   // gimbal slews towards it in step(); a non-finite command is ignored.
   void setGimbal(const msg::GimbalCommand& command) { gimbal_.command(command); }
@@ -75,6 +80,8 @@ class Simulator {
   std::optional<double> heightAboveTerrain() const;
 
   const World& world() const { return *world_; }
+  // The injected faults (config.faults) and when each started and ended so far.
+  const FaultInjector& faults() const { return faults_; }
   const Lidar& horizontalLidar() const { return horizontal_; }
   const Lidar& verticalLidar() const { return vertical_; }
   // Rays cast so far by the LiDARs and the camera (clearance queries not included).
@@ -86,6 +93,7 @@ class Simulator {
   void updateClearance();
   double measureClearance(const geometry::Vec3& position) const;
   void updateTerrainContact();
+  void applyFaults(double t0, geometry::Vec3& wind);  // before the vehicle's step from t0
 
   std::shared_ptr<const World> world_;
   SimulatorConfig config_;
@@ -98,6 +106,7 @@ class Simulator {
   Lidar vertical_;
   CameraCoverage camera_;
   Gimbal gimbal_;
+  FaultInjector faults_;
   std::uint64_t frames_taken_ = 0;
   // The autopilot's attitude stream (msg::AttitudeHistory): a ring of the newest samples.
   void recordAttitude();

@@ -84,6 +84,11 @@ msg::VelocityEstimate Vehicle::velocityEstimate() const {
   return out;
 }
 
+void Vehicle::setInjectedBiases(const Vec3& velocity_world, double gyro_z_rad_s) {
+  injected_velocity_ = velocity_world.allFinite() ? velocity_world : Vec3::Zero();
+  injected_gyro_ = std::isfinite(gyro_z_rad_s) ? gyro_z_rad_s : 0.0;
+}
+
 Vec3 Vehicle::velocitySetpoint() {
   const bool fresh =
       has_command_ && truth_.time_s - command_received_s_ <= config_.setpoint_timeout_s;
@@ -195,6 +200,8 @@ void Vehicle::updateEstimates(double dt) {
   Vec3 noise;
   for (int axis = 0; axis < 3; ++axis) noise[axis] = c.velocity_noise_sigma_mps * noise_.gaussian();
   velocity_estimate_ = truth_.velocity + velocity_bias_ + noise;
+  // Only when injected, so that a flight without faults keeps its bits.
+  if (!injected_velocity_.isZero(0.0)) velocity_estimate_ += injected_velocity_;
   position_estimate_ += velocity_estimate_ * dt;
 
   const double attitude_sigma = geometry::degToRad(c.imu_attitude_noise_deg);
@@ -203,6 +210,7 @@ void Vehicle::updateEstimates(double dt) {
   imu_.roll = truth_.roll + attitude_sigma * noise_.gaussian();
   imu_.pitch = truth_.pitch + attitude_sigma * noise_.gaussian();
   imu_.yaw_rate = truth_.yaw_rate + rate_sigma * noise_.gaussian();
+  if (injected_gyro_ != 0.0) imu_.yaw_rate += injected_gyro_;
 
   // The autopilot integrates every gyro sample: white noise of density N (deg/s/√Hz) walks the
   // heading by N·√t, and the bias drifts it.
@@ -210,8 +218,9 @@ void Vehicle::updateEstimates(double dt) {
   const double b = std::exp(-dt / c.gyro_bias_time_constant_s);
   gyro_bias_ = b * gyro_bias_ + bias_sigma * std::sqrt(1.0 - b * b) * gyro_noise_.gaussian();
   const double white = geometry::degToRad(c.gyro_noise_density_deg_s_rthz) / std::sqrt(dt);
-  yaw_integrated_ = geometry::wrapAngle(
-      yaw_integrated_ + (truth_.yaw_rate + gyro_bias_ + white * gyro_noise_.gaussian()) * dt);
+  double gyro_rate = truth_.yaw_rate + gyro_bias_ + white * gyro_noise_.gaussian();
+  if (injected_gyro_ != 0.0) gyro_rate += injected_gyro_;
+  yaw_integrated_ = geometry::wrapAngle(yaw_integrated_ + gyro_rate * dt);
   imu_.yaw_integrated = yaw_integrated_;
 
   // The roll and pitch gyros integrate the same way (Euler-angle rates stand in for body rates:

@@ -53,6 +53,10 @@ class Vehicle {
   // The attitude propagated from the gyro alone (msg::AttitudeSample), now.
   const msg::AttitudeSample& gyroAttitude() const { return gyro_attitude_; }
   msg::VelocityEstimate velocityEstimate() const;
+  // Injected faults (sim/faults.hpp), in force from the next step until changed: a bias added
+  // to the velocity estimate (world frame; PX4's loop flies on it too) and one added to the
+  // yaw gyro (the IMU's yaw rate and the integrated heading).
+  void setInjectedBiases(const geometry::Vec3& velocity_world, double gyro_z_rad_s);
   // The estimate in the world frame and the autopilot's dead-reckoned position.
   const geometry::Vec3& estimatedVelocity() const { return velocity_estimate_; }
   const geometry::Vec3& estimatedPosition() const { return position_estimate_; }
@@ -87,6 +91,8 @@ class Vehicle {
   double yaw_rate_setpoint_ = 0.0;
 
   geometry::Vec3 velocity_bias_ = geometry::Vec3::Zero();
+  geometry::Vec3 injected_velocity_ = geometry::Vec3::Zero();
+  double injected_gyro_ = 0.0;
   geometry::Vec3 velocity_estimate_ = geometry::Vec3::Zero();
   geometry::Vec3 position_estimate_ = geometry::Vec3::Zero();
   msg::Imu imu_;

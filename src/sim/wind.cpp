@@ -93,15 +93,20 @@ void Wind::scheduleRandomGusts(double until) {
   });
 }
 
+geometry::Vec3 gustVelocity(const GustEvent& g, double t) {
+  if (t < g.start_s || t > g.start_s + g.duration_s) return geometry::Vec3::Zero();
+  // The MIL-F-8785C discrete gust shape.
+  const double magnitude =
+      0.5 * g.peak_mps * (1.0 - std::cos(2.0 * geometry::kPi * (t - g.start_s) / g.duration_s));
+  const double heading = geometry::degToRad(g.toward_deg);
+  return magnitude * geometry::Vec3(std::cos(heading), std::sin(heading), 0.0);
+}
+
 geometry::Vec3 Wind::gustAt(double t) const {
   geometry::Vec3 sum = geometry::Vec3::Zero();
   const auto add = [&](const GustEvent& g) {
     if (t < g.start_s || t > g.start_s + g.duration_s) return;
-    // The MIL-F-8785C discrete gust shape.
-    const double magnitude =
-        0.5 * g.peak_mps * (1.0 - std::cos(2.0 * geometry::kPi * (t - g.start_s) / g.duration_s));
-    const double heading = geometry::degToRad(g.toward_deg);
-    sum += magnitude * geometry::Vec3(std::cos(heading), std::sin(heading), 0.0);
+    sum += gustVelocity(g, t);
   };
   for (const auto& g : config_.gusts) add(g);
   for (const auto& g : random_gusts_) add(g);

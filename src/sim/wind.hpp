@@ -44,6 +44,11 @@ class DrydenTurbulence {
   geometry::Vec3 current_ = geometry::Vec3::Zero();
 };
 
+// The velocity of one discrete gust at time t (zero outside it): the MIL-F-8785C (1 − cos)
+// shape, horizontal, towards gust.toward_deg. Wind adds its scheduled and random gusts this
+// way; injected gusts (sim/faults.hpp) too.
+geometry::Vec3 gustVelocity(const GustEvent& gust, double t);
+
 class Wind {
  public:
   Wind(const WindConfig& config, std::uint64_t seed);  // validates (throws InputError)

@@ -5,6 +5,11 @@ bi_add_test(mission_tests
 # The CLI tests run the built program.
 add_dependencies(mission_tests bridgeinspect)
 
+# Missions with injected faults and in an as-built world (sim/faults.hpp, sim/as_built.hpp).
+bi_add_test(mission_injected_tests SOURCES injected_test.cpp
+  LIBS bi::mission nlohmann_json::nlohmann_json)
+add_dependencies(mission_injected_tests bridgeinspect)
+
 # The whole paper mission in the issue's wind: a second optimised, far longer under the
 # sanitizers, hence the `slow` label (bi_add_test labels a binary with its name only).
 add_executable(mission_acceptance_tests acceptance_test.cpp)

@@ -1,7 +1,7 @@
 bi_add_test(sim_tests
   SOURCES bvh_test.cpp bvh_batch_test.cpp lidar_test.cpp sample_noise_test.cpp vehicle_test.cpp
           wind_test.cpp camera_test.cpp gimbal_test.cpp
-          simulator_test.cpp terrain_contact_test.cpp
+          simulator_test.cpp terrain_contact_test.cpp faults_test.cpp as_built_test.cpp
   LIBS bi::sim)
 
 # The `scan` command end to end; separate so the library tests do not wait for the whole CLI.
