@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "autonomy/clearance.hpp"
 #include "core/input_error.hpp"
@@ -229,7 +230,8 @@ msg::VelocityCommand SafetyLayer::apply(const msg::VelocityCommand& command,
     out.linear_body = Vec3::Zero();
     out.yaw_rate = 0.0;
     const int rule = static_cast<int>(stale_now_ ? SafetyRule::kStale : SafetyRule::kEnvelope);
-    last_.removed_mps[rule] = command.linear_body.norm();  // +inf or NaN when not finite
+    last_.removed_mps[rule] = command.linear_body.norm();
+    if (non_finite_) last_.removed_mps[rule] = std::numeric_limits<double>::infinity();
     last_.removed_yaw_rate = std::abs(command.yaw_rate);
     last_.output = out;
     previous_output_ = Vec3::Zero();
@@ -285,22 +287,25 @@ void SafetyLayer::account(double t) {
     const bool yaw = rule != SafetyRule::kClearance && last_.removed_yaw_rate > kNegligible &&
                      (rule == SafetyRule::kStale) == stale_now_;
     const bool changed = removed > kNegligible || yaw;
-    if (changed) {
-      if (!e.active) {
-        e = Episode{true, now, now, 0.0};
-        ++interventions_;
-        events_.push_back({now, rule, true, "safety_limit", describe(rule), removed});
-      }
-      e.last_s = now;
-      e.largest_mps = std::max(e.largest_mps, removed);
-    } else if (e.active && !(now - e.last_s < config_.release_s)) {
+    // An episode is over after release_s without a change: at a step that changes nothing,
+    // or at one that changes the command again after a longer gap (a new episode then).
+    const double quiet = now - e.last_s;
+    if (e.active && (changed ? quiet > config_.release_s : !(quiet < config_.release_s))) {
       e.active = false;
       events_.push_back({now, rule, false, "safety_release",
-                         cat(toString(rule), ": no change for ", num(now - e.last_s),
-                             " s, over after ", num(e.last_s - e.began_s),
-                             " s (largest removal ", num(e.largest_mps), " m/s)"),
+                         cat(toString(rule), ": no change for ", num(quiet), " s, over after ",
+                             num(e.last_s - e.began_s), " s (largest removal ",
+                             num(e.largest_mps), " m/s)"),
                          e.largest_mps});
     }
+    if (!changed) continue;
+    if (!e.active) {
+      e = Episode{true, now, now, 0.0};
+      ++interventions_;
+      events_.push_back({now, rule, true, "safety_limit", describe(rule), removed});
+    }
+    e.last_s = now;
+    e.largest_mps = std::max(e.largest_mps, removed);
   }
 }
 

@@ -290,8 +290,11 @@ TEST(SafetyLayer, EnvelopeIsTheLowerOfVehicleAndAutonomy) {
   EXPECT_NEAR(out.linear_body.y(), 0.8, 1e-12);
   EXPECT_EQ(out.linear_body.z(), -0.7);
   EXPECT_EQ(out.yaw_rate, -0.3);
-  const auto bad = s.apply(command(Vec3(NAN, 0.0, 0.0)), frameIn({}, 1.5), false);
+  const int before = s.interventions();
+  const auto bad = s.apply(command(Vec3(NAN, 0.0, 0.0)), frameIn({}, 5.0), false);
   EXPECT_EQ(bad.linear_body, Vec3::Zero());
+  EXPECT_EQ(s.interventions(), before + 1);
+  EXPECT_NE(s.events().back().reason.find("non-finite"), std::string::npos);
 }
 
 // Issue 21's property: no command leaving the autonomy exceeds a limit, and none closes on an
