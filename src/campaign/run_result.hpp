@@ -49,8 +49,8 @@ struct SimulateCall {
   std::string executable;
   std::string mission_path;  // empty: the defaults
   std::optional<double> wind_mps;
-  std::optional<double> as_built_error_m;  // --as-built-error M
-  std::vector<std::string> faults;         // --fault SPEC, each passed on as given
+  std::optional<double> as_built_error_m = std::nullopt;  // --as-built-error M
+  std::vector<std::string> faults = {};  // --fault SPEC, each passed on as given
 };
 std::vector<std::string> simulateArguments(const SimulateCall& call, const RunSpec& run,
                                            const std::string& run_directory);

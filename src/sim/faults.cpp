@@ -235,11 +235,11 @@ std::string describe(const FaultConfig& f) {
 std::string expectedBehaviour(const FaultConfig& f) {
   switch (f.kind) {
     case FaultKind::LidarBlackout:
-      return "hold while the scans are empty (lost), resume when they return; a blackout "
-             "longer than supervisor.lost_timeout_s aborts, holding clear of the structure";
+      return "hold while the scans are empty (lost), re-acquire when they return; a blackout "
+             "longer than supervisor.lost_timeout_s aborts clear of the structure";
     case FaultKind::LidarDead:
-      return "wanted: finish the legs the other LiDAR can fly, else hold and land; today the "
-             "supervisor holds (stale) and aborts after its timeout, clear of the structure";
+      return "notice the silent LiDAR, finish the legs the other one can fly, else hold and land; "
+             "never nearer the structure than supervisor.min_clearance_m";
     case FaultKind::VelocityBias:
       return "surface following stays on its LiDAR standoff (the PID absorbs the bias); hops "
              "and holds drift by the bias times their duration; no collision";
