@@ -21,8 +21,9 @@ bool takeOffOrLandingHop(const planning::Plan& plan, int leg) {
 }  // namespace
 
 Supervisor::Supervisor(const planning::Plan& plan, const SupervisorConfig& config,
-                       const perception::PerceptionConfig& perception_config)
-    : core_(std::make_unique<SupervisorCore>(plan, config, perception_config)),
+                       const perception::PerceptionConfig& perception_config,
+                       std::shared_ptr<const localization::StructureMap> map)
+    : core_(std::make_unique<SupervisorCore>(plan, config, perception_config, std::move(map))),
       safety_(std::make_unique<SafetyLayer>(perception_config, config.safety)) {}
 Supervisor::~Supervisor() = default;
 Supervisor::Supervisor(Supervisor&&) noexcept = default;
@@ -36,8 +37,27 @@ bool Supervisor::groundBelowExpected() const {
 
 msg::VelocityCommand Supervisor::guarded(const msg::SensorFrame& frame,
                                          const msg::VelocityCommand& command) {
-  return safety_->apply(command, frame, groundBelowExpected(), map_obstacles_);
+  step_obstacles_ = map_obstacles_;
+  addLocalizedObstacles(step_obstacles_);
+  return safety_->apply(command, frame, groundBelowExpected(), step_obstacles_);
 }
+
+void Supervisor::addLocalizedObstacles(std::vector<MapObstacle>& out) const {
+  const localization::PoseEstimate* pose = core_->localized();
+  const localization::StructureMap* map = core_->map();
+  // Only a pose the autonomy flies on: a wrong one would put solids where none are.
+  if (!core_->config().fly_on_localization || !pose || !map || !pose->healthy) return;
+  thread_local std::vector<localization::MapMatch> near;
+  map->near(pose->position, map->config().band_m, near);
+  const Eigen::Matrix3d world_to_body =
+      Eigen::AngleAxisd(-pose->yaw, geometry::Vec3::UnitZ()).toRotationMatrix();
+  for (const localization::MapMatch& m : near) {
+    if (m.distance_m < 1e-6) continue;
+    out.push_back({world_to_body * (m.closest - pose->position) / m.distance_m, m.distance_m});
+  }
+}
+
+const localization::PoseEstimate* Supervisor::localized() const { return core_->localized(); }
 
 msg::VelocityCommand Supervisor::step(const msg::SensorFrame& frame) {
   return guarded(frame, core_->step(frame));

@@ -24,6 +24,7 @@
 #include "autonomy/supervisor_config.hpp"
 #include "autonomy/supervisor_types.hpp"
 #include "core/messages.hpp"
+#include "localization/localizer.hpp"
 #include "perception/config.hpp"
 #include "perception/perception.hpp"
 #include "planning/plan.hpp"
@@ -36,8 +37,11 @@ class Supervisor {
  public:
   // Throws bi::InputError when the configuration or the perception configuration is unusable
   // or the plan has a leg without a routine where one is needed.
+  // `map`: the bridge as the drone knows it, for localization (hops flown on the localized
+  // position) and for the safety layer (the solids near the localized pose); none: neither.
   Supervisor(const planning::Plan& plan, const SupervisorConfig& config,
-             const perception::PerceptionConfig& perception_config);
+             const perception::PerceptionConfig& perception_config,
+             std::shared_ptr<const localization::StructureMap> map = nullptr);
   ~Supervisor();
   Supervisor(Supervisor&&) noexcept;
   Supervisor& operator=(Supervisor&&) noexcept;
@@ -50,9 +54,12 @@ class Supervisor {
   msg::VelocityCommand stepWith(const msg::SensorFrame& frame,
                                 const perception::PerceptionResult& perceived);
 
-  // The bridge model's solids near the drone (from the localized pose) for the next steps'
-  // safety layer, in the body frame; kept until replaced (an empty list: none).
+  // Solids near the drone from elsewhere (a test, an outer layer) for the next steps' safety
+  // layer, in the body frame; kept until replaced (an empty list: none). With a map, the
+  // solids near the localized pose are added at every step while the pose is healthy.
   void setMapObstacles(std::vector<MapObstacle> obstacles);
+  // The pose against the map (none without a map).
+  const localization::PoseEstimate* localized() const;
   // Episodes in which the safety layer changed a command (each counted once), their log, and
   // what it did at the last step.
   int safetyInterventions() const;
@@ -80,10 +87,13 @@ class Supervisor {
   // state after its decision and the plan's launch and landing points.
   bool groundBelowExpected() const;
   msg::VelocityCommand guarded(const msg::SensorFrame& frame, const msg::VelocityCommand& command);
+  // The map's solids within reach of the healthy localized pose, in the body frame.
+  void addLocalizedObstacles(std::vector<MapObstacle>& out) const;
 
   std::unique_ptr<SupervisorCore> core_;
   std::unique_ptr<SafetyLayer> safety_;
   std::vector<MapObstacle> map_obstacles_;
+  std::vector<MapObstacle> step_obstacles_;  // map_obstacles_ and the localized ones, this step
 };
 
 }  // namespace bi::autonomy

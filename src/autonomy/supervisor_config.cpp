@@ -13,6 +13,7 @@ SupervisorConfig defaultSupervisorConfig() { return SupervisorConfig{}; }
 
 std::optional<std::string> validate(const SupervisorConfig& c) {
   if (auto problem = control::validate(c.control)) return "control: " + *problem;
+  if (auto problem = localization::validate(c.localization)) return "localization: " + *problem;
   struct Field {
     const char* name;
     double value;

@@ -10,6 +10,7 @@
 #include "autonomy/web_aim.hpp"
 #include "control/control_config.hpp"
 #include "geometry/types.hpp"
+#include "localization/localizer.hpp"
 
 namespace bi::autonomy {
 
@@ -109,6 +110,17 @@ struct SupervisorConfig {
   // A hop's position from the structure in view (line_odometry.hpp) where the scans see any;
   // off: the velocity estimate alone.
   LineOdometryConfig odometry;
+
+  // The pose against the bridge's map (localization/localizer.hpp), when the mission gives the
+  // supervisor a map: estimated at every step and reported (SupervisorStatus). With
+  // fly_on_localization, hops fly their planned path on the localized position and heading
+  // while every direction of it is known within localization.healthy_sigma_m (by dead
+  // reckoning corrected by the odometry otherwise), and the safety layer also keeps clear of
+  // the map's solids near the localized pose. Off by default: along a long web the estimate
+  // can drift beyond its own covariance (docs/localization.md), and a hop flown on a confident
+  // wrong position is worse than one flown by dead reckoning.
+  localization::LocalizationConfig localization;
+  bool fly_on_localization = false;
 
   // Where the inspection camera looks on a girder's web (its field of view, and the two
   // alternating aims of a web deeper than the frame).

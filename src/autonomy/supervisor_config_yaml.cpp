@@ -60,6 +60,17 @@ void readSupervisorConfig(const MapReader& section, SupervisorConfig& c) {
       {"odometry_edge_max_range_m", &c.odometry.edge_max_range_m, Range::positive(100.0)},
       {"odometry_drift_m2_per_s", &c.odometry.drift_variance_m2_per_s, Range::nonNegative(10.0)},
       {"odometry_forget_s", &c.odometry.forget_s, Range::positive(600.0)},
+      {"localization_initial_position_sigma_m", &c.localization.initial_position_sigma_m,
+       Range::positive(50.0)},
+      {"localization_initial_height_sigma_m", &c.localization.initial_height_sigma_m,
+       Range::positive(50.0)},
+      {"localization_point_sigma_m", &c.localization.point_sigma_m, Range::positive(5.0)},
+      {"localization_velocity_noise_mps", &c.localization.velocity_noise_mps, Range::positive(5.0)},
+      {"localization_velocity_bias_sigma_mps", &c.localization.velocity_bias_sigma_mps,
+       Range::positive(5.0)},
+      {"localization_velocity_bias_time_constant_s",
+       &c.localization.velocity_bias_time_constant_s, Range::positive(3600.0)},
+      {"localization_healthy_sigma_m", &c.localization.healthy_sigma_m, Range::positive(10.0)},
   };
   // Angles are read in degrees, the unit their keys name.
   struct DegreeField {
@@ -73,6 +84,8 @@ void readSupervisorConfig(const MapReader& section, SupervisorConfig& c) {
       {"web_aim_max_tilt_deg", &c.web_aim.max_tilt_rad, Range::between(1.0, 90.0)},
       {"odometry_gate_angle_deg", &c.odometry.gate_angle_rad, Range::between(0.1, 28.0)},
       {"odometry_max_yaw_rate_deg_s", &c.odometry.max_yaw_rate_rad_s, Range::between(0.1, 360.0)},
+      {"localization_initial_yaw_sigma_deg", &c.localization.initial_yaw_sigma_rad,
+       Range::between(0.1, 90.0)},
   };
   const std::vector<CountField> counts = {
       {"min_close_returns", &c.min_close_returns}, {"settle_steps", &c.settle_steps},
@@ -87,6 +100,8 @@ void readSupervisorConfig(const MapReader& section, SupervisorConfig& c) {
   keys.push_back("dead_reckoning");
   keys.push_back("land_at_end");
   keys.push_back("hop_odometry");
+  keys.push_back("localization");
+  keys.push_back("fly_on_localization");
   section.allowKeys(keys);
   yaml::readNumbers(section, numbers);
   for (const auto& f : degrees) {
@@ -106,6 +121,8 @@ void readSupervisorConfig(const MapReader& section, SupervisorConfig& c) {
   }
   c.land_at_end = section.boolean("land_at_end", c.land_at_end);
   c.odometry.enabled = section.boolean("hop_odometry", c.odometry.enabled);
+  c.localization.enabled = section.boolean("localization", c.localization.enabled);
+  c.fly_on_localization = section.boolean("fly_on_localization", c.fly_on_localization);
   if (const auto problem = validate(c)) section.failHere(*problem);
 }
 

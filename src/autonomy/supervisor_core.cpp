@@ -90,7 +90,8 @@ void checkInputs(const planning::Plan& plan, const SupervisorConfig& config,
 }  // namespace
 
 SupervisorCore::SupervisorCore(const planning::Plan& plan, const SupervisorConfig& config,
-                               const perception::PerceptionConfig& perception_config)
+                               const perception::PerceptionConfig& perception_config,
+                               std::shared_ptr<const localization::StructureMap> map)
     : plan_((checkInputs(plan, config, perception_config), plan)),
       config_(config),
       perception_(perception_config),
@@ -103,6 +104,20 @@ SupervisorCore::SupervisorCore(const planning::Plan& plan, const SupervisorConfi
   switches_.reserve(8 + 2 * plan_.legs.size());
   hop_points_.reserve(8);
   if (plan_.legs.empty()) state_ = State::kFinished;
+  if (map && config.localization.enabled) {
+    localizer_.emplace(std::move(map), config.localization, perception_config.horizontal_mount,
+                       perception_config.vertical_mount);
+  }
+}
+
+const localization::PoseEstimate* SupervisorCore::healthyPose() const {
+  if (!config_.fly_on_localization || !localizer_ || !localizer_->estimate().healthy) return nullptr;
+  return &localizer_->estimate();
+}
+
+double SupervisorCore::hopYaw() const {
+  const localization::PoseEstimate* pose = healthyPose();
+  return pose ? pose->yaw : yaw_estimate_;
 }
 
 std::optional<RoutineId> SupervisorCore::routineOf(int leg) const {
@@ -333,7 +348,10 @@ void SupervisorCore::startHop() {
         std::string(ground ? "ground below ignored by the clearance check; " : "") + "leg " +
             std::to_string(leg_) + " is a hop of " + num(l.length_m) + " m (" +
             std::to_string(l.waypoints.size()) + " corners, net " + num(d.x()) + ", " +
-            num(d.y()) + ", " + num(d.z()) + " m) flown by dead reckoning" +
+            num(d.y()) + ", " + num(d.z()) + " m) flown " +
+            (healthyPose() ? "on the localized position (1σ " + num(healthyPose()->worst_sigma_m) +
+                                 " m) while it stays healthy"
+                           : std::string("by dead reckoning")) +
             (offset.isZero() ? std::string()
                              : ", after the last " + num(offset.norm()) +
                                    " m of the last leg (its cue fired that far short of its exit)"));
@@ -505,6 +523,15 @@ msg::VelocityCommand SupervisorCore::stepWith(const msg::SensorFrame& frame,
   t_ = frame.stamp_s;
   frame_ = &frame;
   const bool fresh = frame.horizontal_fresh || frame.vertical_fresh;
+  if (first && localizer_) {
+    // Where the operator put the drone down, facing the way the configuration says: the
+    // localizer's prior (its configured uncertainty says how well that is known).
+    const Vec3 launch = plan_.launch ? *plan_.launch
+                        : plan_.legs.empty() ? Vec3::Zero()
+                                             : plan_.legs.front().entry.position;
+    localizer_->reset(launch, config_.initial_yaw_rad, t_);
+  }
+  if (localizer_) localizer_->step(frame);
   if (first) {
     started_ = true;
     last_fresh_t_ = t_;
@@ -999,11 +1026,25 @@ double SupervisorCore::standoffCorrection(double distance_m) const {
 // way: it says where the drone really is, and a climb the velocity estimate overstates must
 // go on.
 void SupervisorCore::trackHop() {
-  hop_position_ += step_motion_ + step_correction_;
-  hop_corrected_ += step_correction_;
+  // Localized: the hop's position is the estimate's, and its progress along each segment the
+  // estimate's projection on it. Otherwise dead reckoned and corrected by the odometry.
+  const localization::PoseEstimate* pose = healthyPose();
+  if (pose) {
+    hop_position_ = pose->position;
+  } else {
+    hop_position_ += step_motion_ + step_correction_;
+    hop_corrected_ += step_correction_;
+  }
   while (hop_segment_ + 1 < hop_points_.size()) {
     const Vec3 d = hop_points_[hop_segment_ + 1] - hop_points_[hop_segment_];
     const double length = d.norm();
+    if (pose && length >= 1e-6) {
+      hop_travelled_m_ = std::max(0.0, (hop_position_ - hop_points_[hop_segment_]).dot(d / length));
+      if (hop_travelled_m_ < length) return;
+      hop_travelled_m_ = 0.0;
+      ++hop_segment_;
+      continue;
+    }
     if (length < 1e-6 || hop_travelled_m_ >= length) {
       hop_travelled_m_ = std::max(0.0, hop_travelled_m_ - length);
       ++hop_segment_;
@@ -1047,18 +1088,22 @@ msg::VelocityCommand SupervisorCore::hop() {
       if (back.norm() > config_.hop_speed_mps) back *= config_.hop_speed_mps / back.norm();
       world += back;
     }
-    command.linear_body = yawRotate(world, -yaw_estimate_);
+    const double yaw = hopYaw();
+    command.linear_body = yawRotate(world, -yaw);
     if (hop_yaw_) {
-      const double error = geometry::wrapAngle(*hop_yaw_ - yaw_estimate_);
+      const double error = geometry::wrapAngle(*hop_yaw_ - yaw);
       const control::PidGains& g = config_.control.heading;
       command.yaw_rate = std::clamp(g.kp * error, -config_.control.max_yaw_rate_rad_s,
                                     config_.control.max_yaw_rate_rad_s);
     }
     return command;
   }
-  finishLeg("dead_reckoning",
+  const localization::PoseEstimate* pose = healthyPose();
+  finishLeg(pose ? "localized" : "dead_reckoning",
             "hop flown: " + std::to_string(hop_points_.size() - 1) +
-                " segments by dead reckoning" +
+                (pose ? " segments, ended on the localized position (1σ " +
+                            num(pose->worst_sigma_m) + " m)"
+                      : std::string(" segments by dead reckoning")) +
                 (hop_corrected_.isZero()
                      ? std::string()
                      : ", corrected by " + num(hop_corrected_.x()) + ", " +
@@ -1173,6 +1218,13 @@ void SupervisorCore::fillStatus(const msg::VelocityCommand& command) {
   s.nominal_body = follow_out_.nominal_body;
   s.progress_m = state_ == State::kHop ? hop_travelled_m_ : progress_m_;
   s.min_range_m = clearance_.last().min_range_m;
+  if (localizer_) {
+    const localization::PoseEstimate& e = localizer_->estimate();
+    s.localized_position = e.position;
+    s.localized_yaw = e.yaw;
+    s.localized_sigma_m = e.worst_sigma_m;
+    s.localized_healthy = e.healthy;
+  }
   s.command = command;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The supervisor's state machine behind the Supervisor facade (supervisor.hpp has the contract).
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -12,6 +13,7 @@
 #include "autonomy/supervisor_types.hpp"
 #include "control/surface_follower.hpp"
 #include "core/messages.hpp"
+#include "localization/localizer.hpp"
 #include "perception/perception.hpp"
 #include "planning/plan.hpp"
 
@@ -19,8 +21,10 @@ namespace bi::autonomy {
 
 class SupervisorCore {
  public:
+  // `map`: the bridge as the drone knows it (none: no localization, hops by dead reckoning).
   SupervisorCore(const planning::Plan& plan, const SupervisorConfig& config,
-                 const perception::PerceptionConfig& perception_config);
+                 const perception::PerceptionConfig& perception_config,
+                 std::shared_ptr<const localization::StructureMap> map = nullptr);
 
   msg::VelocityCommand step(const msg::SensorFrame& frame);
   msg::VelocityCommand stepWith(const msg::SensorFrame& frame,
@@ -35,8 +39,20 @@ class SupervisorCore {
   const std::vector<SupervisorEvent>& events() const { return events_; }
   const std::vector<RoutineSwitch>& switches() const { return switches_; }
   const planning::Plan& plan() const { return plan_; }
+  const SupervisorConfig& config() const { return config_; }
+  // The pose against the map (none without a map).
+  const localization::PoseEstimate* localized() const {
+    return localizer_ ? &localizer_->estimate() : nullptr;
+  }
+  const localization::StructureMap* map() const {
+    return localizer_ ? &localizer_->map() : nullptr;
+  }
 
  private:
+  // The localized pose when every direction of it is known well enough to fly on, else none.
+  const localization::PoseEstimate* healthyPose() const;
+  // The heading a hop flies on: the localized one while healthy, else the IMU-carried estimate.
+  double hopYaw() const;
   msg::VelocityCommand decide(const msg::SensorFrame& frame,
                               const perception::PerceptionResult& perceived, double dt);
   msg::VelocityCommand decideState(const perception::PerceptionResult& perceived, double dt);
@@ -99,6 +115,7 @@ class SupervisorCore {
   control::SurfaceFollower follower_;
   ClearanceMonitor clearance_;
   LineOdometry odometry_;
+  std::optional<localization::Localizer> localizer_;
   // This decision's dead-reckoned motion and the odometry's correction to it (world, m).
   geometry::Vec3 step_motion_ = geometry::Vec3::Zero();
   geometry::Vec3 step_correction_ = geometry::Vec3::Zero();

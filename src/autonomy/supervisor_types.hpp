@@ -82,6 +82,11 @@ struct SupervisorStatus {
   geometry::Vec3 nominal_body = geometry::Vec3::Zero();
   double progress_m = 0.0;       // dead-reckoned along the current leg
   double min_range_m = perception::kNaN;
+  // The pose against the map (NaN without one): what the hops fly on while healthy.
+  geometry::Vec3 localized_position = geometry::Vec3::Constant(perception::kNaN);
+  double localized_yaw = perception::kNaN;
+  double localized_sigma_m = perception::kNaN;  // 1σ of the least-constrained direction
+  bool localized_healthy = false;
   msg::VelocityCommand command;
 };
 

@@ -1,6 +1,7 @@
 #include "geometry/mesh.hpp"
 
 #include <stdexcept>
+#include <utility>
 
 namespace bi::geometry {
 
@@ -55,6 +56,7 @@ void appendLoft(TriangleMesh& mesh, const std::vector<Vec3>& ring_a,
     throw std::invalid_argument("appendLoft: rings need the same vertex count, at least 3");
   }
   const std::size_t n = ring_a.size();
+  const std::size_t first = mesh.triangles.size();
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t j = (i + 1) % n;
     mesh.addTriangle(ring_a[i], ring_a[j], ring_b[j], tag);
@@ -62,6 +64,18 @@ void appendLoft(TriangleMesh& mesh, const std::vector<Vec3>& ring_a,
   }
   mesh.addConvexPolygon(ring_a, tag);
   mesh.addConvexPolygon(ring_b, tag);
+  // Wound outwards: the solid is convex, so its vertices' mean is inside, and a face whose
+  // normal points at it is turned round. Ray casting does not care; what a face's normal means
+  // (which side a LiDAR can see it from, two solids meeting face to face) does.
+  Vec3 centre = Vec3::Zero();
+  for (std::size_t i = 0; i < n; ++i) centre += ring_a[i] + ring_b[i];
+  centre /= static_cast<double>(2 * n);
+  for (std::size_t k = first; k < mesh.triangles.size(); ++k) {
+    Triangle& t = mesh.triangles[k];
+    const Vec3& a = mesh.vertices[t.a];
+    const Vec3 normal = (mesh.vertices[t.b] - a).cross(mesh.vertices[t.c] - a);
+    if (normal.dot(a - centre) < 0.0) std::swap(t.b, t.c);
+  }
 }
 
 std::optional<MeshHit> intersectBruteForce(const TriangleMesh& mesh, const Ray& ray,

@@ -36,6 +36,7 @@ void appendBox(TriangleMesh& mesh, const Vec3& min, const Vec3& max, std::uint32
 // A closed solid between two rings of equal vertex count (matching vertices joined by side
 // quads), both rings convex and planar, capped at both ends. With equal rings translated it is
 // a prism; with different rings it is a loft, e.g. a girder segment whose depth changes.
+// Every triangle is wound counter-clockwise seen from outside: its normal points out.
 void appendLoft(TriangleMesh& mesh, const std::vector<Vec3>& ring_a,
                 const std::vector<Vec3>& ring_b, std::uint32_t tag);
 

@@ -12,6 +12,9 @@ namespace {
 
 using geometry::Vec3;
 constexpr int kYaw = 3;
+// Seen more obliquely than this (|cos| between the ray and the face's normal), a face's end is
+// smeared over several metres of it: not used.
+constexpr double kMinEdgeIncidence = 0.2;
 constexpr int kBias = 4;
 
 Eigen::Matrix3d yawMatrix(double yaw) {
@@ -188,9 +191,12 @@ void Localizer::collectEdges(const Eigen::Matrix3d& level, const Vec3& velocity,
     if (std::isnan(r)) return !points_.nan_is_failure;
     return !std::isfinite(r) || static_cast<double>(r) > static_cast<double>(range) + config_.edge_jump_m;
   };
+  // Near the range limit a face that goes on is missed all the same: not an end.
+  constexpr double kRangeLimitFraction = 0.9;
   for (std::size_t i = 0; i < points_.plane.size(); ++i) {
     const int ray = points_.index[i];
     const float range = points_.range[static_cast<std::size_t>(ray)];
+    if (static_cast<double>(range) > kRangeLimitFraction * points_.max_range) continue;
     for (int side : {-1, 1}) {
       int next = ray + side;
       if (points_.full_circle) next = (next + rays) % rays;
@@ -276,10 +282,15 @@ int Localizer::linearise(const State& op, double sigma_pos, double sigma_yaw) {
     along.normalize();
     const auto end = faceEnd(m->closest, m->normal, along, t, gateFor(arm) + e.gap_m);
     if (!end) continue;
-    // The scan says the face ends half a ray spacing beyond the return (uniformly between).
-    const Vec3 measured = w + 0.5 * e.gap_m * (yaw * e.level_dir);
+    // Consecutive rays meet the face this far apart along it (more than their spacing across
+    // the ray when the face is seen obliquely); the face ends somewhere in between, uniformly.
+    const double incidence = std::abs((w - t).normalized().dot(m->normal));
+    if (incidence < kMinEdgeIncidence) continue;
+    const double spacing = e.gap_m / incidence;
+    if (spacing > config_.max_edge_spacing_m) continue;
+    const Vec3 measured = w + 0.5 * spacing * along;
     const Vec3 map_end = m->closest + *end * along;
-    const double sigma = std::hypot(e.gap_m / std::sqrt(12.0), config_.point_sigma_m);
+    const double sigma = std::hypot(spacing / std::sqrt(12.0), config_.point_sigma_m);
     Row row;
     row.j << along.transpose(), along.dot(Vec3::UnitZ().cross(measured - t));
     row.r = along.dot(measured - map_end);

@@ -56,6 +56,8 @@ struct LocalizationConfig {
   int max_edges_per_scan = 8;          // face ends used, nearest first
   // A neighbouring return farther than this behind a return is background: the face ends.
   double edge_jump_m = 1.0;
+  // A face end whose rays meet the face farther apart than this along it is not used.
+  double max_edge_spacing_m = 0.5;
   double point_sigma_m = 0.05;         // 1σ of a return against its face (range noise, drawings)
   double effective_points_per_scan = 20.0;  // a scan counts at most as this many independent returns
   double huber_sigmas = 2.0;           // residuals beyond this many σ are down-weighted

@@ -26,6 +26,11 @@ struct AutopilotStatus {
   double edge_error_measured_m = std::numeric_limits<double>::quiet_NaN();
   geometry::Vec3 correction_body = geometry::Vec3::Zero();  // m/s, the PID axes' output
   geometry::Vec3 nominal_body = geometry::Vec3::Zero();     // m/s, the routine's drive
+  // Where the autonomy believes it is against the bridge's map (NaN without localization):
+  // logged beside truth for the report's localization error, never fed back.
+  geometry::Vec3 localized_position =
+      geometry::Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  double localized_sigma_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 // One decision, with its reason: acquisitions, switches, failsafes ("hold", "back_away",

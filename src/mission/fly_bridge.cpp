@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "localization/structure_map.hpp"
 #include "mission/autonomy_setup.hpp"
 #include "mission/supervisor_autopilot.hpp"
 #include "planning/mission_planning.hpp"
@@ -89,7 +90,10 @@ FlownBridge flyBridge(const std::string& bridge_path, const FlyOptions& options)
       flown.settings, flown.bridge.model ? &*flown.bridge.model : nullptr);
   // The operator knows which way the drone faces at launch; nothing else comes from the world.
   autonomy.supervisor.initial_yaw_rad = startState(plan, flown.bridge.surfaces).yaw;
-  SupervisorAutopilot autopilot(plan, autonomy.supervisor, autonomy.perception);
+  // The drone's map is the description's solids (the drawings), never the as-built world.
+  auto map = std::make_shared<const localization::StructureMap>(
+      localization::StructureMap::fromSolids(*flown.bridge.solids));
+  SupervisorAutopilot autopilot(plan, autonomy.supervisor, autonomy.perception, std::move(map));
   if (options.on_plan) options.on_plan(plan, timeLimit(plan, setup.loop));
   flown.run = runMission(setup, autopilot, options.progress);
   flown.run.result.as_built_error_m = flown.settings.as_built.error_m;

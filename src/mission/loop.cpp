@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "mission/localization_figures.hpp"
 #include "mission/tracking.hpp"
 
 namespace bi::mission {
@@ -221,6 +222,8 @@ MissionRun runMission(const MissionSetup& setup, Autopilot& autopilot,
     s.standoff_target_m = status.standoff_target_m;
     s.edge_error_measured_m = status.edge_error_measured_m;
     s.correction_body = status.correction_body;
+    s.localized_position = status.localized_position;
+    s.localized_sigma_m = status.localized_sigma_m;
     run.log.trajectory.push_back(s);
   };
 
@@ -322,6 +325,7 @@ MissionRun runMission(const MissionSetup& setup, Autopilot& autopilot,
   r.tracking_samples = standoff.count();
   r.switches = autopilot.switches();
   r.safety_interventions = autopilot.safetyInterventions();
+  measureLocalization(run.log, plan, r);
   r.sim_time_s = end_t;
   r.time_limit_s = limit;
   r.wall_time_s = wallSeconds();

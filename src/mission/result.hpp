@@ -49,6 +49,8 @@ struct TrajectorySample {
   double standoff_target_m = kNotReached;
   double edge_error_measured_m = kNotReached;
   geometry::Vec3 correction_body = geometry::Vec3::Zero();
+  geometry::Vec3 localized_position = geometry::Vec3::Constant(kNotReached);  // the autonomy's
+  double localized_sigma_m = kNotReached;  // its 1σ in the least-constrained direction
 };
 
 struct LegResult {
@@ -95,6 +97,13 @@ struct MissionResult {
   // Episodes in which the autonomy's safety layer changed a command (Autopilot::
   // safetyInterventions: each counted once, from the step it began).
   int safety_interventions = 0;
+  // The localized position against truth (trajectory samples where the autonomy had one),
+  // and where each hop really ended against its planned end (localization_figures.hpp).
+  double localization_rms_m = kNotReached;
+  double localization_max_m = kNotReached;
+  std::vector<double> hop_arrival_errors_m;
+  double hop_arrival_median_m = kNotReached;
+  double hop_arrival_p90_m = kNotReached;
 };
 
 struct MissionLog {

@@ -6,8 +6,9 @@ namespace bi::mission {
 
 SupervisorAutopilot::SupervisorAutopilot(const planning::Plan& plan,
                                          const autonomy::SupervisorConfig& config,
-                                         const perception::PerceptionConfig& perception)
-    : supervisor_(plan, config, perception) {}
+                                         const perception::PerceptionConfig& perception,
+                                         std::shared_ptr<const localization::StructureMap> map)
+    : supervisor_(plan, config, perception, std::move(map)) {}
 
 msg::VelocityCommand SupervisorAutopilot::step(const msg::SensorFrame& frame) {
   const msg::VelocityCommand command = supervisor_.step(frame);
@@ -21,6 +22,8 @@ msg::VelocityCommand SupervisorAutopilot::step(const msg::SensorFrame& frame) {
   status_.edge_error_measured_m = s.edge_error_m;
   status_.correction_body = s.correction_body;
   status_.nominal_body = s.nominal_body;
+  status_.localized_position = s.localized_position;
+  status_.localized_sigma_m = s.localized_sigma_m;
   const auto& events = supervisor_.events();
   for (; supervisor_seen_ < events.size(); ++supervisor_seen_) {
     const auto& e = events[supervisor_seen_];

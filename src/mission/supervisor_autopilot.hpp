@@ -13,8 +13,11 @@ namespace bi::mission {
 class SupervisorAutopilot final : public Autopilot {
  public:
   // Throws InputError when the supervisor refuses the plan or a configuration.
+  // `map`: the bridge as the drone knows it (localization and the safety layer's map); none:
+  // without either.
   SupervisorAutopilot(const planning::Plan& plan, const autonomy::SupervisorConfig& config,
-                      const perception::PerceptionConfig& perception);
+                      const perception::PerceptionConfig& perception,
+                      std::shared_ptr<const localization::StructureMap> map = nullptr);
 
   msg::VelocityCommand step(const msg::SensorFrame& frame) override;
   std::optional<msg::GimbalCommand> gimbal() const override { return supervisor_.gimbal(); }

@@ -30,11 +30,12 @@ void writeTrajectoryCsv(std::ostream& out, const mission::MissionLog& log) {
          "wind_y_mps,wind_z_mps,holding,clearance_m,cmd_vx_mps,cmd_vy_mps,cmd_vz_mps,"
          "cmd_yaw_rate_rad_s,leg,phase,following,standoff_error_m,edge_error_m,"
          "standoff_measured_m,standoff_target_m,edge_error_measured_m,correction_x_mps,"
-         "correction_y_mps,correction_z_mps,covered_pct,gimbal_pitch_rad,gimbal_yaw_rad\n";
+         "correction_y_mps,correction_z_mps,covered_pct,gimbal_pitch_rad,gimbal_yaw_rad,"
+         "localized_x_m,localized_y_m,localized_z_m,localized_sigma_m\n";
   for (const auto& s : log.trajectory) {
     out << fmt::format(
         "{:.3f},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},"
-        "{},{},{},{},{}\n",
+        "{},{},{},{},{},{},{},{},{}\n",
         s.t_s, field(s.position.x()), field(s.position.y()), field(s.position.z()),
         field(s.velocity.x()), field(s.velocity.y()), field(s.velocity.z()), field(s.roll),
         field(s.pitch), field(s.yaw), field(s.wind.x()), field(s.wind.y()), field(s.wind.z()),
@@ -44,7 +45,9 @@ void writeTrajectoryCsv(std::ostream& out, const mission::MissionLog& log) {
         field(s.standoff_error_m), field(s.edge_error_m), field(s.standoff_measured_m),
         field(s.standoff_target_m), field(s.edge_error_measured_m), field(s.correction_body.x()),
         field(s.correction_body.y()), field(s.correction_body.z()), field(s.covered_pct),
-        field(s.gimbal_pitch_rad), field(s.gimbal_yaw_rad));
+        field(s.gimbal_pitch_rad), field(s.gimbal_yaw_rad), field(s.localized_position.x()),
+        field(s.localized_position.y()), field(s.localized_position.z()),
+        field(s.localized_sigma_m));
   }
 }
 

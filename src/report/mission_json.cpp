@@ -45,6 +45,8 @@ nlohmann::json missionJson(const mission::MissionResult& r) {
   for (const auto& s : r.switches) {
     switches.push_back({{"t_s", number(s.t_s)}, {"from", s.from}, {"to", s.to}, {"cue", s.cue}});
   }
+  nlohmann::json hop_arrivals = nlohmann::json::array();
+  for (double e : r.hop_arrival_errors_m) hop_arrivals.push_back(number(e));
   return {{"completed", r.completed},
           {"outcome", std::string(mission::toString(r.outcome))},
           {"in_planned_order", r.in_planned_order},
@@ -66,7 +68,12 @@ nlohmann::json missionJson(const mission::MissionResult& r) {
           {"real_time_factor", number(r.real_time_factor)},
           {"seed", r.seed},
           {"wind_mean_mps", number(r.wind_mean_mps)},
-          {"safety_interventions", r.safety_interventions}};
+          {"safety_interventions", r.safety_interventions},
+          {"localization_rms_m", number(r.localization_rms_m)},
+          {"localization_max_m", number(r.localization_max_m)},
+          {"hop_arrival_median_m", number(r.hop_arrival_median_m)},
+          {"hop_arrival_p90_m", number(r.hop_arrival_p90_m)},
+          {"hop_arrival_errors_m", hop_arrivals}};
 }
 
 }  // namespace bi::report

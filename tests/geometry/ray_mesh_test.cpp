@@ -69,3 +69,30 @@ TEST(Mesh, AppendOffsetsIndicesAndKeepsTags) {
 }
 
 }  // namespace
+
+namespace bi::geometry {
+namespace {
+
+// Every face of a box and of a loft between unlike rings, whichever way the rings run, has its
+// normal pointing away from the solid.
+TEST(Mesh, LoftsAndBoxesAreWoundOutwards) {
+  TriangleMesh mesh;
+  appendBox(mesh, Vec3(0, 0, 0), Vec3(4, 2, 1), 0);
+  // A loft whose section grows from 3 × 2 to 4 × 3, and the same with both rings run the other
+  // way round.
+  const std::vector<Vec3> a = {{0, 0, 0}, {0, 3, 0}, {0, 3, 2}, {0, 0, 2}};
+  const std::vector<Vec3> b = {{5, 0, 0}, {5, 4, 0}, {5, 4, 3}, {5, 0, 3}};
+  appendLoft(mesh, a, b, 1);
+  const std::vector<Vec3> reversed(a.rbegin(), a.rend());
+  appendLoft(mesh, reversed, std::vector<Vec3>(b.rbegin(), b.rend()), 2);
+  const Vec3 centres[] = {Vec3(2, 1, 0.5), Vec3(2.5, 1.75, 1.25), Vec3(2.5, 1.75, 1.25)};
+  for (std::size_t i = 0; i < mesh.size(); ++i) {
+    const Triangle& t = mesh.triangles[i];
+    const Vec3& p = mesh.vertices[t.a];
+    const Vec3 n = (mesh.vertices[t.b] - p).cross(mesh.vertices[t.c] - p);
+    EXPECT_GT(n.dot(p - centres[mesh.tags[i]]), 0.0) << "triangle " << i << " of solid " << mesh.tags[i];
+  }
+}
+
+}  // namespace
+}  // namespace bi::geometry
