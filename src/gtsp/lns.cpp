@@ -110,8 +110,11 @@ void runPopulations(detail::LnsSearch& search, const detail::LnsProblem& problem
   // does not reliably reach the best basin (the asymmetric generated families: five
   // populations of 50 tours at 10976-11079 on sweep-080-s1, whose best known is 10933): each
   // population that ends off the best so far makes the next one `population_growth` times
-  // larger, up to 320 tours. Where they agree (most of GTSPLIB) nothing changes.
+  // larger, up to 320 tours. Asymmetric instances only: their local search has no 2-opt, and
+  // there it paid (sweep-120: mean gap 0.225 -> 0.037 %); on symmetric GTSPLIB it cost 1.3x
+  // the CPU of a pass for no better tour (157rat783 even lost one seed, docs/gtsp.md).
   const int max_population = std::max(settings.population, 320);
+  const double growth = problem.symmetric ? 1.0 : tuning.population_growth;
   while (true) {
     if (result.restarts >= tuning.max_restarts) {
       progress.reason = "restart cap (" + std::to_string(tuning.max_restarts) + ")";
@@ -131,7 +134,7 @@ void runPopulations(detail::LnsSearch& search, const detail::LnsProblem& problem
     const bool worse = improves(progress.best_cost, out.best_cost, problem.m);
     stale = better ? 0 : stale + 1;
     if (!first && (better || worse) && tuning.population <= 0)
-      settings.population = std::min(max_population, static_cast<int>(std::lround(settings.population * tuning.population_growth)));
+      settings.population = std::min(max_population, static_cast<int>(std::lround(settings.population * growth)));
     if (out.best_cost < progress.best_cost) {
       progress.best_cost = out.best_cost;
       progress.best = out.best;

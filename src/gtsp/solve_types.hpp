@@ -71,8 +71,10 @@ struct LnsOptions {
   // ordered crossover, then anneal_trials_after warm trials. false: cold annealed trials only.
   bool memetic = true;
   int population = 0;            // 0 = adaptive: m^2 / 128 tours, within 40 .. 320, grown as below
-  // With the adaptive population: each population that ends at a cost other than the best so
-  // far (populations disagree) makes the next this many times larger, up to 320; 1 = fixed.
+  // With the adaptive population, on asymmetric instances: each population that ends at a cost
+  // other than the best so far (populations disagree) makes the next this many times larger,
+  // up to 320; 1 = fixed. Symmetric instances keep the size (their 2-opt local search makes
+  // populations agree more; growth cost GTSPLIB 1.3x the time for no better tour).
   double population_growth = 2.0;
   // A population ends after this many generations without a new best; 0 = adaptive: half the
   // cluster count, within 5 .. 25.
