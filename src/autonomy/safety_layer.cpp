@@ -115,9 +115,8 @@ void SafetyLayer::gather(const perception::ScanPoints& points, bool vertical,
 }
 
 void SafetyLayer::gatherCandidates(const msg::SensorFrame& frame, double t,
-                                   bool ground_below_ok) {
+                                   const Vec3& level_z) {
   candidates_.clear();
-  const Vec3 level_z = ground_below_ok ? levelUp(frame.imu) : Vec3::Constant(perception::kNaN);
   // A scanner that has stopped delivering is not used: its last scan is where the drone was.
   if (t - horizontal_fresh_s_ <= config_.scan_timeout_s) {
     horizontal_.convert(frame.horizontal, roi_, horizontal_points_);
@@ -151,7 +150,9 @@ void SafetyLayer::selectObstacles(const Vec3& moving) {
   }
 }
 
-void SafetyLayer::addMapObstacles(const std::vector<MapObstacle>& map, const Vec3& moving) {
+void SafetyLayer::addMapObstacles(const std::vector<MapObstacle>& map, const Vec3& moving,
+                                  const Vec3& level_z) {
+  const bool ground_filter = level_z.allFinite();
   for (const MapObstacle& m : map) {
     const double length = m.direction_body.norm();
     if (!(std::isfinite(length) && length > 1e-9 && std::isfinite(m.distance_m) &&
@@ -161,6 +162,7 @@ void SafetyLayer::addMapObstacles(const std::vector<MapObstacle>& map, const Vec
     }
     if (m.distance_m > reach_m_) continue;
     const Vec3 u = m.direction_body / length;
+    if (ground_filter && level_z.dot(u) * m.distance_m < -config_.ground_band_m) continue;
     obstacles_.push_back(
         {ObstacleSource::kMap, u, m.distance_m, allowedClosingSpeed(m.distance_m, moving.dot(u))});
   }
@@ -248,14 +250,13 @@ msg::VelocityCommand SafetyLayer::apply(const msg::VelocityCommand& command,
              std::max(fastest_mps_, moving.norm()) * response_s_ + config_.support_radius_m;
   roi_.max_range_m = reach_m_;
   obstacles_.clear();
-  gatherCandidates(frame, t, ground_below_ok);
+  const Vec3 level_z = ground_below_ok ? levelUp(frame.imu) : Vec3::Constant(perception::kNaN);
+  gatherCandidates(frame, t, level_z);
   selectObstacles(moving);
-  addMapObstacles(map, moving);
+  addMapObstacles(map, moving, level_z);
   last_.obstacles = static_cast<int>(obstacles_.size());
   for (const Obstacle& o : obstacles_) {
-    if (std::isnan(last_.nearest_m) || o.distance_m < last_.nearest_m) {
-      last_.nearest_m = o.distance_m;
-    }
+    if (!(o.distance_m >= last_.nearest_m)) last_.nearest_m = o.distance_m;  // NaN at first
   }
   // Envelope, clearance, the envelope again (a projection can tilt the vector past a limit),
   // then a uniform scale that restores every clearance limit without leaving the envelope.

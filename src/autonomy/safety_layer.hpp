@@ -91,7 +91,8 @@ class SafetyLayer {
   SafetyLayer(const perception::PerceptionConfig& perception, const SafetyConfig& config);
 
   // The command that may leave for the autopilot. `ground_below_ok`: taking off or landing
-  // (returns below the drone's level plane are the ground it is meant to approach). `map`:
+  // (returns, and map obstacles, below the drone's level plane are the ground it is meant to
+  // approach). `map`:
   // the nearest solids of the bridge model from the localized pose, if any. Never throws.
   msg::VelocityCommand apply(const msg::VelocityCommand& command, const msg::SensorFrame& frame,
                              bool ground_below_ok, const std::vector<MapObstacle>& map = {});
@@ -137,12 +138,14 @@ class SafetyLayer {
 
   // Rule 3; also keeps when each scan was last fresh.
   bool stale(const msg::SensorFrame& frame, double t);
-  void gatherCandidates(const msg::SensorFrame& frame, double t, bool ground_below_ok);
+  // `level_z`: levelUp() of the IMU taking off and landing (ground below filtered), else NaN.
+  void gatherCandidates(const msg::SensorFrame& frame, double t, const geometry::Vec3& level_z);
   void gather(const perception::ScanPoints& points, bool vertical, ObstacleSource source,
               const geometry::Vec3& level_z);
   void selectObstacles(const geometry::Vec3& moving);
   int support(const Candidate& candidate) const;
-  void addMapObstacles(const std::vector<MapObstacle>& map, const geometry::Vec3& moving);
+  void addMapObstacles(const std::vector<MapObstacle>& map, const geometry::Vec3& moving,
+                       const geometry::Vec3& level_z);
   geometry::Vec3 clampEnvelope(const geometry::Vec3& v) const;
   // Removes the excess of the velocity towards each obstacle (tangential motion is kept).
   geometry::Vec3 projectClear(const geometry::Vec3& v) const;

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "autonomy/clearance.hpp"
 #include "autonomy/supervisor.hpp"
 #include "box_world.hpp"
 #include "core/input_error.hpp"
@@ -181,6 +182,12 @@ TEST(SafetyLayer, MapObstaclesLimitLikeScansAndBadOnesAreIgnored) {
   EXPECT_EQ(s.last().limiting->source, ObstacleSource::kMap);
   ASSERT_EQ(s.events().size(), 1U);
   EXPECT_NE(s.events()[0].reason.find("(map)"), std::string::npos) << s.events()[0].reason;
+  // The mapped terrain below is where a landing goes; a mapped soffit above still counts.
+  const std::vector<MapObstacle> terrain = {{-Vec3::UnitZ(), 1.0}, {Vec3::UnitZ(), 2.1}};
+  const auto landing = s.apply(command(Vec3(0.0, 0.0, -0.5)), empty, true, terrain);
+  EXPECT_EQ(landing.linear_body.z(), -0.5);
+  EXPECT_EQ(s.apply(command(Vec3(0.0, 0.0, -0.5)), empty, false, terrain).linear_body.z(), 0.0);
+  EXPECT_LT(s.apply(command(Vec3(0.0, 0.0, 0.5)), empty, true, terrain).linear_body.z(), 0.5);
   // Inside min_clearance_m of a mapped solid: nothing towards it.
   const auto inside = s.apply(command(Vec3(0.0, 0.0, 0.5)), empty, false,
                               {{Vec3::UnitZ(), 1.5}});
@@ -379,6 +386,8 @@ TEST(SafetyLayer, PropertyNoOutputExceedsAnyLimit) {
     for (const MapObstacle& m : c.map) {
       if (m.direction_body.norm() < 1e-9) continue;
       const Vec3 dir = m.direction_body.normalized();
+      // Taking off or landing, mapped solids below the level plane are the ground.
+      if (c.ground_below_ok && levelUp(frame.imu).dot(dir) * m.distance_m < -0.1) continue;
       ASSERT_LE(v.dot(dir), s.allowedClosingSpeed(m.distance_m, c.moving.dot(dir)) + 1e-9) << i;
     }
     if ((out.linear_body - c.command.linear_body).norm() > 1e-3) ++limited;
