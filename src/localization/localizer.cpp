@@ -250,11 +250,16 @@ int Localizer::linearise(const State& op, double sigma_pos, double sigma_yaw) {
                       config_.min_gate_m, config_.max_gate_m);
   };
   int matched = 0;
+  gated_out_ = 0;
   for (const Point& pt : selected_) {
     const Vec3 arm = yaw * pt.level;
     const Vec3 w = t + arm - pt.motion;
     const auto m = map_->nearestSeenFrom(w, t);
-    if (!m || m->distance_m > gateFor(arm)) continue;
+    if (!m) continue;
+    if (m->distance_m > gateFor(arm)) {
+      ++gated_out_;  // near the structure, but not where the estimate expects it
+      continue;
+    }
     const Vec3 diff = w - m->closest;
     Vec3 u = m->normal;
     double r = u.dot(diff);
@@ -304,7 +309,12 @@ int Localizer::update(perception::ScanRole role, const msg::LaserScan& scan,
                       const msg::SensorFrame& frame) {
   if (!config_.enabled || !map_) return 0;
   if (collect(role, scan, frame) < config_.min_matches) return 0;
-  if (std::sqrt(p_(kYaw, kYaw)) > config_.search_above_yaw_sigma_rad) searchStart();
+  // The heading and the horizontal position are what the search looks for: the horizontal
+  // scan's returns say both, the vertical scan's little of either.
+  if (role == perception::ScanRole::kHorizontal &&
+      std::sqrt(p_(kYaw, kYaw)) > config_.search_above_yaw_sigma_rad)
+    searchStart();
+  relocaliseIfInconsistent();
   const State prior = x_;
   const Covariance prior_info = p_.inverse();
   const double sigma_pos = std::sqrt(p_.topLeftCorner<3, 3>().diagonal().maxCoeff());
@@ -387,6 +397,26 @@ void Localizer::searchStart() {
   // Only a clearly better fit moves the start: along a direction the scan does not see (a web
   // without its ends in view) every start fits alike, and the noise would pick one at random.
   if (best_cost < config_.search_gain * start_cost) x_ = best;
+}
+
+// A confident estimate at the wrong place gates out the very returns that would correct it:
+// arriving beside a column after an along-web drift, the column's returns land a metre beside
+// the column the estimate expects and are all refused. When most returns near the structure
+// fall outside the gate, the covariance is widened back to the launch prior's and the start
+// search runs again: the filter re-localizes instead of keeping a wrong fix.
+void Localizer::relocaliseIfInconsistent() {
+  const double sigma_pos = std::sqrt(p_.topLeftCorner<3, 3>().diagonal().maxCoeff());
+  const int matched = linearise(x_, sigma_pos, std::sqrt(p_(kYaw, kYaw)));
+  const int near = matched + gated_out_;
+  if (near < config_.min_matches ||
+      gated_out_ <= config_.relocalise_fraction * static_cast<double>(near))
+    return;
+  const double s = config_.initial_position_sigma_m;
+  p_.topLeftCorner<2, 2>() += s * s * Eigen::Matrix2d::Identity();
+  p_(2, 2) += config_.initial_height_sigma_m * config_.initial_height_sigma_m;
+  p_(kYaw, kYaw) += config_.initial_yaw_sigma_rad * config_.initial_yaw_sigma_rad;
+  ++relocalisations_;
+  searchStart();
 }
 
 void Localizer::step(const msg::SensorFrame& frame) {

@@ -77,6 +77,9 @@ struct LocalizationConfig {
   int search_steps = 4;
   double search_truncation_m = 0.5;
   double search_gain = 0.7;  // the best start must cost less than this fraction of the prior's
+  // More than this fraction of a scan's returns near the structure outside the gate: the
+  // estimate is at the wrong place; it is widened to the launch prior and searched again.
+  double relocalise_fraction = 0.5;
   // Confident enough to fly a hop on: every direction's 1σ below this.
   double healthy_sigma_m = 0.3;
   // A direction whose 1σ exceeds this is reported as unconstrained.
@@ -117,6 +120,8 @@ class Localizer {
   void step(const msg::SensorFrame& frame);
 
   const PoseEstimate& estimate() const { return estimate_; }
+  // Times the estimate was found inconsistent with a scan and widened (relocaliseIfInconsistent).
+  int relocalisations() const { return relocalisations_; }
   const StructureMap& map() const { return *map_; }
 
  private:
@@ -148,6 +153,7 @@ class Localizer {
                                 double reach_m) const;
   int linearise(const State& op, double sigma_pos, double sigma_yaw);
   void searchStart();
+  void relocaliseIfInconsistent();
   int collect(perception::ScanRole role, const msg::LaserScan& scan, const msg::SensorFrame& frame);
   geometry::Vec3 worldVelocity(const msg::SensorFrame& frame) const;
   void refreshEstimate();
@@ -161,6 +167,8 @@ class Localizer {
   std::vector<Point> selected_;
   std::vector<Edge> edges_;
   std::vector<Row> rows_;
+  int gated_out_ = 0;  // returns near a face but outside the gate, at the last linearise()
+  int relocalisations_ = 0;
   State x_ = State::Zero();
   Covariance p_ = Covariance::Identity();
   double t_ = 0.0;

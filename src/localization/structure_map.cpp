@@ -17,6 +17,9 @@ using geometry::Vec3;
 // Coarser than the precision of a face's normal test: a closest point this near the plane's
 // foot is inside the face.
 constexpr double kOnFaceTolerance_m = 1e-6;
+// A ray this close to parallel with a face (|cos| of its angle to the normal, ≈ 85°) does not
+// return from it: a horizontal scan taken just above the ground is not the ground.
+constexpr double kMinIncidence = 0.087;
 
 }  // namespace
 
@@ -172,10 +175,13 @@ std::optional<MapMatch> StructureMap::nearestSeenFrom(const Vec3& point,
   const auto cell = cellOf(point);
   if (!cell) return std::nullopt;
   const bool any_side = !viewpoint.allFinite();
+  const Vec3 ray = any_side ? Vec3::Zero() : Vec3((point - viewpoint).normalized());
   std::optional<MapMatch> best;
   for (std::uint32_t k = cell_begin_[*cell]; k < cell_begin_[*cell + 1]; ++k) {
     const Face& face = faces_[cell_faces_[k]];
-    if (!any_side && face.normal.dot(viewpoint - face.a) <= 0.0) continue;
+    if (!any_side && (face.normal.dot(viewpoint - face.a) <= 0.0 ||
+                      std::abs(face.normal.dot(ray)) < kMinIncidence))
+      continue;
     MapMatch m = match(face, point);
     // Of two faces at the same distance (an edge shared by two triangles of one face, or a
     // corner), the one the point lies over is the plane it is on.

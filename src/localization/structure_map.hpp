@@ -50,9 +50,10 @@ class StructureMap {
 
   // The nearest face within band_m of `point`, if any.
   std::optional<MapMatch> nearest(const geometry::Vec3& point) const;
-  // The same among the faces turned towards `viewpoint` (a LiDAR sees only those): a scan
-  // point that the estimate puts inside a solid belongs to the face in front of it, not to
-  // the solid's far side.
+  // The same among the faces turned towards `viewpoint` and not grazed by the ray from it to
+  // `point` (a LiDAR sees only those): a scan point that the estimate puts inside a solid
+  // belongs to the face in front of it, not to the solid's far side, and a horizontal scan
+  // just above the ground to what it meets, not to the ground.
   std::optional<MapMatch> nearestSeenFrom(const geometry::Vec3& point,
                                           const geometry::Vec3& viewpoint) const;
   // Every face within `radius_m` (at most band_m) of `point`, nearest point each, for the safety

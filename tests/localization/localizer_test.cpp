@@ -154,6 +154,32 @@ TEST(Localizer, EstimatesTheVelocityBiasWhileTheStructureHoldsThePosition) {
   EXPECT_LT((e.velocity_bias - bias_world).head<2>().norm(), 0.02) << e.velocity_bias.transpose();
 }
 
+TEST(Localizer, ReLocalizesWhenAConfidentEstimateIsAtTheWrongPlace) {
+  // Converged beside a column, then told it is 2.5 m along the bridge with its covariance as
+  // small as before (what an along-web drift leaves): the column's returns land beside the
+  // column it expects, are gated out, and the filter widens and searches again.
+  const bridge::LoadedBridge bridge = bridge::loadBridge("examples/paper-five-span.yaml");
+  Rig rig(*bridge.solids, 13);
+  const Case c = paperCases()[1];
+  Localizer loc(rig.map, LocalizationConfig{}, perception::MountPose::horizontal(),
+                perception::MountPose::vertical(kVerticalOffset));
+  loc.reset(c.position, c.yaw, 0.0);
+  for (int k = 0; k < 6; ++k) loc.step(rig.frame(0.5 * k, c.position, c.yaw));
+  ASSERT_TRUE(loc.estimate().healthy);
+  // The same filter state, shifted: a fresh filter with a tight prior at the wrong place.
+  LocalizationConfig tight;
+  tight.initial_position_sigma_m = loc.estimate().worst_sigma_m;
+  tight.initial_height_sigma_m = loc.estimate().worst_sigma_m;
+  tight.initial_yaw_sigma_rad = geometry::degToRad(0.5);
+  Localizer wrong(rig.map, tight, perception::MountPose::horizontal(),
+                  perception::MountPose::vertical(kVerticalOffset));
+  wrong.reset(c.position + Vec3(2.5, 0.0, 0.0), c.yaw, 0.0);
+  for (int k = 0; k < 20; ++k) wrong.step(rig.frame(0.5 * k, c.position, c.yaw));
+  EXPECT_GE(wrong.relocalisations(), 1);
+  EXPECT_LT((wrong.estimate().position - c.position).norm(), 0.15)
+      << wrong.estimate().position.transpose();
+}
+
 TEST(Localizer, IgnoresEmptyAndMalformedScans) {
   const bridge::LoadedBridge bridge = bridge::loadBridge("examples/paper-five-span.yaml");
   Rig rig(*bridge.solids);
