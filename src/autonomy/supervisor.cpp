@@ -3,22 +3,6 @@
 #include "autonomy/supervisor_core.hpp"
 
 namespace bi::autonomy {
-namespace {
-
-// The hop off the launch point or down to the landing point (as the core takes it).
-bool takeOffOrLandingHop(const planning::Plan& plan, int leg) {
-  if (leg < 0 || leg >= static_cast<int>(plan.legs.size())) return false;
-  const planning::Leg& l = plan.legs[static_cast<std::size_t>(leg)];
-  if (l.kind != planning::LegKind::Hop) return false;
-  constexpr double kSamePoint_m = 0.5;
-  const bool take_off =
-      leg == 0 && plan.launch && (l.entry.position - *plan.launch).norm() < kSamePoint_m;
-  const bool landing = leg + 1 == static_cast<int>(plan.legs.size()) && plan.landing &&
-                       (l.exit.position - *plan.landing).norm() < kSamePoint_m;
-  return take_off || landing;
-}
-
-}  // namespace
 
 Supervisor::Supervisor(const planning::Plan& plan, const SupervisorConfig& config,
                        const perception::PerceptionConfig& perception_config,
@@ -32,7 +16,7 @@ Supervisor& Supervisor::operator=(Supervisor&&) noexcept = default;
 bool Supervisor::groundBelowExpected() const {
   const State s = core_->state();
   return s == State::kLand ||
-         (s == State::kHop && takeOffOrLandingHop(core_->plan(), core_->currentLeg()));
+         (s == State::kHop && core_->takeOffOrLanding(core_->currentLeg()));
 }
 
 msg::VelocityCommand Supervisor::guarded(const msg::SensorFrame& frame,

@@ -40,6 +40,8 @@ class SupervisorCore {
   const std::vector<RoutineSwitch>& switches() const { return switches_; }
   const planning::Plan& plan() const { return plan_; }
   const SupervisorConfig& config() const { return config_; }
+  // The hop off the launch point or down to the landing point: the ground below is expected.
+  bool takeOffOrLanding(int leg) const;
   // The pose against the map (none without a map).
   const localization::PoseEstimate* localized() const {
     return localizer_ ? &localizer_->estimate() : nullptr;
@@ -89,8 +91,6 @@ class SupervisorCore {
   std::optional<control::RoutineId> routineOf(int leg) const;
   std::optional<double> facingYaw(int leg) const;
   std::string label(int leg) const;
-  // The hop off the launch point or down to the landing point: the ground below is expected.
-  bool takeOffOrLanding(int leg) const;
   // The plan ends low: at a column's foot (CD) or with a hop to the landing point. Only then
   // is what lies straight below the ground to land on (after a deck sweep it is the deck).
   bool endsNearGround() const;
