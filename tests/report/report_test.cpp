@@ -90,7 +90,7 @@ TEST(MissionOutputs, WritesFourParseableFiles) {
   EXPECT_EQ(countLines(trajectory), flown.run.log.trajectory.size() + 1);
   const std::string header = trajectory.substr(0, trajectory.find('\n'));
   const auto columns = std::count(header.begin(), header.end(), ',') + 1;
-  EXPECT_EQ(columns, 33);
+  EXPECT_EQ(columns, 37);
   std::istringstream rows(trajectory);
   std::string row;
   while (std::getline(rows, row)) {
@@ -98,6 +98,7 @@ TEST(MissionOutputs, WritesFourParseableFiles) {
   }
   EXPECT_NE(header.find("cmd_vx_mps"), std::string::npos);
   EXPECT_NE(header.find("standoff_error_m"), std::string::npos);
+  EXPECT_NE(header.find("localized_sigma_m"), std::string::npos);
 
   const std::string events = readFile(paths.events_csv);
   EXPECT_EQ(countLines(events), flown.run.log.events.size() + 1);
