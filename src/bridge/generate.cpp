@@ -442,9 +442,11 @@ geometry::Vec3 drawLaunch(Draw& draw, const Model& m) {
     x = s.x_m + draw.uniform(-1.0, 1.0) * (0.5 * s.width_m + 5.0);
     half_across = std::max(half_across, 0.5 * s.depth_m);
   } else {
-    // Only abutments: beside the span, clear of the embankment's foot.
-    const double a = m.supports.front().x_m, b = m.supports.back().x_m;
-    x = a + (b - a) * draw.uniform(0.3, 0.7);
+    // Only abutments: beside one, as beside a pier. (Beside the span, a valley's floor may lie
+    // 50 m under the girder: a take-off out of every sensor's reach of the structure.)
+    const Support& s = draw.chance(0.5) ? m.supports.front() : m.supports.back();
+    x = s.x_m + draw.uniform(-1.0, 1.0) * (0.5 * s.width_m + 5.0);
+    half_across = std::max(half_across, 0.5 * s.depth_m);
   }
   const double y = side * (half_across + draw.uniform(3.0, 10.0));
   x = roundTo(x, 0.1);
@@ -528,8 +530,10 @@ std::string writeYaml(std::uint64_t seed, const Drawn& d) {
   }
   y += fmt::format("  sweep_below_top_m: {}\n", num(in.sweep_below_top_m));
   const auto& l = *m.launch;
-  y += fmt::format("\n# On the ground beside a pier, clear of the deck.\nlaunch: {{x_m: {}, y_m: {}, z_m: {}}}\n",
-                   num(l.x()), num(l.y()), num(l.z()));
+  const bool piers = std::any_of(m.supports.begin(), m.supports.end(),
+                                 [](const Support& s) { return s.kind == SupportKind::Column; });
+  y += fmt::format("\n# On the ground beside {}, clear of the deck.\nlaunch: {{x_m: {}, y_m: {}, z_m: {}}}\n",
+                   piers ? "a pier" : "an abutment", num(l.x()), num(l.y()), num(l.z()));
   return y;
 }
 

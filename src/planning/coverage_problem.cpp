@@ -358,6 +358,7 @@ void CoverageProblem::applyPlacement(Leg& leg) const {
     leg.below_top_m = placement.below_top_m;
     leg.adjusted_because = placement.adjusted_because;
     leg.not_flown_m = placement.not_flown_m;
+    leg.off_face = placement.off_face;
     return;
   }
 }

@@ -26,6 +26,8 @@ constexpr std::array<double, 2> kSearchMargins_m{0.1, 0.4};
 // Coarse grid for the distance to the inspection surfaces (only compared with the LiDAR range).
 constexpr double kCoarseCell_m = 6.0;
 constexpr std::size_t kMaxCoarseCells = 200000;
+// A distance not computed yet (both grids hold distances, never negative).
+constexpr float kUnknown = -1.0f;
 
 struct Neighbour {
   int di, dj, dk;
@@ -101,10 +103,9 @@ FreeSpace::FreeSpace(const bridge::Solids& solids, const StructureView& view,
   origin_ = low;
   const std::size_t n = static_cast<std::size_t>(nx_) * ny_ * nz_;
   inside_.assign(n, 0);
-  exact_.assign(n, std::numeric_limits<float>::quiet_NaN());
-  markSurfaceCells(solids);
+  exact_.assign(n, kUnknown);
   markInside(solids);
-  surfaceRange(view);
+  surfaceRange();
   g_.assign(n, 0.0f);
   flown_.assign(n, 0.0f);
   parent_.assign(n, -1);
@@ -125,63 +126,6 @@ Vec3 FreeSpace::centre(const Cell& c) const {
 }
 
 Vec3 FreeSpace::centre(std::size_t index) const { return centre(cellOf(index)); }
-
-// The exact distance to the solids at every cell centre nearer than the band to some
-// triangle: each triangle visits the cells within the band of its plane over its footprint
-// and keeps the least distance. A cell nearer than the band to its nearest triangle is
-// visited by that triangle, so its figure is the true least distance; a cell never visited
-// is farther than the band from every solid, which is more than any hop asks for.
-void FreeSpace::markSurfaceCells(const bridge::Solids& solids) {
-  const double r = band_;
-  const double r2 = r * r;
-  const auto& mesh = solids.mesh;
-  const std::array<int, 3> dims{nx_, ny_, nz_};
-  for (const auto& tri : mesh.triangles) {
-    const Vec3& a = mesh.vertices[tri.a];
-    const Vec3& b = mesh.vertices[tri.b];
-    const Vec3& c = mesh.vertices[tri.c];
-    Vec3 normal = (b - a).cross(c - a);
-    const double area2 = normal.norm();
-    if (!(area2 > 1e-12)) continue;  // no area: its edges belong to its neighbours
-    normal /= area2;
-    int w = 0;
-    normal.cwiseAbs().maxCoeff(&w);
-    const int u = (w + 1) % 3;
-    const int v = (w + 2) % 3;
-    const Vec3 lo = a.cwiseMin(b).cwiseMin(c) - Vec3::Constant(r);
-    const Vec3 hi = a.cwiseMax(b).cwiseMax(c) + Vec3::Constant(r);
-    const auto first = [&](int axis, double x) {
-      return std::max(0, static_cast<int>(std::ceil((x - origin_[axis]) / h_ - 0.5)));
-    };
-    const auto last = [&](int axis, double x) {
-      return std::min(dims[static_cast<std::size_t>(axis)] - 1,
-                      static_cast<int>(std::floor((x - origin_[axis]) / h_ - 0.5)));
-    };
-    const double offset = normal.dot(a);
-    const double dw = r / std::abs(normal[w]);
-    for (int iu = first(u, lo[u]); iu <= last(u, hi[u]); ++iu) {
-      const double pu = origin_[u] + (iu + 0.5) * h_;
-      for (int iv = first(v, lo[v]); iv <= last(v, hi[v]); ++iv) {
-        const double pv = origin_[v] + (iv + 0.5) * h_;
-        const double w0 = (offset - normal[u] * pu - normal[v] * pv) / normal[w];
-        const int k0 = std::max(first(w, std::max(w0 - dw, lo[w])), 0);
-        const int k1 = last(w, std::min(w0 + dw, hi[w]));
-        for (int iw = k0; iw <= k1; ++iw) {
-          std::array<int, 3> ijk{};
-          ijk[static_cast<std::size_t>(u)] = iu;
-          ijk[static_cast<std::size_t>(v)] = iv;
-          ijk[static_cast<std::size_t>(w)] = iw;
-          const std::size_t cell = index(ijk[0], ijk[1], ijk[2]);
-          const Vec3 p = centre(Cell{ijk[0], ijk[1], ijk[2]});
-          const double d2 = (p - geometry::closestPointOnTriangle(p, a, b, c)).squaredNorm();
-          if (d2 > r2) continue;
-          const double d = std::sqrt(d2);
-          if (!(static_cast<double>(exact_[cell]) <= d)) exact_[cell] = static_cast<float>(d);
-        }
-      }
-    }
-  }
-}
 
 // Inside or outside: along a vertical line through each column of cells, the crossings with
 // each part's closed surface alternate between entering and leaving it.
@@ -249,7 +193,7 @@ void FreeSpace::markInside(const bridge::Solids& solids) {
   }
 }
 
-void FreeSpace::surfaceRange(const StructureView& view) {
+void FreeSpace::surfaceRange() {
   const Vec3 size = h_ * Vec3(nx_, ny_, nz_);
   coarse_h_ = std::max(kCoarseCell_m,
                        std::cbrt(size.x() * size.y() * size.z() / double(kMaxCoarseCells)));
@@ -257,22 +201,27 @@ void FreeSpace::surfaceRange(const StructureView& view) {
   cny_ = std::max(1, static_cast<int>(std::ceil(size.y() / coarse_h_)));
   cnz_ = std::max(1, static_cast<int>(std::ceil(size.z() / coarse_h_)));
   coarse_origin_ = origin_;
-  surface_distance_.resize(static_cast<std::size_t>(cnx_) * cny_ * cnz_);
-  std::size_t c = 0;
-  for (int k = 0; k < cnz_; ++k) {
-    for (int j = 0; j < cny_; ++j) {
-      for (int i = 0; i < cnx_; ++i) {
-        const Vec3 p = coarse_origin_ + coarse_h_ * Vec3(i + 0.5, j + 0.5, k + 0.5);
-        const double d = view.distanceInView(p);
-        surface_distance_[c++] = static_cast<float>(std::isfinite(d) ? d : kFar);
-      }
+  surface_distance_.assign(static_cast<std::size_t>(cnx_) * cny_ * cnz_, kUnknown);
+  // Which coarse cell each fine cell's centre lies in, per axis (as coarseViewDistance finds it).
+  const auto axis = [&](int n, int axis_index, int coarse_n, std::vector<int>& table) {
+    table.resize(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+      const double at = origin_[axis_index] + h_ * (i + 0.5);
+      const double f = (at - coarse_origin_[axis_index]) / coarse_h_;
+      table[static_cast<std::size_t>(i)] = std::clamp(static_cast<int>(f), 0, coarse_n - 1);
     }
-  }
+  };
+  axis(nx_, 0, cnx_, coarse_i_);
+  axis(ny_, 1, cny_, coarse_j_);
+  axis(nz_, 2, cnz_, coarse_k_);
 }
 
+// Computed when a search first asks (most of a bridge's box is never near a hop): the exact
+// distance from the cell's centre to the nearest triangle, or the band where that is farther.
 double FreeSpace::distance(std::size_t cell) const {
-  const float value = exact_[cell];
-  return std::isnan(value) ? band_ : static_cast<double>(value);
+  float& value = exact_[cell];
+  if (value < 0.0f) value = static_cast<float>(view_.clearanceWithin(centre(cell), band_));
+  return static_cast<double>(value);
 }
 
 bool FreeSpace::clearOf(std::size_t cell, double need) const {
@@ -297,30 +246,49 @@ bool FreeSpace::pointClear(const Vec3& p, double need) const {
   return sum >= need;
 }
 
-// The distance to the structure in view at p's coarse cell (its centre's).
+// The distance to the structure in view at p's coarse cell (its centre's), computed when first
+// asked.
 double FreeSpace::coarseViewDistance(const Vec3& p) const {
   const Vec3 f = (p - coarse_origin_) / coarse_h_;
   const int i = std::clamp(static_cast<int>(f.x()), 0, cnx_ - 1);
   const int j = std::clamp(static_cast<int>(f.y()), 0, cny_ - 1);
   const int k = std::clamp(static_cast<int>(f.z()), 0, cnz_ - 1);
-  return static_cast<double>(surface_distance_[(static_cast<std::size_t>(k) * cny_ + j) * cnx_ + i]);
+  return coarseValue((static_cast<std::size_t>(k) * cny_ + j) * cnx_ + i);
 }
 
-double FreeSpace::viewFactor(const Vec3& p) const {
-  const double d = coarseViewDistance(p);
+double FreeSpace::coarseValue(std::size_t coarse) const {
+  float& value = surface_distance_[coarse];
+  if (value < 0.0f) {
+    const auto i = static_cast<int>(coarse % static_cast<std::size_t>(cnx_));
+    const auto j = static_cast<int>((coarse / static_cast<std::size_t>(cnx_)) % static_cast<std::size_t>(cny_));
+    const auto k = static_cast<int>(coarse / (static_cast<std::size_t>(cnx_) * static_cast<std::size_t>(cny_)));
+    const double d = view_.distanceInView(coarse_origin_ + coarse_h_ * Vec3(i + 0.5, j + 0.5, k + 0.5));
+    value = static_cast<float>(std::isfinite(d) ? d : kFar);
+  }
+  return static_cast<double>(value);
+}
+
+double FreeSpace::viewFactorAt(double d) const {
   const double half = 0.5 * view_.rules().lidar_range_m;
   return 1.0 + settings_.view_weight * std::clamp((d - half) / half, 0.0, 1.0);
 }
 
-bool FreeSpace::outOfRange(const Vec3& p) const {
-  const double d = coarseViewDistance(p);
-  // Surely out of range: farther than the range by more than the coarse cell's half diagonal.
+// Surely out of range: farther than the range by more than the coarse cell's half diagonal.
+bool FreeSpace::outOfRangeAt(double d) const {
   return d - 0.5 * std::sqrt(3.0) * coarse_h_ > view_.rules().lidar_range_m;
 }
 
+double FreeSpace::viewFactor(const Vec3& p) const { return viewFactorAt(coarseViewDistance(p)); }
+
+bool FreeSpace::outOfRange(const Vec3& p) const { return outOfRangeAt(coarseViewDistance(p)); }
+
 double FreeSpace::need(const Ends& ends, double flown, const Vec3& p) const {
+  return needAt(ends, flown, (p - ends.to).norm());
+}
+
+double FreeSpace::needAt(const Ends& ends, double flown, double to_go) const {
   return std::min({clearance_m_, ends.from_clearance + kClearanceGrowth * flown,
-                   ends.to_clearance + kClearanceGrowth * (p - ends.to).norm()}) +
+                   ends.to_clearance + kClearanceGrowth * to_go}) +
          ends.margin;
 }
 
@@ -343,7 +311,16 @@ std::optional<std::vector<Vec3>> FreeSpace::search(const Ends& ends, double boun
     search_id_ = 1;
   }
   const double reach = std::sqrt(3.0) * h_ * 1.0001;
-  using Entry = std::pair<double, std::size_t>;  // (f, cell); ties by the lower index
+  // (f, cell), ties by the lower index; g as stored when pushed: an entry whose cell has been
+  // reached cheaper since is stale (compared as stored, so rounding never drops a live one).
+  struct Entry {
+    double f;
+    std::size_t cell;
+    float g;
+    bool operator>(const Entry& other) const {
+      return f != other.f ? f > other.f : cell > other.cell;
+    }
+  };
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
   const auto heuristic = [&](const Vec3& p) { return (p - ends.to).norm(); };
   // Cells next to an end: the first and last steps are straight lines to or from them.
@@ -364,7 +341,7 @@ std::optional<std::vector<Vec3>> FreeSpace::search(const Ends& ends, double boun
         g_[cell] = static_cast<float>(g);
         flown_[cell] = static_cast<float>(step);
         parent_[cell] = -1;
-        open.push({g + heuristic(p), cell});
+        open.push({g + heuristic(p), cell, g_[cell]});
         any_start = true;
       }
     }
@@ -377,13 +354,14 @@ std::optional<std::vector<Vec3>> FreeSpace::search(const Ends& ends, double boun
   std::int64_t goal_parent = -1;
   const auto& steps = neighbours();
   while (!open.empty()) {
-    const auto [f, cell] = open.top();
+    const Entry top = open.top();
     open.pop();
-    if (f >= best_goal) break;
+    if (top.f >= best_goal) break;
+    const std::size_t cell = top.cell;
+    if (top.g > g_[cell]) continue;  // a stale entry: reached cheaper since
     const double g = static_cast<double>(g_[cell]);
     const double flown = static_cast<double>(flown_[cell]);
     const Vec3 p = centre(cell);
-    if (f > g + heuristic(p) + 1e-6) continue;  // a stale entry: reached cheaper since
     ++expanded;
     if ((p - ends.to).norm() <= reach) {
       const double total = g + (ends.to - p).norm() * viewFactor(ends.to);
@@ -397,18 +375,20 @@ std::optional<std::vector<Vec3>> FreeSpace::search(const Ends& ends, double boun
       const int i = c.i + step.di, j = c.j + step.dj, k = c.k + step.dk;
       if (!inGrid(i, j, k)) continue;
       const std::size_t next = index(i, j, k);
-      const Vec3 q = centre(Cell{i, j, k});
+      const Vec3 q = p + h_ * Vec3(step.di, step.dj, step.dk);
       const double length = step.length * h_;
-      const double ng = g + length * viewFactor(q);
       const double nflown = flown + length;
-      if (nflown + heuristic(q) > bound) continue;
+      const double to_go = heuristic(q);
+      if (nflown + to_go > bound) continue;
+      const double view = coarseValue(coarseIndex(i, j, k));
+      const double ng = g + length * viewFactorAt(view);
       if (stamp_[next] == search_id_ && static_cast<double>(g_[next]) <= ng) continue;
-      if (outOfRange(q) || !clearOf(next, need(ends, nflown, q))) continue;
+      if (outOfRangeAt(view) || !clearOf(next, needAt(ends, nflown, to_go))) continue;
       stamp_[next] = search_id_;
       g_[next] = static_cast<float>(ng);
       flown_[next] = static_cast<float>(nflown);
       parent_[next] = static_cast<std::int32_t>(cell);
-      open.push({ng + heuristic(q), next});
+      open.push({ng + to_go, next, g_[next]});
     }
   }
   if (goal_parent < 0) {

@@ -1,11 +1,12 @@
 #pragma once
 // Free space around a bridge, and hops planned through it. The solids (girder, deck, columns,
-// abutments, terrain, clutter) are rasterised once into a voxel grid holding, per cell centre,
-// whether it lies inside a solid (by the parity of a vertical line's crossings) and its exact
-// distance to the nearest triangle wherever that is less than any hop's rule can ask. A hop is
-// an A* search over the cells' 26 neighbours, from one end to the other, that keeps the hop
-// clearance rule (ReferenceRules::hop_clearance_m with its end rule), then pulled tight into
-// few corners.
+// abutments, terrain, clutter) make a voxel grid holding, per cell centre, whether it lies
+// inside a solid (by the parity of a vertical line's crossings, for the whole grid at once) and
+// its exact distance to the nearest triangle up to what any hop's rule can ask (computed by the
+// view's distance query when a search first needs it, then kept for the grid's later
+// searches). A hop is an A* search over the cells' 26 neighbours, from one end to the other,
+// that keeps the hop clearance rule (ReferenceRules::hop_clearance_m with its end rule), then
+// pulled tight into few corners.
 // The result is checked by StructureView::checkHop, the same exact rule every straight hop
 // passes, so the grid only finds paths and never relaxes the rule (docs/planning.md, "Hops
 // through free space").
@@ -61,7 +62,8 @@ struct FreeSpaceResult {
 class FreeSpace {
  public:
   // `points` are the places hops start and end (surface nodes, launch, landing): the grid
-  // covers them and the solids other than the terrain, plus the margin.
+  // covers them and the solids other than the terrain, plus the margin. `solids` are the
+  // view's (its distance query measures the cells' distances).
   FreeSpace(const bridge::Solids& solids, const StructureView& view,
             const std::vector<geometry::Vec3>& points, FreeSpaceSettings settings = {});
 
@@ -89,9 +91,8 @@ class FreeSpace {
     return i >= 0 && j >= 0 && k >= 0 && i < nx_ && j < ny_ && k < nz_;
   }
 
-  void markSurfaceCells(const bridge::Solids& solids);
   void markInside(const bridge::Solids& solids);
-  void surfaceRange(const StructureView& view);
+  void surfaceRange();
 
   // The exact distance from a cell's centre to the nearest solid, or the band where that is
   // farther than the band.
@@ -102,8 +103,16 @@ class FreeSpace {
   // for pulling a path tight (the exact check follows).
   bool pointClear(const geometry::Vec3& p, double need) const;
   double coarseViewDistance(const geometry::Vec3& p) const;
+  std::size_t coarseIndex(int i, int j, int k) const {
+    return (static_cast<std::size_t>(coarse_k_[static_cast<std::size_t>(k)]) * cny_ +
+            static_cast<std::size_t>(coarse_j_[static_cast<std::size_t>(j)])) * cnx_ +
+           static_cast<std::size_t>(coarse_i_[static_cast<std::size_t>(i)]);
+  }
+  double coarseValue(std::size_t coarse) const;
   double viewFactor(const geometry::Vec3& p) const;
   bool outOfRange(const geometry::Vec3& p) const;
+  double viewFactorAt(double view_distance) const;
+  bool outOfRangeAt(double view_distance) const;
 
   struct Ends {
     geometry::Vec3 from, to;
@@ -111,6 +120,7 @@ class FreeSpace {
     double margin = 0.0;
   };
   double need(const Ends& ends, double flown, const geometry::Vec3& p) const;
+  double needAt(const Ends& ends, double flown, double to_go) const;
   // `bound`: the longest the cells' path may be.
   std::optional<std::vector<geometry::Vec3>> search(const Ends& ends, double bound,
                                                     std::size_t& expanded,
@@ -127,15 +137,16 @@ class FreeSpace {
   double h_ = 1.0;
   int nx_ = 0, ny_ = 0, nz_ = 0;
   std::vector<std::uint8_t> inside_;
-  // Exact distance from each cell centre to the solids where it is less than band_ (NaN
-  // farther): every distance a hop's rule can ask about.
+  // Exact distance from each cell centre to the solids, or band_ where that is farther: every
+  // distance a hop's rule can ask about. Computed when first asked (negative until then).
   double band_ = 0.0;
-  std::vector<float> exact_;
+  mutable std::vector<float> exact_;
   // Distance to the nearest inspection surface on a coarse grid (range and view cost).
   geometry::Vec3 coarse_origin_ = geometry::Vec3::Zero();
   double coarse_h_ = 6.0;
   int cnx_ = 0, cny_ = 0, cnz_ = 0;
-  std::vector<float> surface_distance_;
+  mutable std::vector<float> surface_distance_;  // negative: not computed yet
+  std::vector<int> coarse_i_, coarse_j_, coarse_k_;  // a fine cell's coarse cell, per axis
   // Search scratch, reused between searches (a stamp marks the cells a search has touched).
   mutable std::vector<float> g_;      // view-weighted cost from the first end
   mutable std::vector<float> flown_;  // length flown from the first end (the end rule's s)

@@ -69,6 +69,11 @@ struct Leg {
   // flown (shortened away at its ends), m.
   std::string adjusted_because;
   double not_flown_m = 0.0;
+  // Girder faces: the sweep leaves its face for part of the way (below the web's bottom edge,
+  // or nearer than the description's standoff under a deep overhang): there the horizontal
+  // scan no longer cuts the web, and the camera images it looking up (docs/planning.md,
+  // "Sweep placement"). The routine holds the leg's standoff and below_top_m all the same.
+  bool off_face = false;
   // Corners a hop turns at, in order (empty: a straight line from entry to exit).
   std::vector<geometry::Vec3> waypoints;
   // Where the leg flies, world frame: entry, the hop's corners, exit (an inspect or transit

@@ -187,6 +187,10 @@ Leg legFromJson(const Reader& in, const json& value, const std::string& field) {
     leg.not_flown_m = in.number(*found, field + ".not_flown_m");
     if (leg.not_flown_m < 0.0) in.fail(field + ".not_flown_m", "negative");
   }
+  if (const auto found = value.find("off_face"); found != value.end() && !found->is_null()) {
+    if (!found->is_boolean()) in.fail(field + ".off_face", "must be true or false");
+    leg.off_face = found->get<bool>();
+  }
   leg.length_m = in.number(in.member(value, "length_m", field), field + ".length_m");
   leg.duration_s = in.number(in.member(value, "duration_s", field), field + ".duration_s");
   if (leg.length_m < 0.0) in.fail(field + ".length_m", "negative");
@@ -221,6 +225,7 @@ json planToJson(const Plan& plan) {
         {"below_top_m", leg.below_top_m ? json(*leg.below_top_m) : json(nullptr)},
         {"adjusted_because", leg.adjusted_because.empty() ? json(nullptr) : json(leg.adjusted_because)},
         {"not_flown_m", leg.not_flown_m},
+        {"off_face", leg.off_face},
         {"waypoints", waypoints},
         {"path", path},
         {"clearance_m", leg.clearance_m ? json(*leg.clearance_m) : json(nullptr)},

@@ -1,6 +1,7 @@
 #include "planning/reference_graph.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -112,6 +113,7 @@ ReferenceGraph::ReferenceGraph(const bridge::Surfaces& surfaces, const Structure
   // Free space is searched where there are solids to plan round; a photo description has
   // none, and its blocked hops try the fixed ways round.
   const bool free_space = view.solids() != nullptr && !view.solids()->mesh.triangles.empty();
+  const auto straight_start = std::chrono::steady_clock::now();
   std::vector<BlockedPair> blocked;
   std::vector<Vec3> points;
   for (std::size_t i = 0; i < n; ++i) {
@@ -147,7 +149,11 @@ ReferenceGraph::ReferenceGraph(const bridge::Surfaces& surfaces, const Structure
       }
     }
   }
-  if (free_space) planThroughFreeSpace(view, std::move(blocked));
+  std::vector<ClimbPair> climbs;
+  if (free_space && max_hop > 0.0) addClimbs(view, climbs);
+  stats_.straight_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - straight_start).count();
+  if (free_space) planThroughFreeSpace(view, std::move(blocked), std::move(climbs));
   solveShortestPaths();
 }
 
@@ -174,14 +180,87 @@ double ReferenceGraph::weightWithin(int a, int b, double limit) const {
   return kInfinity;
 }
 
+// A climb is flown straight up from the ground (down to it, landing). Where a vertical face
+// of the structure — a pier, an abutment, the girder above them — is cut by the horizontal
+// scan's plane within the LiDAR range, the scan holds the drone's position across the climb:
+// those metres are not flown blind, and neither max_hop_m nor long_hop_m counts them (the
+// rest of the climb, near sloping ground below a pier's foot say, counts as a hop's). A climb
+// rises to the level of the surface node it leads to, or to the highest level below that where
+// the scan still holds the structure (the deck's, beside a deck inspected from above); the
+// flight on from its top is an ordinary hop.
+void ReferenceGraph::addClimbs(const StructureView& view, std::vector<ClimbPair>& searches) {
+  const auto& rules = view.rules();
+  const double max_hop = rules.max_hop_m;
+  const int surface_nodes = static_cast<int>(std::count_if(
+      nodes_.begin(), nodes_.end(), [](const GraphNode& node) { return node.surface >= 0; }));
+  // Shorter than this, a climb is no different from the hop itself.
+  constexpr double kMinClimb_m = 1.0;
+  // The horizontal scan's hold on the structure is checked every this much of the climb.
+  constexpr double kClimbStep_m = 0.5;
+  double highest = -kInfinity;
+  for (int q = 0; q < surface_nodes; ++q) {
+    highest = std::max(highest, nodes_[static_cast<std::size_t>(q)].position.z());
+  }
+  for (int g = surface_nodes; g < nodeCount(); ++g) {
+    const Vec3 ground = nodes_[static_cast<std::size_t>(g)].position;
+    // Whether the scan holds the structure at each step up from the ground.
+    std::vector<bool> held;
+    for (double z = ground.z(); z <= highest + kClimbStep_m; z += kClimbStep_m) {
+      held.push_back(view.horizontalDistanceInView(Vec3(ground.x(), ground.y(), z)) <=
+                     rules.lidar_range_m);
+    }
+    std::vector<std::pair<double, bool>> tried;  // climb tops' heights, and whether they pass
+    const auto climbPasses = [&](const Vec3& top) {
+      for (const auto& [z, passes] : tried) {
+        if (z == top.z()) return passes;
+      }
+      const bool passes = !view.checkFlight(ground, top);
+      tried.emplace_back(top.z(), passes);
+      return passes;
+    };
+    for (int q = 0; q < surface_nodes; ++q) {
+      const Vec3& target = nodes_[static_cast<std::size_t>(q)].position;
+      // The highest step at or below the target's level where the scan holds.
+      int top_step = -1;
+      for (int k = 0; k < static_cast<int>(held.size()); ++k) {
+        if (ground.z() + k * kClimbStep_m > target.z()) break;
+        if (held[static_cast<std::size_t>(k)]) top_step = k;
+      }
+      if (top_step < 0) continue;
+      const double top_z = ground.z() + top_step * kClimbStep_m;
+      const double climb = top_z - ground.z();
+      if (climb < kMinClimb_m) continue;
+      int blind_steps = 0;
+      for (int k = 0; k < top_step; ++k) blind_steps += held[static_cast<std::size_t>(k)] ? 0 : 1;
+      const double blind = blind_steps * kClimbStep_m;
+      const Vec3 top(ground.x(), ground.y(), top_z);
+      const double on = (target - top).norm();
+      if (blind + on > max_hop) continue;  // flown blind, the climb's gaps and the flight on
+      if (!climbPasses(top)) continue;
+      const std::array<Vec3, 3> path{ground, top, target};
+      if (!view.checkHop(path)) {
+        // Straight up to the node itself: no corner.
+        std::vector<Vec3> corners;
+        if (on > 1e-9) corners.push_back(top);
+        addEdge({g, q, EdgeKind::Hop, -1, climb + on, std::move(corners), climb - blind});
+        ++stats_.climbs;
+      } else {
+        searches.push_back({g, q, top, climb - blind, blind});
+      }
+    }
+  }
+}
+
 void ReferenceGraph::planThroughFreeSpace(const StructureView& view,
-                                          std::vector<BlockedPair> blocked) {
+                                          std::vector<BlockedPair> blocked,
+                                          std::vector<ClimbPair> climbs) {
   stats_.blocked = static_cast<int>(blocked.size());
-  if (blocked.empty()) return;
+  if (blocked.empty() && climbs.empty()) return;
   using Clock = std::chrono::steady_clock;
   const auto grid_start = Clock::now();
   std::vector<Vec3> points;
   for (const auto& node : nodes_) points.push_back(node.position);
+  for (const auto& climb : climbs) points.push_back(climb.top);
   const FreeSpace space(*view.solids(), view, points);
   stats_.cells = space.cellCount();
   stats_.cell_m = space.cellSize();
@@ -198,6 +277,33 @@ void ReferenceGraph::planThroughFreeSpace(const StructureView& view,
     const double linear = w / (1.0 + kHopPreference);
     if (long_hop_m_ <= 0.0 || linear <= long_hop_m_) return linear;
     return (w + long_hop_m_) / (2.0 + kHopPreference);
+  };
+  // Coincident nodes (a span's end and the next span's start, a column's top beside them) ask
+  // for the same search: its answer is kept. A path found is the answer to any search between
+  // the same points that allows its length; none found within a length, to any that allows
+  // no more.
+  struct Searched {
+    Vec3 from, to;
+    double longest = 0.0;
+    FreeSpaceResult result;
+  };
+  std::vector<Searched> searched;
+  const auto search = [&](const Vec3& from, const Vec3& to, double longest) {
+    for (const Searched& done : searched) {
+      if (done.from != from || done.to != to) continue;
+      FreeSpaceResult again = done.result;
+      again.expanded = 0;
+      if (done.result.hop) {
+        if (done.result.hop->length_m <= longest) return again;
+        FreeSpaceResult none;
+        none.reason = NoPathReason::NoPath;
+        return none;
+      }
+      if (longest <= done.longest) return again;
+    }
+    FreeSpaceResult result = space.plan(from, to, longest);
+    searched.push_back({from, to, longest, result});
+    return result;
   };
   for (const BlockedPair& pair : blocked) {
     // A hop is never shorter than the straight line: if the graph already has a way no
@@ -217,7 +323,7 @@ void ReferenceGraph::planThroughFreeSpace(const StructureView& view,
     ++stats_.planned;
     const auto& p = nodes_[static_cast<std::size_t>(pair.a)].position;
     const auto& q = nodes_[static_cast<std::size_t>(pair.b)].position;
-    FreeSpaceResult result = space.plan(p, q, longest);
+    FreeSpaceResult result = search(p, q, longest);
     stats_.expanded += result.expanded;
     if (!result.hop) {
       std::string why;
@@ -250,6 +356,38 @@ void ReferenceGraph::planThroughFreeSpace(const StructureView& view,
     std::vector<Vec3> corners(result.hop->points.begin() + 1, result.hop->points.end() - 1);
     addEdge({pair.a, pair.b, EdgeKind::Hop, -1, result.hop->length_m, std::move(corners)});
   }
+  // Climbs whose flight on from the top is blocked: through free space from the top, the
+  // climb itself not counted against the hop limit.
+  std::stable_sort(climbs.begin(), climbs.end(), [&](const ClimbPair& x, const ClimbPair& y) {
+    const auto lower = [&](const ClimbPair& c) {
+      return c.climb_m + c.blind_m + (nodes_[static_cast<std::size_t>(c.node)].position - c.top).norm();
+    };
+    return lower(x) < lower(y);
+  });
+  for (const ClimbPair& climb : climbs) {
+    const Vec3& target = nodes_[static_cast<std::size_t>(climb.node)].position;
+    const double floor = climb.climb_m + hopWeight(climb.blind_m + (target - climb.top).norm());
+    const double ceiling = climb.climb_m + hopWeight(max_hop);
+    const double existing = weightWithin(climb.ground, climb.node, ceiling);
+    if (existing <= floor) continue;
+    // The flight on from the top, counted with the climb's blind metres.
+    double longest = max_hop - climb.blind_m;
+    if (existing < kInfinity) {
+      longest = std::min(longest, longestBelow(existing - climb.climb_m) - climb.blind_m);
+    }
+    ++stats_.climbs_searched;
+    FreeSpaceResult result = search(climb.top, target, longest);
+    stats_.expanded += result.expanded;
+    if (!result.hop) continue;
+    std::vector<Vec3> path{nodes_[static_cast<std::size_t>(climb.ground)].position};
+    path.insert(path.end(), result.hop->points.begin(), result.hop->points.end());
+    if (view.checkHop(path)) continue;
+    std::vector<Vec3> corners(path.begin() + 1, path.end() - 1);
+    addEdge({climb.ground, climb.node, EdgeKind::Hop, -1,
+             climb.climb_m + climb.blind_m + result.hop->length_m, std::move(corners),
+             climb.climb_m});
+    ++stats_.climbs;
+  }
   stats_.search_s = std::chrono::duration<double>(Clock::now() - search_start).count();
 }
 
@@ -264,7 +402,10 @@ std::optional<std::string> ReferenceGraph::whyNoPath(int from, int to) const {
 
 void ReferenceGraph::addEdge(GraphEdge edge) {
   const int id = static_cast<int>(edges_.size());
-  const double weight = edge.kind == EdgeKind::Hop ? hopWeight(edge.length_m) : edge.length_m;
+  // A take-off climb holds the structure in the horizontal scan: it is not weighed as a hop.
+  const double weight = edge.kind == EdgeKind::Hop
+                            ? edge.climb_m + hopWeight(edge.length_m - edge.climb_m)
+                            : edge.length_m;
   adjacency_[static_cast<std::size_t>(edge.a)].emplace_back(edge.b, weight);
   adjacency_[static_cast<std::size_t>(edge.b)].emplace_back(edge.a, weight);
   for (const auto& [from, to] : {std::pair{edge.a, edge.b}, std::pair{edge.b, edge.a}}) {

@@ -35,6 +35,9 @@ struct GraphEdge {
   int surface = -1;  // the swept surface (Sweep only)
   double length_m = 0.0;
   std::vector<geometry::Vec3> corners;  // Hop only: where a non-straight hop turns, in order a → b
+  // Hop only: of its length, the metres of a take-off climb (or landing descent) over which the
+  // horizontal scan holds the structure, which max_hop_m and long_hop_m do not count.
+  double climb_m = 0.0;
 };
 
 // What planning the blocked hops through free space did (for benchmarks and reports).
@@ -44,9 +47,12 @@ struct HopPlanningStats {
   int unneeded = 0;      // blocked pairs the graph already joins no dearer than the straight line
   int planned = 0;       // blocked pairs searched through free space
   int found = 0;         // of those, joined by a hop
+  int climbs = 0;        // take-off / landing hops that climb beside structure first
+  int climbs_searched = 0;  // of those, searched through free space after the climb
   std::size_t cells = 0;     // free-space grid cells (0: no grid built)
   double cell_m = 0.0;       // its cell size
   std::size_t expanded = 0;  // cells expanded over all searches
+  double straight_s = 0.0;   // wall time checking the straight hops (and the climbs)
   double grid_s = 0.0;       // wall time building the grid
   double search_s = 0.0;     // wall time searching
 };
@@ -103,7 +109,20 @@ class ReferenceGraph {
   // Joins blocked pairs through free space, shortest first, skipping a pair the graph
   // already joins no dearer than its straight line (no hop between them could then shorten
   // any way through the graph).
-  void planThroughFreeSpace(const StructureView& view, std::vector<BlockedPair> blocked);
+  // A take-off (or landing) hop that climbs straight up from the ground node to `top` before
+  // flying on to a surface node, when the straight flight from there is blocked.
+  struct ClimbPair {
+    int ground = 0, node = 0;
+    geometry::Vec3 top = geometry::Vec3::Zero();
+    double climb_m = 0.0;  // of the climb, the metres the horizontal scan holds the structure
+    double blind_m = 0.0;  // and those it does not
+  };
+  // Joins the launch and landing points to the surface nodes by climbs (docs/planning.md,
+  // "Take-off and landing"): straight where the flight after the climb passes, else listed in
+  // `searches` for free space.
+  void addClimbs(const StructureView& view, std::vector<ClimbPair>& searches);
+  void planThroughFreeSpace(const StructureView& view, std::vector<BlockedPair> blocked,
+                            std::vector<ClimbPair> climbs);
   // The least weight of a way from a to b through the edges so far, or +inf when it would
   // exceed `limit` (Dijkstra, stopped there).
   double weightWithin(int a, int b, double limit) const;

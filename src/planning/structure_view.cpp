@@ -23,7 +23,6 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr double kClearanceStep_m = 0.1;
 // Slack beyond this is not looked for: it bounds the step (and the work per sample) in the open.
 constexpr double kClearanceSlackCap_m = 10.0;
-constexpr std::size_t kChunkTriangles = 16;
 
 double distanceToSegment2(const Vec2& p, const Vec2& a, const Vec2& b) {
   const Vec2 ab = b - a;
@@ -42,10 +41,6 @@ double distanceToRing(const std::vector<Vec2>& ring, const Vec2& p) {
 
 bool ringContains(const std::vector<Vec2>& ring, const Vec2& p) {
   return geometry::Polygon2{ring}.contains(p);
-}
-
-bool boxesOverlap(const geometry::Aabb& a, const geometry::Aabb& b) {
-  return (a.min.array() <= b.max.array()).all() && (b.min.array() <= a.max.array()).all();
 }
 
 // Parameter along ab (in [0, 1]) where it crosses segment cd, if it does at a single point.
@@ -89,16 +84,6 @@ StructureView::StructureView(const bridge::Surfaces& surfaces, const bridge::Sol
   }
   if (solids != nullptr) {
     for (const auto& part : solids->parts) part_names_.push_back(part.name);
-    const auto& mesh = solids->mesh;
-    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-      const auto& t = mesh.triangles[i];
-      SolidTriangle triangle{mesh.vertices[t.a], mesh.vertices[t.b], mesh.vertices[t.c], {}, 0};
-      triangle.bounds.extend(triangle.a);
-      triangle.bounds.extend(triangle.b);
-      triangle.bounds.extend(triangle.c);
-      triangle.part = i < mesh.tags.size() ? mesh.tags[i] : 0;
-      triangles_.push_back(triangle);
-    }
     part_clearance_.assign(part_names_.size() + 1, std::max(0.0, rules_.hop_clearance_m));
     part_in_view_.assign(part_names_.size() + 1, false);
     for (std::size_t part = 0; part < solids->parts.size(); ++part) {
@@ -108,22 +93,23 @@ StructureView::StructureView(const bridge::Surfaces& surfaces, const bridge::Sol
         part_clearance_[part] = std::max(part_clearance_[part], rules_.support_clearance_m);
       }
     }
-    for (std::size_t i = 0; i < triangles_.size(); ++i) {
-      const std::size_t part = std::min(triangles_[i].part, part_names_.size());
-      if (chunks_.empty() || chunks_.back().part != part ||
-          chunks_.back().end - chunks_.back().begin >= kChunkTriangles) {
-        chunks_.push_back({geometry::Aabb{}, part, i, i});
-      }
-      chunks_.back().bounds.extend(triangles_[i].bounds);
-      chunks_.back().end = i + 1;
+    max_part_clearance_ = *std::max_element(part_clearance_.begin(), part_clearance_.end());
+    const auto& mesh = solids->mesh;
+    std::vector<BvhTriangle> all, in_view;
+    all.reserve(mesh.triangles.size());
+    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+      const auto& t = mesh.triangles[i];
+      const std::size_t tag = i < mesh.tags.size() ? mesh.tags[i] : 0;
+      BvhTriangle triangle{mesh.vertices[t.a], mesh.vertices[t.b], mesh.vertices[t.c],
+                           std::min(tag, part_names_.size())};
+      solids_box_.extend(triangle.a);
+      solids_box_.extend(triangle.b);
+      solids_box_.extend(triangle.c);
+      all.push_back(triangle);
+      if (part_in_view_[triangle.part]) in_view.push_back(triangle);
     }
-    for (std::size_t c = 0; c < chunks_.size(); ++c) {
-      if (runs_.empty() || runs_.back().part != chunks_[c].part) {
-        runs_.push_back({geometry::Aabb{}, chunks_[c].part, c, c});
-      }
-      runs_.back().bounds.extend(chunks_[c].bounds);
-      runs_.back().end = c + 1;
-    }
+    solids_bvh_ = TriangleBvh(std::move(all));
+    in_view_bvh_ = TriangleBvh(std::move(in_view));
   }
 }
 
@@ -188,23 +174,26 @@ bool StructureView::crossesInterior(const FlatPolygon& polygon, const Vec3& a,
 
 std::optional<ReferenceLoss> StructureView::throughSolid(const Vec3& a, const Vec3& b) const {
   const double length = (b - a).norm();
-  if (length <= 2.0 * rules_.contact_tolerance_m || triangles_.empty()) return std::nullopt;
+  if (length <= 2.0 * rules_.contact_tolerance_m || solids_bvh_.empty()) return std::nullopt;
   const geometry::Ray ray{a, (b - a) / length};
-  geometry::Aabb span;
-  span.extend(a);
-  span.extend(b);
-  for (const auto& triangle : triangles_) {
-    if (!boxesOverlap(span, triangle.bounds)) continue;
+  // The first crossing along the segment is the one reported.
+  double first = kInfinity;
+  std::size_t part = 0;
+  solids_bvh_.visitSegment(a, b, [&](const BvhTriangle& triangle) {
     const auto t = geometry::intersectTriangle(ray, triangle.a, triangle.b, triangle.c);
-    if (t && *t > rules_.contact_tolerance_m && *t < length - rules_.contact_tolerance_m) {
-      ReferenceLoss loss;
-      loss.reason = LossReason::ThroughSolid;
-      loss.where = a + *t * ray.direction;
-      loss.what = partName(triangle.part);
-      return loss;
+    if (t && *t > rules_.contact_tolerance_m && *t < length - rules_.contact_tolerance_m &&
+        *t < first) {
+      first = *t;
+      part = triangle.part;
     }
-  }
-  return std::nullopt;
+    return false;
+  });
+  if (!std::isfinite(first)) return std::nullopt;
+  ReferenceLoss loss;
+  loss.reason = LossReason::ThroughSolid;
+  loss.where = a + first * ray.direction;
+  loss.what = partName(part);
+  return loss;
 }
 
 const std::string& StructureView::partName(std::size_t part) const {
@@ -216,26 +205,48 @@ double StructureView::clearance(const Vec3& point) const {
   return nearestSolid(point, kInfinity, false);
 }
 
-// The least of `best` and the distance to the solids (only those in view when asked), skipping
-// whole runs and chunks of triangles whose boxes lie farther than the least found so far.
+// The least of `best` and the distance to the solids (only those in view when asked).
 double StructureView::nearestSolid(const Vec3& point, double best, bool in_view_only) const {
-  for (const ChunkRun& run : runs_) {
-    if (in_view_only && !part_in_view_[run.part]) continue;
-    if (distanceToBox(run.bounds, point) >= best) continue;
-    for (std::size_t c = run.begin; c < run.end; ++c) {
-      const Chunk& chunk = chunks_[c];
-      if (distanceToBox(chunk.bounds, point) >= best) continue;
-      for (std::size_t i = chunk.begin; i < chunk.end; ++i) {
-        const SolidTriangle& t = triangles_[i];
-        best = std::min(best, geometry::distanceToTriangle(point, t.a, t.b, t.c));
+  const TriangleBvh& bvh = in_view_only ? in_view_bvh_ : solids_bvh_;
+  bvh.visitNear(point, best, 0.0, [&](const BvhTriangle& t, double& bound) {
+    bound = std::min(bound, geometry::distanceToTriangle(point, t.a, t.b, t.c));
+  });
+  return best;
+}
+
+// The triangle's cut by the plane z = p.z is a segment (or nothing); its distance from p in
+// that plane is at least the 3D distance to the triangle, so boxes farther than the best so
+// far are skipped as in nearestSolid.
+double StructureView::horizontalDistanceInView(const Vec3& point) const {
+  double best = kInfinity;
+  const double z = point.z();
+  in_view_bvh_.visitNear(point, best, 0.0, [&](const BvhTriangle& t, double& bound) {
+    const Vec3* v[3] = {&t.a, &t.b, &t.c};
+    Vec2 cut[2];
+    int n = 0;
+    for (int i = 0; i < 3 && n < 2; ++i) {
+      const Vec3& a = *v[i];
+      const Vec3& b = *v[(i + 1) % 3];
+      if ((a.z() - z) * (b.z() - z) > 0.0) continue;  // the edge is wholly above or below
+      if (a.z() == b.z()) {
+        if (a.z() != z) continue;
+        cut[0] = Vec2(a.x(), a.y());  // the edge lies in the plane: it is the cut
+        cut[1] = Vec2(b.x(), b.y());
+        n = 2;
+        break;
       }
+      const double f = (z - a.z()) / (b.z() - a.z());
+      cut[n++] = Vec2(a.x() + f * (b.x() - a.x()), a.y() + f * (b.y() - a.y()));
     }
-  }
+    if (n == 0) return;
+    if (n == 1) cut[1] = cut[0];
+    bound = std::min(bound, distanceToSegment2(Vec2(point.x(), point.y()), cut[0], cut[1]));
+  });
   return best;
 }
 
 std::optional<ClosestApproach> StructureView::closestApproach(std::span<const Vec3> points) const {
-  if (runs_.empty() || points.empty()) return std::nullopt;
+  if (solids_bvh_.empty() || points.empty()) return std::nullopt;
   constexpr double kMinStep_m = 0.05;
   ClosestApproach closest{clearance(points.front()), points.front()};
   for (std::size_t i = 0; i + 1 < points.size(); ++i) {
@@ -256,7 +267,7 @@ std::optional<ClosestApproach> StructureView::closestApproach(std::span<const Ve
 std::optional<ReferenceLoss> StructureView::tooClose(std::span<const Vec3> points) const {
   const bool any = std::any_of(part_clearance_.begin(), part_clearance_.end(),
                                [](double c) { return c > 0.0; });
-  if (!any || runs_.empty() || points.size() < 2) return std::nullopt;
+  if (!any || solids_bvh_.empty() || points.size() < 2) return std::nullopt;
   double total = 0.0;
   for (std::size_t i = 0; i + 1 < points.size(); ++i) total += (points[i + 1] - points[i]).norm();
   // How near the structure the ends are: the hop may come that near there, no nearer.
@@ -281,23 +292,17 @@ std::optional<ReferenceLoss> StructureView::tooClose(std::span<const Vec3> point
       double slack = kClearanceSlackCap_m;
       std::size_t nearest_part = 0;
       double nearest = kInfinity;
-      for (const ChunkRun& run : runs_) {
-        const double limit = allowed[run.part];
-        if (distanceToBox(run.bounds, point) - limit >= slack) continue;
-        for (std::size_t c = run.begin; c < run.end; ++c) {
-          const Chunk& chunk = chunks_[c];
-          if (distanceToBox(chunk.bounds, point) - limit >= slack) continue;
-          for (std::size_t k = chunk.begin; k < chunk.end; ++k) {
-            const SolidTriangle& tri = triangles_[k];
-            const double d = geometry::distanceToTriangle(point, tri.a, tri.b, tri.c);
-            if (d - limit < slack) {
-              slack = d - limit;
-              nearest_part = chunk.part;
-              nearest = d;
-            }
-          }
-        }
-      }
+      // A triangle can matter only when its distance less its part's limit is below the
+      // slack so far: boxes are skipped against the largest limit.
+      solids_bvh_.visitNear(point, slack, max_part_clearance_,
+                            [&](const BvhTriangle& tri, double& bound) {
+                              const double d = geometry::distanceToTriangle(point, tri.a, tri.b, tri.c);
+                              if (d - allowed[tri.part] < bound) {
+                                bound = d - allowed[tri.part];
+                                nearest_part = tri.part;
+                                nearest = d;
+                              }
+                            });
       // A hair of tolerance: at an end the distance and the limit are the same number.
       if (slack < -1e-9 && slack < worst_slack) {
         worst_slack = slack;
@@ -358,7 +363,7 @@ std::optional<ReferenceLoss> StructureView::checkHop(std::span<const Vec3> point
 }
 
 std::optional<std::string> StructureView::containingStructure(const Vec3& point) const {
-  if (!triangles_.empty()) {
+  if (!solids_bvh_.empty()) {
     // Parity of crossings along one ray, per part: odd means inside that closed solid. The
     // direction is skewed so the ray does not run along the axis-aligned faces bridges have.
     const geometry::Ray up{point, Vec3(0.1234, 0.2345, 0.9641).normalized()};
@@ -366,11 +371,13 @@ std::optional<std::string> StructureView::containingStructure(const Vec3& point)
       geometry::Ray ray = up;
       ray.origin = origin;
       std::vector<int> crossings(part_names_.size() + 1, 0);
-      for (const auto& triangle : triangles_) {
-        if (geometry::intersectTriangle(ray, triangle.a, triangle.b, triangle.c)) {
-          ++crossings[std::min(triangle.part, part_names_.size())];
-        }
-      }
+      // Past the solids' box nothing is crossed.
+      const double reach = geometry::distanceToBox(solids_box_, origin) +
+                           solids_box_.extent().norm() + 1.0;
+      solids_bvh_.visitSegment(origin, origin + reach * ray.direction, [&](const BvhTriangle& t) {
+        if (geometry::intersectTriangle(ray, t.a, t.b, t.c)) ++crossings[t.part];
+        return false;
+      });
       std::vector<bool> inside(crossings.size());
       for (std::size_t part = 0; part < crossings.size(); ++part) inside[part] = crossings[part] % 2 == 1;
       return inside;

@@ -11,6 +11,7 @@
 
 #include "bridge/surfaces.hpp"
 #include "geometry/types.hpp"
+#include "planning/triangle_bvh.hpp"
 
 namespace bi::planning {
 
@@ -89,8 +90,16 @@ class StructureView {
   // surface, or any solid but the terrain (a pier the drone climbs beside to reach a deck is in
   // view although only the deck is inspected). The pruning rule's range is measured to this.
   double distanceInView(const geometry::Vec3& point) const;
+  // Distance, in the horizontal plane through the point, to the nearest solid in view that the
+  // plane cuts (what the horizontal LiDAR, level at that height, can hold on to: a pier's
+  // faces beside a climb); +inf when the plane cuts none.
+  double horizontalDistanceInView(const geometry::Vec3& point) const;
   // Distance to the nearest solid; +inf without solids.
   double clearance(const geometry::Vec3& point) const;
+  // The same, or `bound` when that is less (a bounded search is cheaper far from the solids).
+  double clearanceWithin(const geometry::Vec3& point, double bound) const {
+    return nearestSolid(point, bound, false);
+  }
   // nullopt when the straight hop a → b keeps its reference and its clearance.
   std::optional<ReferenceLoss> checkFlight(const geometry::Vec3& a, const geometry::Vec3& b) const;
   // The same for a hop turning at corners: `points` from the first end through the corners to
@@ -111,21 +120,6 @@ class StructureView {
     std::vector<geometry::Vec2> ring;  // vertices in (u, v)
     geometry::Aabb bounds;
   };
-  struct SolidTriangle {
-    geometry::Vec3 a, b, c;
-    geometry::Aabb bounds;
-    std::size_t part = 0;
-  };
-
-  // Triangles of one part, consecutive in the mesh (so near each other), under one box: the
-  // clearance check skips whole chunks farther than what it looks for.
-  struct Chunk {
-    geometry::Aabb bounds;
-    std::size_t part = 0;
-    std::size_t begin = 0;
-    std::size_t end = 0;
-  };
-
   double distanceTo(const FlatPolygon& polygon, const geometry::Vec3& point) const;
   double nearestSolid(const geometry::Vec3& point, double best, bool in_view_only) const;
   bool crossesInterior(const FlatPolygon& polygon, const geometry::Vec3& a,
@@ -138,23 +132,18 @@ class StructureView {
   ReferenceRules rules_;
   const bridge::Solids* solids_ = nullptr;
   std::vector<FlatPolygon> polygons_;
-  std::vector<SolidTriangle> triangles_;
   std::vector<std::string> part_names_;
   // Per part, and one more for triangles without a part: hop_clearance_m, or more for supports.
   std::vector<double> part_clearance_;
+  double max_part_clearance_ = 0.0;
   // Per part (and one more for triangles without a part): whether it counts as structure in
   // view (not the terrain, not clutter).
   std::vector<bool> part_in_view_;
-  std::vector<Chunk> chunks_;
-  // Runs of consecutive chunks of one part under one box: the clearance check skips a whole
-  // girder span or column at once.
-  struct ChunkRun {
-    geometry::Aabb bounds;
-    std::size_t part = 0;
-    std::size_t begin = 0;  // into chunks_
-    std::size_t end = 0;
-  };
-  std::vector<ChunkRun> runs_;
+  // Every solid triangle, and those of the parts in view, each under a hierarchy of boxes:
+  // distance and crossing queries visit the few triangles near the point or the segment.
+  TriangleBvh solids_bvh_;
+  TriangleBvh in_view_bvh_;
+  geometry::Aabb solids_box_;
 };
 
 }  // namespace bi::planning

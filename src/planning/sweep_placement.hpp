@@ -28,6 +28,10 @@ struct SweepRules {
   // camera: 3 mm/px across 3840 px and 85.8 deg). A surface whose nominal standoff is farther
   // is never moved out.
   double max_standoff_m = 6.2;
+  // The most oblique the camera may look at a surface and still count it imaged (the mission
+  // camera's max_incidence_deg; 45 deg for the default camera): bounds a girder sweep moved
+  // off its face, which images the web looking up at it (docs/planning.md, "Sweep placement").
+  double max_incidence_rad = 0.7853981633974483;
   // The search grid for moves, m.
   double step_m = 0.25;
 };
@@ -43,12 +47,17 @@ struct SweepPlacement {
   double clearance_m = 0.0;                // the flown sweep's least distance to any solid
   std::optional<geometry::Vec3> closest;   // where on the sweep that is
   std::string adjusted_because;            // empty: flown as the description puts it
+  // A girder sweep that leaves its face for part of the way (below the web's bottom edge, or
+  // nearer than the description's standoff): there the horizontal scan no longer cuts the web
+  // and the camera images the whole of it looking up (Leg::off_face).
+  bool off_face = false;
 };
 
 struct PlacedSweeps {
   bridge::Surfaces surfaces;                // the surfaces kept, nodes where their sweeps are
   std::vector<SweepPlacement> placements;   // one per kept surface, in the same order
   std::vector<SurfaceRefusal> refused;      // surfaces no clear placement can image
+  double seconds = 0.0;                     // wall time placing them (benchmarks)
 };
 
 // Without solids (a photo description) every sweep is kept as it is, its clearance unknown

@@ -151,13 +151,15 @@ TEST(CampaignCommand, TheMergedShardsAreTheWholeCampaign) {
             2);
 }
 
-// A mission whose hops may be at most 1 m long cannot leave the launch point: the planner
-// refuses, the run is not planned, with the planner's reason, and the campaign exits 1.
+// A mission whose LiDARs reach 2 m cannot leave the launch point (4.5 m from the column): the
+// planner refuses, the run is not planned, with the planner's reason, and the campaign exits 1.
+// (Hops of at most 1 m no longer do it: the take-off climbs straight up beside the column to
+// its foot node, which the horizontal scan holds, so max_hop_m does not count it.)
 TEST(CampaignCommand, ABridgeThatDoesNotPlanIsARefusedRunAndExitOne) {
   const std::string dir = freshDirectory();
-  test::writeFile(dir + "/tiny-hops.yaml", "planning:\n  max_hop_m: 1\n");
+  test::writeFile(dir + "/short-range.yaml", "planning:\n  lidar_range_m: 2\n");
   const auto result = runCli("campaign " + kOneSpan + " --mission " + dir +
-                             "/tiny-hops.yaml --quiet --out " + dir + "/o");
+                             "/short-range.yaml --quiet --out " + dir + "/o");
   EXPECT_EQ(result.exit_code, 1) << result.err;
   const auto json = readJson(dir + "/o/campaign.json");
   ASSERT_EQ(json["runs"].size(), 1u);

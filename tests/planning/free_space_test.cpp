@@ -17,6 +17,7 @@
 #endif
 #include "core/input_error.hpp"
 #include "geometry/distance.hpp"
+#include "independent_clearance.hpp"
 #include "planning/free_space.hpp"
 #include "planning/plan_json.hpp"
 #include "planning/planner.hpp"
@@ -25,88 +26,16 @@ namespace bi::planning {
 namespace {
 
 using geometry::Vec3;
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kSample_m = 0.05;
-// The planner samples its check adaptively and may dip this much below the limit between two
-// samples (docs/planning.md, "Clearance"); the test's own 5 cm sampling adds half of its step.
-constexpr double kTolerance_m = 0.06 + 0.5 * kSample_m;
+using independent::HopCheck;
+using independent::pathOf;
+constexpr double kTolerance_m = independent::kHopTolerance_m;
 
 std::string example(const std::string& name) {
   return std::string(BI_SOURCE_DIR) + "/examples/" + name;
 }
 
-// The triangles of the mesh near a set of points, and the least distance to them.
-class MeshDistance {
- public:
-  MeshDistance(const bridge::Solids& solids, const std::vector<Vec3>& points, double reach) {
-    geometry::Aabb box;
-    for (const auto& p : points) box.extend(p);
-    const auto& mesh = solids.mesh;
-    for (const auto& t : mesh.triangles) {
-      const Vec3& a = mesh.vertices[t.a];
-      const Vec3& b = mesh.vertices[t.b];
-      const Vec3& c = mesh.vertices[t.c];
-      const Vec3 lo = a.cwiseMin(b).cwiseMin(c);
-      const Vec3 hi = a.cwiseMax(b).cwiseMax(c);
-      if ((lo.array() > box.max.array() + reach).any() ||
-          (hi.array() < box.min.array() - reach).any()) {
-        continue;
-      }
-      near_.push_back({a, b, c});
-    }
-  }
-  double at(const Vec3& p) const {
-    double least = kInf;
-    for (const auto& t : near_) least = std::min(least, geometry::distanceToTriangle(p, t[0], t[1], t[2]));
-    return least;
-  }
-
- private:
-  std::vector<std::array<Vec3, 3>> near_;
-};
-
-std::vector<Vec3> pathOf(const Leg& leg) {
-  if (!leg.path.empty()) return leg.path;
-  std::vector<Vec3> points{leg.entry.position};
-  points.insert(points.end(), leg.waypoints.begin(), leg.waypoints.end());
-  points.push_back(leg.exit.position);
-  return points;
-}
-
-struct HopCheck {
-  double worst_slack = kInf;  // least (distance - allowed) along the hop
-  double closest = kInf;      // least distance along the path
-  Vec3 where = Vec3::Zero();
-};
-
-// allowed(s) = min(C, e_A + 0.25 s, e_B + 0.25 (L - s)), every 5 cm along the path.
 HopCheck checkHop(const bridge::Solids& solids, const std::vector<Vec3>& path, double clearance) {
-  double total = 0.0;
-  for (std::size_t i = 0; i + 1 < path.size(); ++i) total += (path[i + 1] - path[i]).norm();
-  const MeshDistance distance(solids, path, clearance + 30.0);
-  const double e_a = distance.at(path.front());
-  const double e_b = distance.at(path.back());
-  HopCheck check;
-  double flown = 0.0;
-  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-    const Vec3 d = path[i + 1] - path[i];
-    const double length = d.norm();
-    const int n = std::max(1, static_cast<int>(std::ceil(length / kSample_m)));
-    for (int k = 0; k <= n; ++k) {
-      const double t = length * k / n;
-      const Vec3 p = path[i] + d * (static_cast<double>(k) / n);
-      const double s = flown + t;
-      const double allowed = std::min({clearance, e_a + 0.25 * s, e_b + 0.25 * (total - s)});
-      const double here = distance.at(p);
-      if (here - allowed < check.worst_slack) {
-        check.worst_slack = here - allowed;
-        check.where = p;
-      }
-      check.closest = std::min(check.closest, here);
-    }
-    flown += length;
-  }
-  return check;
+  return independent::checkHopPath(solids, path, clearance);
 }
 
 // Every hop of the plan keeps the rule, by the test's own query; every leg has its path from

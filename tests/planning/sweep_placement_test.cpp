@@ -11,6 +11,7 @@
 #include "bridge/generate.hpp"
 #include "bridge/load.hpp"
 #include "geometry/distance.hpp"
+#include "independent_clearance.hpp"
 #include "planning/plan_json.hpp"
 #include "planning/planner.hpp"
 #include "planning/sweep_placement.hpp"
@@ -19,79 +20,51 @@ namespace bi::planning {
 namespace {
 
 using geometry::Vec3;
+using independent::flownSweep;
+using independent::meshClearance;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// The least distance from any of `points` to the mesh, by brute force over the triangles near
-// them.
-double meshClearance(const bridge::Solids& solids, const std::vector<Vec3>& points) {
-  if (points.empty()) return kInf;
-  geometry::Aabb box;
-  for (const auto& p : points) box.extend(p);
-  constexpr double kReach = 8.0;  // farther than any clearance asked for
-  const auto& mesh = solids.mesh;
-  double least = kInf;
-  for (const auto& t : mesh.triangles) {
-    const Vec3& a = mesh.vertices[t.a];
-    const Vec3& b = mesh.vertices[t.b];
-    const Vec3& c = mesh.vertices[t.c];
-    const Vec3 lo = a.cwiseMin(b).cwiseMin(c), hi = a.cwiseMax(b).cwiseMax(c);
-    if ((lo.array() > box.max.array() + kReach).any() || (hi.array() < box.min.array() - kReach).any()) {
-      continue;
-    }
-    for (const auto& p : points) least = std::min(least, geometry::distanceToTriangle(p, a, b, c));
-  }
-  return least;
-}
-
-// Where the routine flies a leg, from the bridge model: up a column in a straight line; along a
-// girder face at the leg's altitude under the deck top, on the web's plane; along a soffit or
-// deck at the standoff from it.
-std::vector<Vec3> flownSweep(const bridge::Model& m, const Leg& leg) {
-  std::vector<Vec3> points;
-  const Vec3& a = leg.entry.position;
-  const Vec3& b = leg.exit.position;
-  constexpr double kStep = 0.25;
-  if (leg.routine == bridge::Routine::CU || leg.routine == bridge::Routine::CD) {
-    const int n = std::max(1, static_cast<int>((b - a).norm() / kStep));
-    for (int i = 0; i <= n; ++i) points.push_back(a + (b - a) * (static_cast<double>(i) / n));
-    return points;
-  }
-  const int n = std::max(1, static_cast<int>(std::abs(b.x() - a.x()) / kStep));
-  const bool girder = leg.routine == bridge::Routine::GR || leg.routine == bridge::Routine::GL;
-  for (int i = 0; i <= n; ++i) {
-    const double x = a.x() + (b.x() - a.x()) * (static_cast<double>(i) / n);
-    if (girder) {
-      // At a fixed depth under the deck top, so at a fixed distance out from the web.
-      points.emplace_back(x, a.y(), m.deckTopZ(x) - *leg.below_top_m);
-    } else {
-      const bool bottom = leg.routine == bridge::Routine::BR || leg.routine == bridge::Routine::BL;
-      const double z = bottom ? m.girderBottomZ(x) - leg.standoff_m : m.deckTopZ(x) + leg.standoff_m;
-      points.emplace_back(x, a.y(), z);
-    }
-  }
-  return points;
-}
 
 bridge::LoadedBridge bridgeFrom(const std::string& yaml) { return bridge::parseBridge(yaml, "test.yaml"); }
 
 // A box girder with webs leaning 15 deg under a deck overhanging them: at 4.5 m from the web
-// and 0.45 of its depth under the deck top the sweep passes under the overhang's edge.
+// and 0.45 of its depth under the deck top the sweep passes under the overhang's edge. The
+// deck top is at 30 m, the ground at `ground_m`.
 std::string overhangBridge(double depth_m, double overhang_m, const std::string& faces,
-                           double span_m = 60.0) {
+                           double span_m = 60.0, double ground_m = 0.0) {
   const auto x = [&](int i) { return std::to_string(i * span_m); };
+  const std::string ground = std::to_string(ground_m);
   const double top_width = 5.0 + 2.0 * (depth_m - 0.3) * std::tan(15.0 * std::acos(-1.0) / 180.0);
   return "supports:\n"
-         "  - {kind: column, x_m: 0, width_m: 2.5, depth_m: 5, ground_z_m: 0}\n"
-         "  - {kind: column, x_m: " + x(1) + ", width_m: 2.5, depth_m: 5, ground_z_m: 0}\n"
-         "  - {kind: column, x_m: " + x(2) + ", width_m: 2.5, depth_m: 5, ground_z_m: 0}\n"
+         "  - {kind: column, x_m: 0, width_m: 2.5, depth_m: 5, ground_z_m: " + ground + "}\n"
+         "  - {kind: column, x_m: " + x(1) + ", width_m: 2.5, depth_m: 5, ground_z_m: " + ground + "}\n"
+         "  - {kind: column, x_m: " + x(2) + ", width_m: 2.5, depth_m: 5, ground_z_m: " + ground + "}\n"
          "girder: {depth_m: " + std::to_string(depth_m) +
          ", bottom_width_m: 5, web_inclination_deg: 15, deck_width_m: " +
          std::to_string(top_width + 2.0 * overhang_m) + ", deck_thickness_m: 0.3}\n"
          "profile: {start_z_m: 30}\n"
-         "terrain: [{x_m: -50, z_m: 0}, {x_m: " + x(3) + ", z_m: 0}]\n"
+         "terrain: [{x_m: -50, z_m: " + ground + "}, {x_m: " + x(3) + ", z_m: " + ground + "}]\n"
          "inspect: {faces: [" + faces + "], standoff_m: 4.5, sweep_below_top_m: " +
          std::to_string(0.45 * depth_m) + "}\n"
-         "launch: {x_m: " + x(1) + ", y_m: -14, z_m: 0}\n";
+         "launch: {x_m: " + x(1) + ", y_m: -14, z_m: " + ground + "}\n";
+}
+
+// Whether the camera images the whole depth of a girder leg's web from where the routine flies
+// it, by the model's own section: its top and bottom edges no more than 45 deg off square and
+// at most 6.2 m / cos(incidence) away (3 mm per pixel for the default camera).
+void expectWebImagedWithinTheCameraLimits(const bridge::Model& m, const Leg& leg) {
+  const double theta = m.girder.web_inclination_rad;
+  const double sign = leg.entry.position.y() < 0.0 ? -1.0 : 1.0;
+  const Vec3 normal(0.0, sign * std::cos(theta), -std::sin(theta));
+  for (const Vec3& p : flownSweep(m, leg, 2.0)) {
+    const Vec3 bottom(p.x(), sign * m.bottomHalfWidth(p.x()), m.girderBottomZ(p.x()));
+    const Vec3 top(p.x(), sign * m.webTopHalfWidth(), m.deckUndersideZ(p.x()));
+    for (const Vec3& q : {bottom, top}) {
+      const Vec3 view = q - p;
+      const double cos_incidence = -view.dot(normal) / view.norm();
+      EXPECT_GE(cos_incidence, std::cos(std::acos(-1.0) / 4.0) - 1e-9) << p.transpose();
+      EXPECT_LE(view.norm() / cos_incidence, SweepRules{}.max_standoff_m + 1e-9) << p.transpose();
+    }
+  }
 }
 
 void expectEverySweepClear(const bridge::LoadedBridge& bridge, const Plan& plan, double limit) {
@@ -144,29 +117,67 @@ TEST(SweepPlacement, ASweepUnderAnOverhangIsMovedClearAndTheLegSaysHow) {
 }
 
 // A web 1.8 m deep under a 5 m overhang: from nowhere on the face within 6.2 m of it does a
-// sweep keep 3 m from the overhang's edge. The girder faces are refused with the reason; the
-// columns (30 m apart: a hop joins them) are still planned.
-TEST(SweepPlacement, AFaceNoPlacementClearsIsRefusedAndTheRestPlanned) {
+// sweep keep 3 m from the overhang's edge. From 3 m under the overhang, below the web's
+// bottom edge, the camera looking up images the whole web within its limits: the girder
+// faces are flown there, and the leg says so.
+TEST(SweepPlacement, AShallowWebUnderADeepOverhangIsImagedFromBelowItsBottomEdge) {
   const auto bridge = bridgeFrom(overhangBridge(1.8, 5.0, "right", 30.0));
   PlannerOptions options;
   options.launch = bridge.launch;
   const auto result = planInspection(bridge, options);
   ASSERT_TRUE(result.plan) << result.failure;
   const Plan& plan = *result.plan;
-  ASSERT_EQ(plan.refused.size(), 2u);
-  for (const auto& refusal : plan.refused) {
-    EXPECT_TRUE(refusal.surface == "B" || refusal.surface == "D") << refusal.surface;
-    EXPECT_NE(refusal.reason.find("resolution limit"), std::string::npos) << refusal.reason;
+  EXPECT_TRUE(plan.refused.empty());
+  int below = 0;
+  for (const Leg& leg : plan.legs) {
+    if (!leg.inspect() || !leg.below_top_m) continue;
+    SCOPED_TRACE(leg.surface);
+    // Under the web's bottom edge (1.8 m under the deck top), not shortened.
+    EXPECT_GT(*leg.below_top_m, 1.8);
+    EXPECT_EQ(leg.not_flown_m, 0.0);
+    EXPECT_NE(leg.adjusted_because.find("camera looks up"), std::string::npos) << leg.adjusted_because;
+    EXPECT_TRUE(leg.off_face);
+    expectWebImagedWithinTheCameraLimits(*bridge.model, leg);
+    ++below;
   }
-  EXPECT_EQ(plan.inspectionOrder().size(), 3u);  // the three columns
+  EXPECT_EQ(below, 2);
+  expectEverySweepClear(bridge, plan, 3.0);
+  const Plan back = parsePlanJson(writePlanJson(plan, -1), "plan.json");
+  ASSERT_EQ(back.legs.size(), plan.legs.size());
+  for (std::size_t i = 0; i < back.legs.size(); ++i) EXPECT_EQ(back.legs[i].off_face, plan.legs[i].off_face);
+}
+
+// The same girder 4.2 m above flat ground: under the overhang there is no room for 3 m above
+// the ground and 3 m below the overhang, and on the face none clear of the overhang. The
+// girder faces are refused with the reason (the columns, 4.2 m tall, too), and the deck is
+// planned.
+TEST(SweepPlacement, AFaceNoPlacementClearsIsRefusedAndTheRestPlanned) {
+  const auto bridge = bridgeFrom(overhangBridge(1.8, 5.0, "right, top", 30.0, 24.0));
+  PlannerOptions options;
+  options.launch = bridge.launch;
+  const auto result = planInspection(bridge, options);
+  ASSERT_TRUE(result.plan) << result.failure;
+  const Plan& plan = *result.plan;
+  ASSERT_GE(plan.refused.size(), 2u);
+  int girders = 0;
+  for (const auto& refusal : plan.refused) {
+    if (refusal.surface != "B" && refusal.surface != "D") continue;
+    ++girders;
+    EXPECT_NE(refusal.reason.find("resolution limit"), std::string::npos) << refusal.reason;
+    EXPECT_NE(refusal.reason.find("off it below"), std::string::npos) << refusal.reason;
+  }
+  EXPECT_EQ(girders, 2);
+  const auto order = plan.inspectionOrder();
+  ASSERT_FALSE(order.empty());
+  for (const auto& surface : order) EXPECT_EQ(surface.rfind("TOP-", 0), 0u) << surface;
   expectEverySweepClear(bridge, plan, 3.0);
   const auto notes = placementNotes(plan);
   ASSERT_GE(notes.size(), 2u);
-  EXPECT_EQ(notes[0].rfind("warning: surface B is not planned: ", 0), 0u) << notes[0];
+  EXPECT_EQ(notes[0].rfind("warning: surface ", 0), 0u) << notes[0];
 }
 
 TEST(SweepPlacement, TheLegsFieldsSurviveTheJsonRoundTrip) {
-  const auto bridge = bridgeFrom(overhangBridge(1.8, 5.0, "right", 30.0));
+  const auto bridge = bridgeFrom(overhangBridge(1.8, 5.0, "right, top", 30.0, 24.0));
   PlannerOptions options;
   options.launch = bridge.launch;
   const auto result = planInspection(bridge, options);
